@@ -1,0 +1,272 @@
+#include "meniscus/storage/schema.hpp"
+
+#include <sqlite3.h>
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace meniscus::storage {
+namespace {
+
+// Migration 1: the whole schema of design.md, including the tables later features fill
+// (acquisition, steady states, comparisons), so that they extend it rather than rewrite it.
+// SI units, the unit in each column name; times are Unix milliseconds (`*_unix_ms`).
+constexpr std::string_view kMigration1 = R"sql(
+-- Grain materials (the solid phase of a sample).
+CREATE TABLE materials (
+  material_id            INTEGER PRIMARY KEY,
+  name                   TEXT NOT NULL UNIQUE,
+  density_kg_m3          REAL,
+  diameter_m             REAL,
+  diameter_std_over_mean REAL,
+  young_modulus_pa       REAL,
+  poisson_ratio          REAL,
+  friction               REAL,
+  restitution            REAL,
+  notes                  TEXT NOT NULL DEFAULT ''
+);
+
+-- Interstitial liquids.
+CREATE TABLE liquids (
+  liquid_id           INTEGER PRIMARY KEY,
+  name                TEXT NOT NULL UNIQUE,
+  surface_tension_n_m REAL,
+  viscosity_pa_s      REAL,
+  density_kg_m3       REAL,
+  contact_angle_deg   REAL,
+  notes               TEXT NOT NULL DEFAULT ''
+);
+
+-- Shear cells (geometry of the rheometer's annular cell).
+CREATE TABLE shear_cells (
+  cell_id         INTEGER PRIMARY KEY,
+  name            TEXT NOT NULL UNIQUE,
+  geometry        TEXT NOT NULL DEFAULT 'annular',
+  inner_radius_m  REAL NOT NULL,
+  outer_radius_m  REAL NOT NULL,
+  cell_json       TEXT NOT NULL DEFAULT '',  -- the cell file as given
+  CHECK (outer_radius_m > inner_radius_m)
+);
+
+-- One rheometer experiment: the sample that was sheared and what was imposed.
+CREATE TABLE experiment_runs (
+  run_id                  INTEGER PRIMARY KEY,
+  name                    TEXT NOT NULL DEFAULT '',
+  status                  TEXT NOT NULL DEFAULT 'acquiring'
+                            CHECK (status IN ('acquiring', 'finished', 'aborted')),
+  cell_id                 INTEGER REFERENCES shear_cells (cell_id),
+  material_id             INTEGER REFERENCES materials (material_id),
+  liquid_id               INTEGER REFERENCES liquids (liquid_id),
+  liquid_content          REAL,      -- V_liquid / V_solid
+  grain_mass_kg           REAL,
+  imposed_normal_force_n  REAL,
+  imposed_rotation_rad_s  REAL,
+  sample_json             TEXT NOT NULL DEFAULT '',  -- the sample file as given
+  source_file             TEXT NOT NULL DEFAULT '',
+  source_format           TEXT NOT NULL DEFAULT '',
+  source_sha256           TEXT NOT NULL DEFAULT '',
+  started_unix_ms         INTEGER NOT NULL,
+  finished_unix_ms        INTEGER
+);
+
+-- Instrument samples as read (converted to SI), one per sequence number of the run.
+CREATE TABLE raw_samples (
+  run_id                INTEGER NOT NULL REFERENCES experiment_runs (run_id) ON DELETE CASCADE,
+  seq                   INTEGER NOT NULL,
+  time_s                REAL NOT NULL,
+  torque_nm             REAL,
+  normal_force_n        REAL,
+  gap_m                 REAL,
+  rotation_rad_s        REAL,
+  deflection_angle_rad  REAL,
+  temperature_c         REAL,
+  instrument_status     TEXT NOT NULL DEFAULT '',  -- quality flags such as Dy_auto, kept as data
+  source_line           INTEGER,
+  received_unix_ms      INTEGER NOT NULL,
+  UNIQUE (run_id, seq)  -- at-least-once on the wire, exactly once here
+);
+
+-- Rheology derived from each raw sample (physics.md Eq. 4-8).
+CREATE TABLE derived_samples (
+  run_id            INTEGER NOT NULL REFERENCES experiment_runs (run_id) ON DELETE CASCADE,
+  seq               INTEGER NOT NULL,
+  time_s            REAL NOT NULL,
+  shear_stress_pa   REAL,
+  normal_stress_pa  REAL,
+  shear_rate_per_s  REAL,
+  strain            REAL,
+  solid_fraction    REAL,
+  mu_eff            REAL,
+  inertial_number   REAL,
+  reduced_pressure  REAL,
+  UNIQUE (run_id, seq)
+);
+
+-- Simulation jobs submitted to meniscusd.
+CREATE TABLE jobs (
+  job_id              INTEGER PRIMARY KEY,
+  request_id          TEXT NOT NULL UNIQUE,  -- of the SubmitJob: a resend returns the same job
+  client              TEXT NOT NULL,
+  name                TEXT NOT NULL DEFAULT '',
+  priority            INTEGER NOT NULL DEFAULT 0,  -- higher first, then job_id order
+  status              TEXT NOT NULL DEFAULT 'queued'
+                        CHECK (status IN ('queued', 'running', 'done', 'failed', 'cancelled')),
+  status_message      TEXT NOT NULL DEFAULT '',
+  scene_json          TEXT NOT NULL,
+  particles           INTEGER NOT NULL DEFAULT 0,
+  target_strain       REAL NOT NULL DEFAULT 0,
+  strain_done         REAL NOT NULL DEFAULT 0,
+  progress_fraction   REAL NOT NULL DEFAULT 0,
+  attempts            INTEGER NOT NULL DEFAULT 0,  -- worker starts, resumes included
+  submitted_unix_ms   INTEGER NOT NULL,
+  started_unix_ms     INTEGER,
+  finished_unix_ms    INTEGER,
+  checkpoint          BLOB,     -- the engine's complete state, to resume from
+  checkpoint_strain   REAL,
+  checkpoint_unix_ms  INTEGER
+);
+CREATE INDEX jobs_by_status_priority ON jobs (status, priority DESC, job_id);
+CREATE INDEX jobs_by_client_status ON jobs (client, status);
+
+CREATE TABLE job_tags (
+  job_id  INTEGER NOT NULL REFERENCES jobs (job_id) ON DELETE CASCADE,
+  tag     TEXT NOT NULL,
+  PRIMARY KEY (job_id, tag)
+);
+CREATE INDEX job_tags_by_tag ON job_tags (tag);
+
+-- The summary of a finished simulation: the main numbers as columns, everything in summary_json
+-- (the summary.json of `meniscus run`).
+CREATE TABLE simulation_results (
+  job_id                INTEGER PRIMARY KEY REFERENCES jobs (job_id) ON DELETE CASCADE,
+  status                TEXT NOT NULL,
+  mu_eff                REAL,
+  mu_eff_err            REAL,
+  solid_fraction        REAL,
+  solid_fraction_err    REAL,
+  coordination          REAL,
+  inertial_number       REAL,
+  reduced_pressure      REAL,  -- NULL when dry
+  normal_stress_pa      REAL,
+  shear_rate_per_s      REAL,
+  particles             INTEGER,
+  steps                 INTEGER,
+  strain                REAL,
+  steady_from_strain    REAL,
+  wall_s                REAL,
+  seed                  INTEGER,
+  engine_version        TEXT,
+  summary_json          TEXT NOT NULL,
+  stored_unix_ms        INTEGER NOT NULL
+);
+
+-- The time series of a simulation: one row per sample (timeseries.csv).
+CREATE TABLE simulation_samples (
+  job_id              INTEGER NOT NULL REFERENCES jobs (job_id) ON DELETE CASCADE,
+  seq                 INTEGER NOT NULL,
+  strain              REAL NOT NULL,
+  time_s              REAL NOT NULL,
+  mu_eff              REAL,
+  solid_fraction      REAL,
+  coordination        REAL,
+  normal_stress_pa    REAL,
+  shear_stress_pa     REAL,
+  cell_height_m       REAL,
+  kinetic_energy_j    REAL,
+  max_overlap_over_d  REAL,
+  UNIQUE (job_id, seq)
+);
+
+-- Steady states with error bars, of an experiment run or of a simulation job.
+CREATE TABLE steady_states (
+  steady_state_id          INTEGER PRIMARY KEY,
+  source                   TEXT NOT NULL CHECK (source IN ('experiment', 'simulation')),
+  run_id                   INTEGER REFERENCES experiment_runs (run_id) ON DELETE CASCADE,
+  job_id                   INTEGER REFERENCES jobs (job_id) ON DELETE CASCADE,
+  from_strain              REAL,
+  to_strain                REAL,
+  from_time_s              REAL,
+  to_time_s                REAL,
+  samples                  INTEGER,
+  mu_eff                   REAL,
+  mu_eff_err               REAL,
+  mu_eff_std               REAL,
+  solid_fraction           REAL,
+  solid_fraction_err       REAL,
+  solid_fraction_std       REAL,
+  inertial_number          REAL,
+  inertial_number_err      REAL,
+  reduced_pressure         REAL,
+  normal_stress_pa         REAL,
+  normal_stress_std_pa     REAL,
+  shear_rate_per_s         REAL,
+  torque_std_nm            REAL,
+  gap_std_m                REAL,
+  detected_unix_ms         INTEGER NOT NULL,
+  CHECK ((source = 'experiment' AND run_id IS NOT NULL AND job_id IS NULL)
+      OR (source = 'simulation' AND job_id IS NOT NULL AND run_id IS NULL))
+);
+
+-- An experimental steady state against a simulated one.
+CREATE TABLE comparisons (
+  comparison_id                INTEGER PRIMARY KEY,
+  run_id                       INTEGER NOT NULL REFERENCES experiment_runs (run_id) ON DELETE CASCADE,
+  experiment_steady_state_id   INTEGER NOT NULL REFERENCES steady_states (steady_state_id),
+  job_id                       INTEGER REFERENCES jobs (job_id),
+  simulation_steady_state_id   INTEGER REFERENCES steady_states (steady_state_id),
+  mu_eff_difference            REAL,  -- simulation minus experiment
+  mu_eff_difference_err        REAL,
+  solid_fraction_difference    REAL,
+  solid_fraction_difference_err REAL,
+  agrees                       INTEGER,  -- 1 when the differences are within the error bars
+  notes                        TEXT NOT NULL DEFAULT '',
+  compared_unix_ms             INTEGER NOT NULL
+);
+CREATE INDEX comparisons_by_run ON comparisons (run_id);
+)sql";
+
+// Append new migrations here; never edit one that has shipped.
+constexpr std::array<std::string_view, 1> kMigrations = {kMigration1};
+
+void set_schema_version(Database& db, int version) {
+  // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.
+  db.execute_script("PRAGMA user_version = " + std::to_string(version));
+}
+
+}  // namespace
+
+int latest_schema_version() {
+  return static_cast<int>(kMigrations.size());
+}
+
+int schema_version(Database& db) {
+  Statement statement = db.prepare("PRAGMA user_version");
+  statement.step();
+  return static_cast<int>(statement.column_int(0));
+}
+
+int migrate(Database& db) {
+  const int before = schema_version(db);
+  if (before > latest_schema_version()) {
+    throw StorageError(SQLITE_ERROR, db.path() + ": schema version " + std::to_string(before) +
+                                         " is newer than this build's " +
+                                         std::to_string(latest_schema_version()) +
+                                         "; use a newer meniscus");
+  }
+  for (int version = before + 1; version <= latest_schema_version(); ++version) {
+    Transaction transaction(db);
+    db.execute_script(kMigrations[static_cast<std::size_t>(version - 1)]);
+    set_schema_version(db, version);
+    transaction.commit();
+  }
+  return before;
+}
+
+Database open_and_migrate(const std::string& path, const OpenOptions& options) {
+  Database db = Database::open(path, options);
+  migrate(db);
+  return db;
+}
+
+}  // namespace meniscus::storage

@@ -1,0 +1,95 @@
+// Schema creation and forward migrations by PRAGMA user_version.
+#include <gtest/gtest.h>
+
+#include "meniscus/storage/schema.hpp"
+#include "temp_database.hpp"
+
+namespace meniscus::storage {
+namespace {
+
+bool table_exists(Database& db, const std::string& name) {
+  Statement statement =
+      db.prepare("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+  statement.bind(1, name);
+  statement.step();
+  return statement.column_int(0) == 1;
+}
+
+TEST(Schema, EmptyFileIsMigratedToTheLatestVersion) {
+  testing::TempDatabase temp;
+  Database db = Database::open(temp.path());
+  EXPECT_EQ(schema_version(db), 0);
+  EXPECT_EQ(migrate(db), 0);
+  EXPECT_EQ(schema_version(db), latest_schema_version());
+  for (const char* table : {"materials", "liquids", "shear_cells", "experiment_runs", "raw_samples",
+                            "derived_samples", "jobs", "job_tags", "simulation_results",
+                            "simulation_samples", "steady_states", "comparisons"}) {
+    EXPECT_TRUE(table_exists(db, table)) << table;
+  }
+}
+
+TEST(Schema, MigratingAnUpToDateFileChangesNothing) {
+  testing::TempDatabase temp;
+  {
+    Database db = open_and_migrate(temp.path());
+    db.prepare("INSERT INTO liquids (name, viscosity_pa_s) VALUES ('silicone oil', 0.05)").run();
+  }
+  Database db = Database::open(temp.path());
+  EXPECT_EQ(migrate(db), latest_schema_version());
+  Statement count = db.prepare("SELECT count(*) FROM liquids");
+  count.step();
+  EXPECT_EQ(count.column_int(0), 1);
+}
+
+TEST(Schema, AFileFromANewerBuildIsRefused) {
+  testing::TempDatabase temp;
+  {
+    Database db = open_and_migrate(temp.path());
+    db.execute_script("PRAGMA user_version = " + std::to_string(latest_schema_version() + 1));
+  }
+  Database db = Database::open(temp.path());
+  EXPECT_THROW(migrate(db), StorageError);
+}
+
+TEST(Schema, ConnectionsUseWalAndFullSync) {
+  testing::TempDatabase temp;
+  Database db = open_and_migrate(temp.path());
+  Statement journal = db.prepare("PRAGMA journal_mode");
+  journal.step();
+  EXPECT_EQ(journal.column_text(0), "wal");
+  Statement synchronous = db.prepare("PRAGMA synchronous");
+  synchronous.step();
+  EXPECT_EQ(synchronous.column_int(0), 2);  // FULL
+  Statement foreign_keys = db.prepare("PRAGMA foreign_keys");
+  foreign_keys.step();
+  EXPECT_EQ(foreign_keys.column_int(0), 1);
+}
+
+TEST(Schema, RawSamplesIgnoreAResentSequenceNumber) {
+  testing::TempDatabase temp;
+  Database db = open_and_migrate(temp.path());
+  db.prepare("INSERT INTO experiment_runs (run_id, started_unix_ms) VALUES (1, 0)").run();
+  Statement insert = db.prepare(
+      "INSERT OR IGNORE INTO raw_samples (run_id, seq, time_s, torque_nm, received_unix_ms) "
+      "VALUES (1, ?, ?, ?, 0)");
+  for (const int seq : {1, 2, 2, 3, 1}) {
+    insert.reset();
+    insert.bind_all(seq, 0.1 * seq, 0.001 * seq).run();
+  }
+  Statement count = db.prepare("SELECT count(*), sum(seq) FROM raw_samples WHERE run_id = 1");
+  count.step();
+  EXPECT_EQ(count.column_int(0), 3);
+  EXPECT_EQ(count.column_int(1), 6);
+}
+
+TEST(Schema, AStateOutsideTheKnownOnesIsRejected) {
+  testing::TempDatabase temp;
+  Database db = open_and_migrate(temp.path());
+  EXPECT_THROW(db.prepare("INSERT INTO jobs (request_id, client, status, scene_json, "
+                          "submitted_unix_ms) VALUES ('r', 'c', 'paused', '{}', 0)")
+                   .run(),
+               StorageError);
+}
+
+}  // namespace
+}  // namespace meniscus::storage
