@@ -1,0 +1,3 @@
+meniscus_add_test(NAME bus_tests LABEL unit
+  SOURCES framing_test.cpp client_test.cpp
+  LIBS meniscus::bus Threads::Threads)
