@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(meniscus VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MENISCUS_BUILD_TESTS "Build the test suites" ON)
+option(MENISCUS_BUILD_BENCH "Build the benchmarks" ON)
+option(MENISCUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+set(MENISCUS_ENGINE_VERSION "${PROJECT_VERSION}")
+
+add_library(meniscus_warnings INTERFACE)
+target_compile_options(meniscus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+if(MENISCUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+find_package(cppzmq REQUIRED)
+find_package(Threads REQUIRED)
+
+# Example data shipped with the project (copied from shared/, provenance in examples/README.md).
+set(MENISCUS_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
+
+add_subdirectory(proto)
+add_subdirectory(core)
+add_subdirectory(services)
+add_subdirectory(clients)
+
+if(MENISCUS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MENISCUS_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,9 @@
+if(NOT TARGET meniscus::runner)
+  return()  # the runner library is not in this tree yet
+endif()
+add_executable(meniscus
+  main.cpp
+  cmd_run.cpp
+  progress_bar.cpp
+)
+target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)

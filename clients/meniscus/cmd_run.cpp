@@ -1,0 +1,82 @@
+// `meniscus run SCENE.json [--out DIR] [--threads N]`: one scene, locally, no daemon.
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "meniscus/common/error.hpp"
+#include "meniscus/runner/output.hpp"
+#include "meniscus/runner/runner.hpp"
+#include "meniscus/scene/scene_io.hpp"
+#include "progress_bar.hpp"
+#include "subcommands.hpp"
+
+namespace meniscus::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::string out = "out";
+  int threads = 1;
+  bool quiet = false;
+};
+
+void write_outputs(const std::filesystem::path& dir, const runner::RunResult& result) {
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "summary.json") << runner::summary_to_json(result.summary) << "\n";
+  std::ofstream csv(dir / "timeseries.csv");
+  runner::write_series_csv(csv, result.series);
+}
+
+int run(const RunArgs& args) {
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  ProgressPrinter printer(terminal);
+  runner::RunOptions options;
+  options.threads = args.threads;
+  options.progress_interval_s = terminal ? 0.25 : 5.0;
+  if (!args.quiet) options.on_progress = [&](const runner::Progress& p) { printer.update(p); };
+  try {
+    const v1::Scene scene = scene::load_scene_file(args.scene);
+    const runner::RunResult result = runner::run_scene(scene, options);
+    printer.finish();
+    write_outputs(args.out, result);
+    std::cout << runner::summary_to_json(result.summary) << "\n";
+    std::cerr << "wrote " << (std::filesystem::path(args.out) / "summary.json").string()
+              << " and timeseries.csv\n";
+    return 0;
+  } catch (const InputError& e) {
+    printer.finish();
+    std::cerr << "meniscus run: bad scene: " << e.what() << "\n";
+    return 2;
+  } catch (const NumericalError& e) {
+    printer.finish();
+    std::cerr << "meniscus run: numerical failure: " << e.what() << "\n";
+    v1::Summary failed;
+    failed.set_status(std::string("numerical failure: ") + e.what());
+    std::filesystem::create_directories(args.out);
+    std::ofstream(std::filesystem::path(args.out) / "summary.json")
+        << runner::summary_to_json(failed) << "\n";
+    return 3;
+  }
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, Context& context) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "run a scene locally (no daemon)");
+  cmd->add_option("scene", args->scene, "scene file (protobuf JSON)")->required();
+  cmd->add_option("--out", args->out, "output folder for summary.json and timeseries.csv")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads for the force computation")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress output");
+  cmd->callback([args, &context] { context.exit_code = run(*args); });
+}
+
+}  // namespace meniscus::cli

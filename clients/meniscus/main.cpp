@@ -1,0 +1,30 @@
+// `meniscus`: the one command-line client. Subcommands are registered from their own files.
+#include <spdlog/spdlog.h>
+
+#include <exception>
+#include <iostream>
+
+#include "subcommands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"meniscus: a digital twin for the rheology of wet granular materials"};
+  app.require_subcommand(1);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
+  app.parse_complete_callback(
+      [&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+
+  meniscus::cli::Context context;
+  meniscus::cli::register_run(app, context);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::cerr << "meniscus: " << e.what() << "\n";
+    return 1;
+  }
+  return context.exit_code;
+}

@@ -1,0 +1,17 @@
+#pragma once
+// Each subcommand lives in its own cmd_*.cpp and registers itself on the CLI11 app here.
+// A subcommand's callback sets `exit_code` (0 ok, 1 not ready/failed request, 2 bad input,
+// 3 numerical failure).
+#include <CLI/CLI.hpp>
+
+namespace meniscus::cli {
+
+struct Context {
+  int exit_code = 0;
+};
+
+void register_run(CLI::App& app, Context& context);
+// Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
+// compare, report, study) declare their register_* function here.
+
+}  // namespace meniscus::cli

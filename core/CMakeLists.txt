@@ -1,0 +1,9 @@
+# One library per concern; dependencies point one way:
+# common <- dem ; common <- rheology ; proto + dem <- scene ; scene + dem + rheology <- runner ;
+# storage (SQLite) ; bus (ZeroMQ + proto) ; acquisition (parsers) <- clients, services.
+set(MENISCUS_SKIP_LIBS "" CACHE STRING "core libraries to leave out of this build (development)")
+foreach(lib common dem rheology scene runner storage bus acquisition twin)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt AND NOT lib IN_LIST MENISCUS_SKIP_LIBS)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

@@ -1,0 +1,6 @@
+#pragma once
+#include <numbers>
+
+namespace meniscus {
+inline constexpr double kPi = std::numbers::pi;
+}  // namespace meniscus

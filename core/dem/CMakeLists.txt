@@ -1,0 +1,13 @@
+# The DEM engine: grains, sheared periodic cell, neighbour search, contact law, effects,
+# integrator, measurements, checkpoints. Knows no protobuf, ZeroMQ or SQLite.
+add_library(meniscus_dem STATIC
+  src/engine_table.cpp
+  src/neighbor_list.cpp
+  src/packing.cpp
+  src/restitution.cpp
+)
+add_library(meniscus::dem ALIAS meniscus_dem)
+target_include_directories(meniscus_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(meniscus_dem PUBLIC meniscus::common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
+target_compile_options(meniscus_dem PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,0 +1,81 @@
+#pragma once
+// The engine's public face: a sheared periodic cell of grains, advanced step by step.
+// make_engine() picks, once per run, the instantiation compiled for the enabled effects.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "meniscus/dem/effect_set.hpp"
+#include "meniscus/dem/params.hpp"
+#include "meniscus/dem/particles.hpp"
+#include "meniscus/dem/shear_box.hpp"
+#include "meniscus/dem/types.hpp"
+
+namespace meniscus::dem {
+
+enum class Phase : std::uint8_t {
+  kPreparation,  // isotropic compression to the target stress (or solid fraction), no shear
+  kShear,        // imposed shear rate, L_y controlled (pressure mode) or fixed (volume mode)
+};
+
+// Measurements (physics.md section 5). Stresses are compressive-positive, averaged over the steps
+// since the last reset_averages(); the rest is the state after the last step.
+struct Measurement {
+  Tensor3 stress_pa;           // (1/V) [sum f_ij (x) r_ij + sum m u (x) u], step average
+  double mu_eff = 0;           // -sigma_xy / sigma_yy of the averaged stress
+  double solid_fraction = 0;   // sum V_grain / V_cell
+  double coordination = 0;     // 2 contacts / N
+  double coordination_non_rattlers = 0;  // same without grains with fewer than 2 contacts
+  double bridges_per_grain = 0;          // 2 bridges / N (wet only)
+  double pairs_per_grain = 0;            // neighbour-list pairs / N
+  double max_overlap_over_d = 0;         // largest overlap since reset, over the mean diameter
+  double kinetic_energy_j = 0;           // of the fluctuations, translational + rotational
+  Vec3 cell_length_m{0, 0, 0};
+  std::uint64_t steps_averaged = 0;
+};
+
+// Where the engine stands in time.
+struct Clock {
+  std::uint64_t step = 0;
+  double time_s = 0;
+  double strain = 0;  // accumulated shear strain, integral of gamma_dot dt
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+
+  // Advances n steps. Throws meniscus::NumericalError if the state stops being finite or an
+  // overlap exceeds the grain radius (the message says what and at which step).
+  virtual void advance(std::uint64_t steps) = 0;
+
+  virtual void set_phase(Phase phase) = 0;
+  virtual Phase phase() const = 0;
+  virtual void set_shear_rate(double shear_rate_per_s) = 0;
+
+  virtual Measurement measure() const = 0;
+  virtual void reset_averages() = 0;
+
+  virtual const Clock& clock() const = 0;
+  virtual const ShearBox& box() const = 0;
+  virtual const Particles& particles() const = 0;
+  virtual const EngineParams& params() const = 0;
+  virtual EffectSet effects() const = 0;
+  virtual std::vector<std::string> effect_names() const = 0;
+  // Range of the neighbour search beyond contact (D0 when wet, else 0) [m].
+  virtual double interaction_range_m() const = 0;
+
+  // Complete state as bytes; load() of those bytes into an engine made from the same params
+  // continues the same trajectory bit for bit.
+  virtual std::string save() const = 0;
+  virtual void load(const std::string& bytes) = 0;
+};
+
+// Throws meniscus::InputError when the effect combination is not in the table.
+std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains, ShearBox box);
+
+// The supported combinations, for documentation and tests.
+std::vector<EffectSet> supported_effect_sets();
+
+}  // namespace meniscus::dem

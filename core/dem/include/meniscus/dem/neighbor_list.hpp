@@ -1,0 +1,46 @@
+#pragma once
+// Verlet list with a skin, built from a cell list that is exact across the sliding (Lees-Edwards)
+// boundary at any accumulated strain. Half list: pair (i, j) is stored once, in row i < j, rows
+// sorted by j. A transposed index lets each grain gather the pairs where it is the second member,
+// so forces are summed in a fixed order whatever the number of threads.
+#include <cstdint>
+#include <vector>
+
+#include "meniscus/dem/shear_box.hpp"
+#include "meniscus/dem/types.hpp"
+
+namespace meniscus::dem {
+
+struct PairList {
+  std::vector<std::uint32_t> row_start;       // size n + 1
+  std::vector<std::uint32_t> neighbor;        // j of each pair, ascending within a row
+  std::vector<std::uint32_t> incoming_start;  // size n + 1: pairs in which grain j is second
+  std::vector<std::uint32_t> incoming_pair;   // pair indices, ascending
+  std::size_t pairs() const { return neighbor.size(); }
+  std::size_t grains() const { return row_start.empty() ? 0 : row_start.size() - 1; }
+  // Index of pair (i, j), i < j, or -1 when it is not listed.
+  std::int64_t find(std::uint32_t i, std::uint32_t j) const;
+};
+
+// Cell grid over the box: at least 3 cells per direction, each no smaller than `range`.
+struct CellGrid {
+  int nx = 0, ny = 0, nz = 0;
+  Vec3 cell_size{0, 0, 0};
+  int index_of(const Vec3& r) const;
+};
+
+// Throws meniscus::InputError when the box is too small for the range (fewer than 3 cells).
+CellGrid make_cell_grid(const ShearBox& box, double range);
+
+// Grain order sorted by cell (stable), for memory locality of the pair loop.
+std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const CellGrid& grid);
+
+// All pairs closer than `range` (centre distance), found through the cell grid.
+PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
+                         const CellGrid& grid, double range);
+
+// Reference for tests: the same list by testing every pair.
+PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
+                                     double range);
+
+}  // namespace meniscus::dem

@@ -1,0 +1,30 @@
+#pragma once
+// The capillary (and viscous) bridge between two bonded grains that are apart (0 < h).
+#include "meniscus/dem/capillary.hpp"
+#include "meniscus/dem/effect_set.hpp"
+#include "meniscus/dem/viscous_bridge.hpp"
+
+namespace meniscus::dem {
+
+
+struct CapillaryPairForce {
+  bool intact = false;
+  double normal = 0;  // along n (from j to i); negative = attraction
+};
+
+template <EffectSet E, typename Constants>
+inline CapillaryPairForce capillary_pair_force(const Constants& k, double r_star, double gap,
+                                               double v_n) {
+  CapillaryPairForce f;
+  if (gap > k.rupture_distance) return f;
+  f.intact = true;
+  const double f0 = k.surface_tension_cos * 4.0 * kPi * r_star;  // 2 pi (2 R*) Gamma cos(theta)
+  f.normal = -capillary::bridge_force(k.law, f0, r_star, k.bridge_volume, gap);
+  if constexpr (E.viscous_bridge) {
+    f.normal -= viscous_bridge::coefficient(k.viscosity, r_star, k.bridge_volume, gap, k.min_gap) *
+                v_n;
+  }
+  return f;
+}
+
+}  // namespace meniscus::dem

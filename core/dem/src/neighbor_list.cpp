@@ -1,0 +1,172 @@
+#include "meniscus/dem/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "meniscus/common/error.hpp"
+
+namespace meniscus::dem {
+
+std::int64_t PairList::find(std::uint32_t i, std::uint32_t j) const {
+  const auto begin = neighbor.begin() + row_start[i];
+  const auto end = neighbor.begin() + row_start[i + 1];
+  const auto it = std::lower_bound(begin, end, j);
+  if (it == end || *it != j) return -1;
+  return it - neighbor.begin();
+}
+
+int CellGrid::index_of(const Vec3& r) const {
+  auto clampi = [](int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); };
+  const int cx = clampi(static_cast<int>(r.x() / cell_size.x()), nx);
+  const int cy = clampi(static_cast<int>(r.y() / cell_size.y()), ny);
+  const int cz = clampi(static_cast<int>(r.z() / cell_size.z()), nz);
+  return (cy * nz + cz) * nx + cx;
+}
+
+CellGrid make_cell_grid(const ShearBox& box, double range) {
+  CellGrid grid;
+  int* counts[3] = {&grid.nx, &grid.ny, &grid.nz};
+  for (int a = 0; a < 3; ++a) {
+    *counts[a] = static_cast<int>(std::floor(box.length[a] / range));
+    if (*counts[a] < 3) {
+      throw InputError("grains.count",
+                       "the cell (" + std::to_string(box.length[a]) + " m along axis " +
+                           std::to_string(a) + ") is shorter than 3 interaction ranges (" +
+                           std::to_string(range) + " m): use more grains");
+    }
+    grid.cell_size[a] = box.length[a] / *counts[a];
+  }
+  return grid;
+}
+
+std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const CellGrid& grid) {
+  std::vector<int> cell(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) cell[i] = grid.index_of(positions[i]);
+  std::vector<std::uint32_t> order(positions.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
+  return order;
+}
+
+namespace {
+
+// Cells whose grains (or their images) can lie within one cell of cell (cx, cy, cz). Rows that
+// wrap in y see the other side shifted by the shear offset, which can fall between cells: there
+// a window of up to four columns replaces the usual three.
+std::vector<int> neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, int cy, int cz) {
+  std::vector<int> cells;
+  cells.reserve(36);
+  for (int dy = -1; dy <= 1; ++dy) {
+    int ny = cy + dy;
+    double shift_cells = 0;  // x shift, in cell widths, of the images in that row
+    if (ny < 0) {
+      ny += g.ny;
+      shift_cells = -box.shear_offset / g.cell_size.x();
+    } else if (ny >= g.ny) {
+      ny -= g.ny;
+      shift_cells = box.shear_offset / g.cell_size.x();
+    }
+    int x_first = cx - 1, x_last = cx + 1;
+    if (shift_cells != 0) {
+      // Columns k whose image [k + s, k + 1 + s) meets [cx - 1, cx + 2).
+      x_first = static_cast<int>(std::floor(cx - 2 - shift_cells)) + 1;
+      x_last = static_cast<int>(std::ceil(cx + 2 - shift_cells)) - 1;
+    }
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int nz = ((cz + dz) % g.nz + g.nz) % g.nz;
+      for (int x = x_first; x <= x_last; ++x) {
+        const int nx = ((x % g.nx) + g.nx) % g.nx;
+        cells.push_back((ny * g.nz + nz) * g.nx + nx);
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+
+void finish_transpose(PairList& list, std::size_t n) {
+  list.incoming_start.assign(n + 1, 0);
+  for (std::uint32_t j : list.neighbor) ++list.incoming_start[j + 1];
+  for (std::size_t i = 0; i < n; ++i) list.incoming_start[i + 1] += list.incoming_start[i];
+  list.incoming_pair.resize(list.neighbor.size());
+  std::vector<std::uint32_t> fill(list.incoming_start.begin(), list.incoming_start.end() - 1);
+  for (std::size_t k = 0; k < list.neighbor.size(); ++k)
+    list.incoming_pair[fill[list.neighbor[k]]++] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace
+
+PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
+                         const CellGrid& grid, double range) {
+  const std::size_t n = positions.size();
+  const int cell_count = grid.nx * grid.ny * grid.nz;
+  // Counting sort of grains into cells.
+  std::vector<std::uint32_t> cell_start(cell_count + 1, 0);
+  std::vector<int> cell_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of[i] = grid.index_of(positions[i]);
+    ++cell_start[cell_of[i] + 1];
+  }
+  for (int c = 0; c < cell_count; ++c) cell_start[c + 1] += cell_start[c];
+  std::vector<std::uint32_t> members(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  const double range2 = range * range;
+  std::vector<std::vector<std::uint32_t>> rows(n);
+  for (int cy = 0; cy < grid.ny; ++cy) {
+    for (int cz = 0; cz < grid.nz; ++cz) {
+      for (int cx = 0; cx < grid.nx; ++cx) {
+        const int c = (cy * grid.nz + cz) * grid.nx + cx;
+        if (cell_start[c] == cell_start[c + 1]) continue;
+        const std::vector<int> near = neighbor_cells(grid, box, cx, cy, cz);
+        for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
+          const std::uint32_t i = members[a];
+          for (int nc : near) {
+            for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
+              const std::uint32_t j = members[b];
+              if (j <= i) continue;
+              const Vec3 d = box.minimum_image(positions[i] - positions[j]);
+              if (d.squaredNorm() < range2) rows[i].push_back(j);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  PairList list;
+  list.row_start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) list.row_start[i + 1] = list.row_start[i] + rows[i].size();
+  list.neighbor.reserve(list.row_start[n]);
+  for (auto& row : rows) {
+    std::sort(row.begin(), row.end());
+    list.neighbor.insert(list.neighbor.end(), row.begin(), row.end());
+  }
+  finish_transpose(list, n);
+  return list;
+}
+
+PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
+                                     double range) {
+  const std::size_t n = positions.size();
+  PairList list;
+  list.row_start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec3 d = box.minimum_image(positions[i] - positions[j]);
+      if (d.squaredNorm() < range * range) list.neighbor.push_back(static_cast<std::uint32_t>(j));
+    }
+    list.row_start[i + 1] = static_cast<std::uint32_t>(list.neighbor.size());
+  }
+  finish_transpose(list, n);
+  return list;
+}
+
+}  // namespace meniscus::dem

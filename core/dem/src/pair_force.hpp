@@ -1,0 +1,139 @@
+#pragma once
+// One evaluator for one pair, inlined into the generic pair loop. The contact law is always on
+// (Hertz + damping + Mindlin with Coulomb sliding); the effects compile in only when enabled.
+#include <cmath>
+
+#include "capillary_pair.hpp"
+#include "meniscus/dem/capillary.hpp"
+#include "meniscus/dem/viscous_bridge.hpp"
+#include "pair_state.hpp"
+
+namespace meniscus::dem {
+
+// Run constants of the pair law (plain data; the effect fields are read only when compiled in).
+struct PairConstants {
+  double effective_modulus = 0;  // E*
+  double tangential_ratio = 0;   // k_t / k_n
+  double friction = 0;           // mu
+  double two_zeta = 0;           // 2 zeta
+  double dt = 0;
+  // capillary
+  double surface_tension_cos = 0;  // Gamma cos(theta)
+  double bridge_volume = 0;
+  double rupture_distance = 0;  // D0
+  CapillaryLaw law = CapillaryLaw::kMaugis;
+  // viscous bridge
+  double viscosity = 0;
+  double min_gap = 0;
+  // rolling resistance
+  double rolling_coefficient = 0;
+};
+
+struct PairGrains {
+  double radius_i, radius_j, mass_i, mass_j;
+};
+
+// Rotates a stored tangential vector onto the plane normal to n, keeping its magnitude.
+inline void carry_onto_plane(Vec3& t, const Vec3& n) {
+  const double before2 = t.squaredNorm();
+  if (before2 == 0) return;
+  t -= n * n.dot(t);
+  const double after2 = t.squaredNorm();
+  if (after2 > 0) t *= std::sqrt(before2 / after2);
+}
+
+// d = r_i - r_j (nearest image), v_rel = u_i - u_j + G d (the relative velocity of the centres),
+// w_i, w_j angular velocities. A pair that does not interact gets a zero output and history.
+template <EffectSet E>
+inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec3& d,
+                          const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j,
+                          PairHistory<E>& history, PairOutput<E>& out, PairTally& tally) {
+  const double r2 = d.squaredNorm();
+  const double contact = g.radius_i + g.radius_j;
+  const bool touching = r2 < contact * contact;
+  if constexpr (!E.capillary) {
+    if (!touching) {
+      history = PairHistory<E>{};
+      out = PairOutput<E>{};
+      return;
+    }
+  } else {
+    if (!touching && !history.bonded) {
+      history = PairHistory<E>{};
+      out = PairOutput<E>{};
+      return;
+    }
+  }
+
+  const double dist = std::sqrt(r2);
+  const Vec3 n = d / dist;  // from j to i
+  const double gap = dist - contact;
+  const double r_star = g.radius_i * g.radius_j / contact;
+  const double m_star = g.mass_i * g.mass_j / (g.mass_i + g.mass_j);
+  const double v_n = v_rel.dot(n);
+
+  if constexpr (E.capillary) {
+    if (!touching) {
+      // A bonded pair apart: the bridge acts until the rupture distance, then is gone.
+      const CapillaryPairForce f = capillary_pair_force<E>(k, r_star, gap, v_n);
+      if (!f.intact) {
+        history = PairHistory<E>{};
+        out = PairOutput<E>{};
+        return;
+      }
+      history.tangential_force.setZero();
+      history.tangential_stiffness = 0;
+      if constexpr (E.rolling_resistance) history.rolling_torque.setZero();
+      out = PairOutput<E>{};
+      out.force = f.normal * n;
+      tally.contact_stress.add_outer(out.force, d);
+      return;
+    }
+    history.bonded = 1;  // contact forms (or keeps) the bridge
+  }
+
+  // Hertz: F_H = (4/3) E* sqrt(R*) delta^(3/2) = (2/3) k_n delta, k_n = 2 E* sqrt(R* delta).
+  const double overlap = -gap;
+  const double k_n = 2.0 * k.effective_modulus * std::sqrt(r_star * overlap);
+  const double f_hertz = (2.0 / 3.0) * k_n * overlap;
+  double f_normal = f_hertz - k.two_zeta * std::sqrt(m_star * k_n) * v_n;
+  if constexpr (E.capillary) f_normal -= k.surface_tension_cos * 4.0 * kPi * r_star;  // -F0
+
+  // Tangential: incremental Mindlin spring carried with the contact, Coulomb cap on F_H.
+  const Vec3 v_contact = v_rel - (g.radius_i * w_i + g.radius_j * w_j).cross(n);
+  const Vec3 v_t = v_contact - n * v_contact.dot(n);
+  Vec3& f_t = history.tangential_force;
+  carry_onto_plane(f_t, n);
+  const double k_t = k.tangential_ratio * k_n;
+  if (k_t < history.tangential_stiffness) f_t *= k_t / history.tangential_stiffness;
+  history.tangential_stiffness = k_t;
+  f_t -= (k_t * k.dt) * v_t;
+  const double cap = k.friction * f_hertz;
+  const double f_t2 = f_t.squaredNorm();
+  if (f_t2 > cap * cap) f_t *= cap / std::sqrt(f_t2);
+
+  out.force = f_normal * n + f_t;
+  out.normal_cross_tangential = n.cross(f_t);
+
+  if constexpr (E.rolling_resistance) {
+    // Elastic-plastic rolling spring (Ai et al. 2011, type C): k_r = k_t R*^2, |M_r| <= mu_r R* F_H.
+    Vec3& m_r = history.rolling_torque;
+    carry_onto_plane(m_r, n);
+    const Vec3 w_rel = w_i - w_j;
+    const Vec3 w_roll = w_rel - n * w_rel.dot(n);
+    m_r -= (k_t * r_star * r_star * k.dt) * w_roll;
+    const double m_cap = k.rolling_coefficient * r_star * f_hertz;
+    const double m2 = m_r.squaredNorm();
+    if (m2 > m_cap * m_cap) m_r *= m_cap / std::sqrt(m2);
+    out.rolling_torque = m_r;
+  }
+
+  tally.contact_stress.add_outer(out.force, d);
+  tally.stiffness_isotropic += k_n * r2;
+  const double dy2 = d.y() * d.y();
+  tally.stiffness_yy += k_n * dy2 * dy2 / r2;
+  if (overlap > tally.max_overlap) tally.max_overlap = overlap;
+  if (overlap > g.radius_i || overlap > g.radius_j) tally.overlap_too_large = true;
+}
+
+}  // namespace meniscus::dem

@@ -1,0 +1,454 @@
+#pragma once
+// The engine, instantiated once per supported effect combination (engine_table.cpp).
+// Integrator: velocity Verlet on the fluctuations u with the g-SLLOD term (du/dt = F/m - G u, so
+// that the full velocity u + G r obeys Newton), forces evaluated with the half-step velocity.
+// Forces: pair loop over the half Verlet list writing one slot per pair (no write conflicts),
+// then a gather per grain in list order: the same sums in the same order for any thread count.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cell_controller.hpp"
+#include "meniscus/common/error.hpp"
+#include "meniscus/dem/binary_io.hpp"
+#include "meniscus/dem/engine.hpp"
+#include "meniscus/dem/neighbor_list.hpp"
+#include "pair_force.hpp"
+
+namespace meniscus::dem {
+
+PairConstants make_pair_constants(const EngineParams& params);
+CellController make_cell_controller(const EngineParams& params);
+double interaction_range(const EngineParams& params);
+std::vector<std::string> names_of(EffectSet effects);
+
+template <EffectSet E>
+class ShearEngine final : public Engine {
+ public:
+  ShearEngine(const EngineParams& params, Particles grains, ShearBox box)
+      : params_(params),
+        constants_(make_pair_constants(params)),
+        controller_(make_cell_controller(params)),
+        grains_(std::move(grains)),
+        box_(box),
+        threads_(std::max(1, params.integration.threads)),
+        dt_(params.integration.timestep_s) {
+    constants_.dt = dt_;
+    double r_max = 0;
+    grain_volume_ = 0;
+    for (std::size_t i = 0; i < grains_.size(); ++i) {
+      r_max = std::max(r_max, grains_.radius[i]);
+      grain_volume_ += 4.0 / 3.0 * kPi * std::pow(grains_.radius[i], 3);
+    }
+    mean_diameter_ = params.grains.diameter_m;
+    list_range_ = 2 * r_max + interaction_range(params) + params.integration.skin_m;
+    prep_damping_rate_ = 1.0 / (params.grains.diameter_m *
+                                std::sqrt(params.grains.density_kg_m3 /
+                                          std::max(params.shear.normal_stress_pa, 1e-300)));
+    prep_max_step_ = 1e-3 * mean_diameter_;
+    displacement_.assign(grains_.size(), Vec3::Zero());
+    for (auto& r : grains_.position) box_.wrap(r);
+    rebuild();
+    compute_forces();
+  }
+
+  void advance(std::uint64_t steps) override {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+    check_finite();
+  }
+
+  void set_phase(Phase phase) override { phase_ = phase; }
+  Phase phase() const override { return phase_; }
+  void set_shear_rate(double rate) override { shear_rate_ = rate; }
+
+  Measurement measure() const override;
+  void reset_averages() override {
+    stress_sum_ = Tensor3{};
+    steps_averaged_ = 0;
+    max_overlap_ = 0;
+  }
+
+  const Clock& clock() const override { return clock_; }
+  const ShearBox& box() const override { return box_; }
+  const Particles& particles() const override { return grains_; }
+  const EngineParams& params() const override { return params_; }
+  EffectSet effects() const override { return E; }
+  std::vector<std::string> effect_names() const override { return names_of(E); }
+  double interaction_range_m() const override { return interaction_range(params_); }
+
+  std::string save() const override;
+  void load(const std::string& bytes) override;
+
+ private:
+  static constexpr std::size_t kChunk = 128;  // rows per reduction chunk (fixed: determinism)
+
+  void step() {
+    box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
+    kick();
+    drift();
+    if (needs_rebuild()) rebuild();
+    compute_forces();
+    kick();
+    control();
+    clock_.step += 1;
+    clock_.time_s += dt_;
+    clock_.strain += box_.shear_rate * dt_;
+  }
+
+  // Half a kick: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I.
+  void kick() {
+    const double h = 0.5 * dt_;
+    const bool prep = phase_ == Phase::kPreparation;
+    const double damping = prep ? prep_damping_rate_ : 0.0;
+    const std::size_t n = grains_.size();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3& u = grains_.velocity[i];
+      const Vec3 accel = grains_.force[i] * grains_.inverse_mass(i) - box_.gradient_times(u) -
+                         damping * u;
+      u += h * accel;
+      Vec3& w = grains_.angular_velocity[i];
+      w += h * (grains_.torque[i] * grains_.inverse_inertia(i) - damping * w);
+      if (prep) {
+        // A start denser than jamming must not explode: cap the fluctuation step.
+        const double step = u.norm() * dt_;
+        if (step > prep_max_step_) u *= prep_max_step_ / step;
+      }
+    }
+  }
+
+  void drift() {
+    const std::size_t n = grains_.size();
+    double max_d2 = 0;
+    const ShearBox before = box_;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3& r = grains_.position[i];
+      const Vec3 du = grains_.velocity[i] * dt_;
+      r += du + before.affine_velocity(r) * dt_;
+      displacement_[i] += du;
+      max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
+    }
+    box_.advance(dt_);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) box_.wrap(grains_.position[i]);
+    max_displacement_ = std::sqrt(max_d2);
+    affine_since_build_ +=
+        (std::abs(box_.shear_rate) + box_.strain_rate.cwiseAbs().maxCoeff()) * dt_;
+  }
+
+  // A pair's distance changes by at most |D_i| + |D_j| (fluctuations) plus the affine stretch
+  // of its separation (< list range): beyond the skin the list may miss a pair.
+  bool needs_rebuild() const {
+    return 2 * max_displacement_ + affine_since_build_ * list_range_ >=
+           params_.integration.skin_m;
+  }
+
+  void rebuild();
+  void compute_forces();
+  void control();
+  void check_finite() const;
+
+  EngineParams params_;
+  PairConstants constants_;
+  CellController controller_;
+  Particles grains_;
+  ShearBox box_;
+  int threads_;
+  double dt_;
+  Phase phase_ = Phase::kPreparation;
+  double shear_rate_ = 0;
+  Clock clock_;
+
+  double grain_volume_ = 0;
+  double mean_diameter_ = 0;
+  double list_range_ = 0;
+  double prep_damping_rate_ = 0;
+  double prep_max_step_ = 0;
+
+  PairList list_;
+  std::vector<PairHistory<E>> history_;
+  std::vector<PairOutput<E>> output_;
+  std::vector<PairTally> tallies_;
+  std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
+  double max_displacement_ = 0;
+  double affine_since_build_ = 0;  // accumulated |G| dt since the last build
+
+  Tensor3 step_stress_;  // this step's stress (contact + kinetic) [Pa]
+  double stiffness_isotropic_ = 0;  // affine stiffness sums of this step [N m]
+  double stiffness_yy_ = 0;
+  Tensor3 stress_sum_;
+  std::uint64_t steps_averaged_ = 0;
+  double max_overlap_ = 0;
+  bool overlap_too_large_ = false;
+};
+
+template <EffectSet E>
+void ShearEngine<E>::rebuild() {
+  const CellGrid grid = make_cell_grid(box_, list_range_);
+  const std::vector<std::uint32_t> order = cell_order(grains_.position, grid);
+  auto permute = [&order](auto& v) {
+    auto copy = v;
+    for (std::size_t i = 0; i < order.size(); ++i) v[i] = copy[order[i]];
+  };
+  permute(grains_.position);
+  permute(grains_.velocity);
+  permute(grains_.angular_velocity);
+  permute(grains_.force);
+  permute(grains_.torque);
+  permute(grains_.radius);
+  permute(grains_.mass);
+  permute(grains_.id);
+
+  PairList next = build_pair_list(grains_.position, box_, grid, list_range_);
+  std::vector<PairHistory<E>> carried(next.pairs());
+  const std::size_t n = grains_.size();
+  if (!list_.neighbor.empty()) {
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = next.row_start[i]; k < next.row_start[i + 1]; ++k) {
+        const std::uint32_t a = order[i], b = order[next.neighbor[k]];
+        const std::int64_t old = list_.find(std::min(a, b), std::max(a, b));
+        if (old < 0) continue;
+        carried[k] = history_[old];
+        if (a > b) carried[k].flip();
+      }
+    }
+  }
+  list_ = std::move(next);
+  history_ = std::move(carried);
+  output_.assign(list_.pairs(), PairOutput<E>{});
+  std::fill(displacement_.begin(), displacement_.end(), Vec3::Zero());
+  max_displacement_ = 0;
+  affine_since_build_ = 0;
+}
+
+template <EffectSet E>
+void ShearEngine<E>::compute_forces() {
+  const std::size_t n = grains_.size();
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  tallies_.assign(chunks, PairTally{});
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    PairTally tally;
+    const std::size_t end = std::min(n, (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      const Vec3 r_i = grains_.position[i];
+      const Vec3 u_i = grains_.velocity[i];
+      const Vec3 w_i = grains_.angular_velocity[i];
+      const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
+      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+        const std::uint32_t j = list_.neighbor[k];
+        const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+        const Vec3 v_rel = u_i - grains_.velocity[j] + box_.affine_velocity(d);
+        evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
+                         v_rel, w_i, grains_.angular_velocity[j], history_[k], output_[k], tally);
+      }
+    }
+    tallies_[c] = tally;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      f += output_[k].force;
+      arm += output_[k].normal_cross_tangential;
+      if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+    }
+    for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
+      const std::uint32_t k = list_.incoming_pair[q];
+      f -= output_[k].force;
+      arm += output_[k].normal_cross_tangential;
+      if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+    }
+    grains_.force[i] = f;
+    grains_.torque[i] = -grains_.radius[i] * arm + roll;
+  }
+  Tensor3 contact;
+  stiffness_isotropic_ = 0;
+  stiffness_yy_ = 0;
+  for (const PairTally& t : tallies_) {
+    contact += t.contact_stress;
+    stiffness_isotropic_ += t.stiffness_isotropic;
+    stiffness_yy_ += t.stiffness_yy;
+    max_overlap_ = std::max(max_overlap_, t.max_overlap);
+    overlap_too_large_ = overlap_too_large_ || t.overlap_too_large;
+  }
+  step_stress_ = contact;
+}
+
+template <EffectSet E>
+void ShearEngine<E>::control() {
+  // Kinetic part of the stress, in fixed chunks as well.
+  const std::size_t n = grains_.size();
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<Tensor3> kinetic(chunks);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const std::size_t end = std::min(n, (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i)
+      kinetic[c].add_outer(grains_.mass[i] * grains_.velocity[i], grains_.velocity[i]);
+  }
+  for (const Tensor3& t : kinetic) step_stress_ += t;
+  step_stress_ = step_stress_ * (1.0 / box_.volume());
+  stress_sum_ += step_stress_;
+  steps_averaged_ += 1;
+  const double volume = box_.volume();
+  box_.strain_rate =
+      controller_.rates(phase_, step_stress_, grain_volume_ / volume, stiffness_isotropic_ / volume,
+                        stiffness_yy_ / volume, box_.length.y(), dt_);
+  if (phase_ == Phase::kShear && overlap_too_large_) {
+    std::ostringstream what;
+    what << "an overlap exceeded a grain radius at step " << clock_.step
+         << " (max overlap / d = " << max_overlap_ / mean_diameter_
+         << "): the time step is too large for this state";
+    throw NumericalError(what.str());
+  }
+  overlap_too_large_ = false;
+}
+
+template <EffectSet E>
+void ShearEngine<E>::check_finite() const {
+  for (std::size_t i = 0; i < grains_.size(); ++i) {
+    if (!grains_.position[i].allFinite() || !grains_.velocity[i].allFinite() ||
+        !grains_.angular_velocity[i].allFinite()) {
+      throw NumericalError("grain " + std::to_string(grains_.id[i]) +
+                           " has a non-finite position or velocity at step " +
+                           std::to_string(clock_.step));
+    }
+  }
+  for (double s : step_stress_.c) {
+    if (!std::isfinite(s))
+      throw NumericalError("the stress is not finite at step " + std::to_string(clock_.step));
+  }
+  if (!std::isfinite(box_.length.y()) || box_.length.y() <= 0)
+    throw NumericalError("the cell height diverged at step " + std::to_string(clock_.step));
+}
+
+template <EffectSet E>
+Measurement ShearEngine<E>::measure() const {
+  Measurement m;
+  const std::size_t n = grains_.size();
+  m.stress_pa = steps_averaged_ ? stress_sum_ * (1.0 / steps_averaged_) : step_stress_;
+  m.mu_eff = m.stress_pa(1, 1) != 0 ? -m.stress_pa(0, 1) / m.stress_pa(1, 1) : 0;
+  m.solid_fraction = grain_volume_ / box_.volume();
+  m.cell_length_m = box_.length;
+  m.steps_averaged = steps_averaged_;
+  m.max_overlap_over_d = max_overlap_ / mean_diameter_;
+  m.pairs_per_grain = static_cast<double>(list_.pairs()) / n;
+
+  std::vector<std::uint32_t> contacts(n, 0);
+  std::size_t total = 0, bridges = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
+      const double contact = grains_.radius[i] + grains_.radius[j];
+      if (d.squaredNorm() < contact * contact) {
+        ++contacts[i];
+        ++contacts[j];
+        ++total;
+      }
+      if constexpr (E.capillary) bridges += history_[k].bonded ? 1 : 0;
+    }
+  }
+  m.coordination = 2.0 * total / n;
+  // Rattlers: grains with fewer than 2 contacts carry no force chain.
+  std::size_t kept = 0, kept_contacts = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (contacts[i] >= 2) {
+      ++kept;
+      kept_contacts += contacts[i];
+    }
+  }
+  m.coordination_non_rattlers = kept ? static_cast<double>(kept_contacts) / kept : 0;
+  m.bridges_per_grain = 2.0 * bridges / n;
+  double kinetic = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    kinetic += 0.5 * grains_.mass[i] * grains_.velocity[i].squaredNorm() +
+               0.5 / grains_.inverse_inertia(i) * grains_.angular_velocity[i].squaredNorm();
+  }
+  m.kinetic_energy_j = kinetic;
+  return m;
+}
+
+template <EffectSet E>
+std::string ShearEngine<E>::save() const {
+  BinaryWriter w;
+  w.put_string("meniscus-engine-checkpoint-v1");
+  w.put(E);
+  w.put(clock_);
+  w.put(phase_);
+  w.put(shear_rate_);
+  w.put(box_);
+  w.put_vector(grains_.position);
+  w.put_vector(grains_.velocity);
+  w.put_vector(grains_.angular_velocity);
+  w.put_vector(grains_.force);
+  w.put_vector(grains_.torque);
+  w.put_vector(grains_.radius);
+  w.put_vector(grains_.mass);
+  w.put_vector(grains_.id);
+  w.put_vector(list_.row_start);
+  w.put_vector(list_.neighbor);
+  w.put_vector(list_.incoming_start);
+  w.put_vector(list_.incoming_pair);
+  w.put_vector(history_);
+  w.put_vector(displacement_);
+  w.put(max_displacement_);
+  w.put(affine_since_build_);
+  w.put(controller_.approach_done);
+  w.put(step_stress_);
+  w.put(stiffness_isotropic_);
+  w.put(stiffness_yy_);
+  w.put(stress_sum_);
+  w.put(steps_averaged_);
+  w.put(max_overlap_);
+  return w.take();
+}
+
+template <EffectSet E>
+void ShearEngine<E>::load(const std::string& bytes) {
+  BinaryReader r(bytes);
+  if (r.get_string() != "meniscus-engine-checkpoint-v1")
+    throw InputError("checkpoint", "not an engine checkpoint of this version");
+  if (!(r.get<EffectSet>() == E))
+    throw InputError("checkpoint", "the checkpoint was written with other effects");
+  clock_ = r.get<Clock>();
+  phase_ = r.get<Phase>();
+  shear_rate_ = r.get<double>();
+  box_ = r.get<ShearBox>();
+  r.get_vector(grains_.position);
+  r.get_vector(grains_.velocity);
+  r.get_vector(grains_.angular_velocity);
+  r.get_vector(grains_.force);
+  r.get_vector(grains_.torque);
+  r.get_vector(grains_.radius);
+  r.get_vector(grains_.mass);
+  r.get_vector(grains_.id);
+  r.get_vector(list_.row_start);
+  r.get_vector(list_.neighbor);
+  r.get_vector(list_.incoming_start);
+  r.get_vector(list_.incoming_pair);
+  r.get_vector(history_);
+  r.get_vector(displacement_);
+  max_displacement_ = r.get<double>();
+  affine_since_build_ = r.get<double>();
+  controller_.approach_done = r.get<bool>();
+  step_stress_ = r.get<Tensor3>();
+  stiffness_isotropic_ = r.get<double>();
+  stiffness_yy_ = r.get<double>();
+  stress_sum_ = r.get<Tensor3>();
+  steps_averaged_ = r.get<std::uint64_t>();
+  max_overlap_ = r.get<double>();
+  if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
+  if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
+    throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");
+  output_.assign(list_.pairs(), PairOutput<E>{});
+}
+
+}  // namespace meniscus::dem

@@ -1,0 +1,54 @@
+#include "meniscus/runner/output.hpp"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <iomanip>
+#include <stdexcept>
+
+namespace meniscus::runner {
+
+namespace {
+// Optional summary fields that users read as null when the run has no such thing (dry runs).
+constexpr const char* kNullable[] = {"reduced_pressure", "bridges_per_particle",
+                                     "rupture_distance_over_d", "capillary_force_n"};
+}  // namespace
+
+std::string summary_to_json(const meniscus::v1::Summary& summary) {
+  google::protobuf::util::JsonPrintOptions print;
+  print.always_print_primitive_fields = true;
+  print.preserve_proto_field_names = true;
+  print.add_whitespace = true;
+  std::string json;
+  if (!google::protobuf::util::MessageToJsonString(summary, &json, print).ok())
+    throw std::runtime_error("cannot print the summary as JSON");
+  // Absent optional fields are left out by protobuf; users read them as explicit nulls.
+  const auto reflection = summary.GetReflection();
+  const auto descriptor = summary.GetDescriptor();
+  std::string nulls;
+  for (const char* key : kNullable) {
+    const auto* field = descriptor->FindFieldByName(key);
+    if (field && !reflection->HasField(summary, field)) nulls += std::string(",\n \"") + key + "\": null";
+  }
+  const auto close = json.find_last_of('}');
+  if (close != std::string::npos && !nulls.empty()) {
+    auto end = json.find_last_not_of(" \n", close - 1);
+    json.insert(end + 1, nulls);
+  }
+  return json;
+}
+
+std::string series_csv_header() {
+  return "strain,time_s,mu_eff,solid_fraction,coordination,normal_stress_pa,shear_stress_pa,"
+         "cell_height_m,kinetic_energy_j,max_overlap_over_d";
+}
+
+void write_series_csv(std::ostream& out, const std::vector<SeriesRow>& series) {
+  out << series_csv_header() << "\n" << std::setprecision(10);
+  for (const SeriesRow& r : series) {
+    out << r.strain << ',' << r.time_s << ',' << r.mu_eff << ',' << r.solid_fraction << ','
+        << r.coordination << ',' << r.normal_stress_pa << ',' << r.shear_stress_pa << ','
+        << r.cell_height_m << ',' << r.kinetic_energy_j << ',' << r.max_overlap_over_d << "\n";
+  }
+}
+
+}  // namespace meniscus::runner

@@ -1,0 +1,350 @@
+#include "meniscus/runner/runner.hpp"
+
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "meniscus/common/error.hpp"
+#include "meniscus/dem/engine.hpp"
+#include "meniscus/dem/packing.hpp"
+#include "meniscus/rheology/steady_state.hpp"
+#include "meniscus/scene/derive.hpp"
+#include "run_state.hpp"
+
+namespace meniscus::runner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double process_cpu_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string scene_key(const v1::Scene& scene) {
+  std::string bytes;
+  google::protobuf::io::StringOutputStream stream(&bytes);
+  google::protobuf::io::CodedOutputStream coded(&stream);
+  coded.SetSerializationDeterministic(true);
+  scene.SerializeToCodedStream(&coded);
+  coded.Trim();
+  return bytes;
+}
+
+// Everything one run needs in one place; the loops below are its methods.
+class Run {
+ public:
+  Run(const v1::Scene& scene, const RunOptions& options)
+      : options_(options), plan_(scene::plan_run(scene, options.threads)), key_(scene_key(scene)) {
+    dem::Packing packing = dem::random_packing(
+        plan_.engine.grains, plan_.engine.preparation.initial_solid_fraction, plan_.seed);
+    engine_ = dem::make_engine(plan_.engine, std::move(packing.grains), packing.box);
+    if (options.resume_from) {
+      std::string engine_bytes;
+      load_run_state(*options.resume_from, key_, state_, engine_bytes);
+      engine_->load(engine_bytes);
+      spdlog::info("resumed at shear step {} (strain {:.4f})", state_.shear_steps,
+                   engine_->clock().strain);
+    }
+    const double strain_per_step = plan_.shear_rate_per_s * plan_.timestep_s;
+    steps_per_sample_ =
+        std::max<std::uint64_t>(1, std::llround(plan_.sample_every_strain / strain_per_step));
+    total_steps_ = std::max<std::uint64_t>(steps_per_sample_,
+                                           std::llround(plan_.strain / strain_per_step));
+    cpu_at_start_ = process_cpu_s();
+  }
+
+  RunResult execute() {
+    if (!state_.shearing) {
+      if (auto stopped = prepare()) return *stopped;
+    }
+    if (auto stopped = shear()) return *stopped;
+    return finish("ok");
+  }
+
+ private:
+  std::optional<RunResult> prepare() {
+    const auto t0 = Clock::now();
+    const double wall_before = state_.prep_wall_s;
+    const double t_i = plan_.inertial_time_s;
+    const std::uint64_t chunk =
+        std::max<std::uint64_t>(1, std::llround(0.05 * t_i / plan_.timestep_s));
+    double total_mass = 0;
+    for (double m : engine_->particles().mass) total_mass += m;
+    const double d = plan_.engine.grains.diameter_m;
+    engine_->set_phase(dem::Phase::kPreparation);
+    while (true) {
+      engine_->advance(chunk);
+      state_.prep_steps += chunk;
+      const dem::Measurement m = engine_->measure();
+      engine_->reset_averages();
+      const double pressure = (m.stress_pa(0, 0) + m.stress_pa(1, 1) + m.stress_pa(2, 2)) / 3;
+      const double v_rms = std::sqrt(2 * m.kinetic_energy_j / total_mass);
+      const bool settled =
+          plan_.constant_volume
+              ? m.solid_fraction >= plan_.engine.shear.solid_fraction * (1 - 1e-9)
+              : std::abs(pressure / plan_.normal_stress_pa - 1) < 0.02;
+      const bool calm = v_rms < 1e-3 * d / t_i;
+      const double prep_time = engine_->clock().time_s;
+      spdlog::debug("preparation t = {:.3f} t_i: pressure / target {:.4f}, v_rms t_i / d {:.3g}, "
+                    "solid fraction {:.4f}",
+                    prep_time / t_i, pressure / plan_.normal_stress_pa, v_rms * t_i / d,
+                    m.solid_fraction);
+      state_.prep_wall_s = wall_before + seconds_since(t0);
+      if (settled && calm) break;
+      if (prep_time > plan_.preparation_max_time_s) {
+        spdlog::warn("preparation stopped at its time cap ({:.3g} s) before settling: pressure "
+                     "{:.4g} Pa, v_rms {:.3g} m/s; the shear transient will absorb the rest",
+                     plan_.preparation_max_time_s, pressure, v_rms);
+        break;
+      }
+      report("preparation", 0, m);
+      if (auto stopped = obey_control()) return stopped;
+    }
+    state_.preparation_solid_fraction = engine_->measure().solid_fraction;
+    state_.shearing = true;
+    engine_->set_phase(dem::Phase::kShear);
+    engine_->set_shear_rate(plan_.shear_rate_per_s);
+    engine_->reset_averages();
+    spdlog::info("prepared in {} steps ({:.2f} s): solid fraction {:.4f}", state_.prep_steps,
+                 state_.prep_wall_s, state_.preparation_solid_fraction);
+    return std::nullopt;
+  }
+
+  std::optional<RunResult> shear() {
+    auto t0 = Clock::now();
+    double wall_before = state_.shear_wall_s;
+    std::uint64_t chunk = 64;
+    auto last_progress = Clock::now() - std::chrono::hours(1);
+    auto last_checkpoint = Clock::now();
+    while (state_.shear_steps < total_steps_) {
+      const std::uint64_t next_sample =
+          std::min(total_steps_, (state_.shear_steps / steps_per_sample_ + 1) * steps_per_sample_);
+      std::uint64_t n = std::min(next_sample - state_.shear_steps, chunk);
+      if (options_.stop_after_steps && state_.shear_steps < *options_.stop_after_steps)
+        n = std::min(n, *options_.stop_after_steps - state_.shear_steps);
+      const auto chunk_start = Clock::now();
+      engine_->advance(n);
+      state_.shear_steps += n;
+      // Aim at ~0.05 s of work between two looks at the caller.
+      const double chunk_s = seconds_since(chunk_start);
+      chunk = std::clamp<std::uint64_t>(
+          chunk_s > 0 ? static_cast<std::uint64_t>(n * 0.05 / chunk_s) : chunk * 2, 1, 100000);
+      if (state_.shear_steps == next_sample) record_sample();
+      state_.shear_wall_s = wall_before + seconds_since(t0);
+
+      if (seconds_since(last_progress) >= options_.progress_interval_s) {
+        last_progress = Clock::now();
+        report("shear", engine_->clock().strain,
+               state_.series.empty() ? dem::Measurement{} : engine_->measure());
+      }
+      if (options_.stop_after_steps && state_.shear_steps == *options_.stop_after_steps &&
+          state_.shear_steps < total_steps_)
+        return suspend();
+      if (options_.checkpoint_interval_s > 0 && options_.on_checkpoint &&
+          seconds_since(last_checkpoint) >= options_.checkpoint_interval_s) {
+        options_.on_checkpoint(checkpoint());
+        last_checkpoint = Clock::now();
+      }
+      if (auto stopped = obey_control()) return stopped;
+    }
+    return std::nullopt;
+  }
+
+  void record_sample() {
+    const dem::Measurement m = engine_->measure();
+    engine_->reset_averages();
+    const auto& clock = engine_->clock();
+    SeriesRow row;
+    row.strain = clock.strain;
+    row.time_s = state_.shear_steps * plan_.timestep_s;
+    row.mu_eff = m.mu_eff;
+    row.solid_fraction = m.solid_fraction;
+    row.coordination = m.coordination;
+    row.normal_stress_pa = m.stress_pa(1, 1);
+    row.shear_stress_pa = -m.stress_pa(0, 1);
+    row.cell_height_m = m.cell_length_m.y();
+    row.kinetic_energy_j = m.kinetic_energy_j;
+    row.max_overlap_over_d = m.max_overlap_over_d;
+    state_.series.push_back(row);
+    state_.extras.push_back({m.stress_pa(0, 0), m.stress_pa(2, 2), m.coordination_non_rattlers,
+                             m.bridges_per_grain, m.pairs_per_grain});
+    state_.max_overlap_over_d = std::max(state_.max_overlap_over_d, m.max_overlap_over_d);
+    if (options_.on_sample) options_.on_sample(row);
+  }
+
+  void report(const char* phase, double strain, const dem::Measurement& m) {
+    if (!options_.on_progress) return;
+    Progress p;
+    p.phase = phase;
+    p.step = engine_->clock().step;
+    p.strain = strain;
+    p.target_strain = plan_.strain;
+    const double wall = state_.shear_wall_s;
+    p.steps_per_s = wall > 0 ? state_.shear_steps / wall : 0;
+    p.eta_s = p.steps_per_s > 0 ? (total_steps_ - state_.shear_steps) / p.steps_per_s : 0;
+    if (!state_.series.empty()) {
+      p.mu_eff = state_.series.back().mu_eff;
+      p.solid_fraction = state_.series.back().solid_fraction;
+    } else {
+      p.mu_eff = m.mu_eff;
+      p.solid_fraction = m.solid_fraction;
+    }
+    options_.on_progress(p);
+  }
+
+  std::optional<RunResult> obey_control() {
+    if (!options_.poll_control) return std::nullopt;
+    switch (options_.poll_control()) {
+      case Control::kContinue:
+        return std::nullopt;
+      case Control::kCancel:
+        return finish("cancelled");
+      case Control::kSuspend:
+        return suspend();
+    }
+    return std::nullopt;
+  }
+
+  std::string checkpoint() {
+    state_.cpu_s += process_cpu_s() - cpu_at_start_;
+    cpu_at_start_ = process_cpu_s();
+    return save_run_state(key_, state_, engine_->save());
+  }
+
+  RunResult suspend() {
+    if (options_.on_checkpoint) options_.on_checkpoint(checkpoint());
+    return finish("suspended");
+  }
+
+  RunResult finish(const std::string& status);
+
+  RunOptions options_;
+  scene::RunPlan plan_;
+  std::string key_;
+  std::unique_ptr<dem::Engine> engine_;
+  RunState state_;
+  std::uint64_t steps_per_sample_ = 1;
+  std::uint64_t total_steps_ = 1;
+  double cpu_at_start_ = 0;
+};
+
+RunResult Run::finish(const std::string& status) {
+  RunResult result;
+  result.series = state_.series;
+  v1::Summary& s = result.summary;
+  s.set_status(status);
+  s.set_scene_name(plan_.name);
+  const auto& series = state_.series;
+  const std::size_t n = series.size();
+  s.set_particles(plan_.engine.grains.count);
+  s.set_steps(state_.shear_steps);
+  s.set_strain(engine_->clock().strain);
+  s.set_wall_s(state_.prep_wall_s + state_.shear_wall_s);
+  s.set_prep_wall_s(state_.prep_wall_s);
+  s.set_cpu_s(state_.cpu_s + process_cpu_s() - cpu_at_start_);
+  s.set_particle_steps_per_s(
+      state_.shear_wall_s > 0 ? plan_.engine.grains.count * state_.shear_steps / state_.shear_wall_s
+                              : 0);
+  for (const auto& name : engine_->effect_names()) s.add_effects(name);
+  s.set_kappa(plan_.kappa);
+  s.set_timestep_s(plan_.timestep_s);
+  s.set_timestep_fraction(plan_.timestep_fraction);
+  s.set_seed(plan_.seed);
+  s.set_threads(static_cast<std::uint32_t>(std::max(1, options_.threads)));
+  s.set_engine_version(MENISCUS_ENGINE_VERSION);
+  s.set_young_modulus_pa(plan_.engine.contact.young_modulus_pa);
+  s.set_shear_rate_per_s(plan_.shear_rate_per_s);
+  s.set_max_overlap_over_d(state_.max_overlap_over_d);
+  s.set_preparation_solid_fraction(state_.preparation_solid_fraction);
+  if (plan_.capillary_force_n) s.set_capillary_force_n(*plan_.capillary_force_n);
+  if (plan_.rupture_distance_m)
+    s.set_rupture_distance_over_d(*plan_.rupture_distance_m / plan_.engine.grains.diameter_m);
+
+  auto column = [&](auto get) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = get(i);
+    return v;
+  };
+  const auto strain = column([&](std::size_t i) { return series[i].strain; });
+  const auto mu = column([&](std::size_t i) { return series[i].mu_eff; });
+  const auto phi = column([&](std::size_t i) { return series[i].solid_fraction; });
+  std::size_t first = n / 2;
+  if (n >= 2) {
+    const auto window = rheology::find_steady_window(strain, {mu, phi});
+    s.set_steady_state_found(window.has_value());
+    if (window) first = window->first;
+  }
+  if (n == 0) {
+    s.set_normal_stress_pa(plan_.normal_stress_pa);
+    s.set_inertial_number(plan_.inertial_number);
+    if (plan_.reduced_pressure) s.set_reduced_pressure(*plan_.reduced_pressure);
+    return result;
+  }
+  s.set_steady_from_strain(series[first].strain);
+  s.set_steady_samples(static_cast<double>(n - first));
+  auto stat = [&](const std::vector<double>& v) {
+    const std::span<const double> tail(v.data() + first, n - first);
+    if (tail.size() < 2) return rheology::Statistic{tail[0], 0, 0, 1, 1};
+    return rheology::block_statistic(tail, std::min<std::size_t>(10, tail.size()));
+  };
+  const auto mu_stat = stat(mu), phi_stat = stat(phi);
+  s.set_mu_eff(mu_stat.mean);
+  s.set_mu_eff_err(mu_stat.standard_error);
+  s.set_mu_eff_std(mu_stat.standard_deviation);
+  s.set_solid_fraction(phi_stat.mean);
+  s.set_solid_fraction_err(phi_stat.standard_error);
+  s.set_solid_fraction_std(phi_stat.standard_deviation);
+  const auto& ex = state_.extras;
+  auto mean_of = [&](auto get) {
+    double sum = 0;
+    for (std::size_t i = first; i < n; ++i) sum += get(i);
+    return sum / (n - first);
+  };
+  s.set_coordination(mean_of([&](std::size_t i) { return series[i].coordination; }));
+  s.set_coordination_non_rattlers(
+      mean_of([&](std::size_t i) { return ex[i].coordination_non_rattlers; }));
+  s.set_pairs_per_particle(mean_of([&](std::size_t i) { return ex[i].pairs_per_grain; }));
+  const double sigma_yy = mean_of([&](std::size_t i) { return series[i].normal_stress_pa; });
+  const double sigma_xx = mean_of([&](std::size_t i) { return ex[i].sigma_xx_pa; });
+  const double sigma_zz = mean_of([&](std::size_t i) { return ex[i].sigma_zz_pa; });
+  s.set_measured_normal_stress_pa(sigma_yy);
+  s.set_shear_stress_pa(mean_of([&](std::size_t i) { return series[i].shear_stress_pa; }));
+  s.set_normal_stress_difference_1_pa(sigma_xx - sigma_yy);
+  s.set_normal_stress_difference_2_pa(sigma_yy - sigma_zz);
+  s.set_cell_height_m(mean_of([&](std::size_t i) { return series[i].cell_height_m; }));
+  if (plan_.engine.effects.capillary)
+    s.set_bridges_per_particle(mean_of([&](std::size_t i) { return ex[i].bridges_per_grain; }));
+
+  // The state: imposed in pressure mode; from the measured sigma_yy at constant volume.
+  const double d = plan_.engine.grains.diameter_m;
+  const double sigma = plan_.constant_volume ? sigma_yy : plan_.normal_stress_pa;
+  s.set_normal_stress_pa(sigma);
+  s.set_inertial_number(sigma > 0 ? plan_.shear_rate_per_s * d /
+                                        std::sqrt(sigma / plan_.engine.grains.density_kg_m3)
+                                  : 0);
+  if (plan_.capillary_force_n) s.set_reduced_pressure(sigma * d * d / *plan_.capillary_force_n);
+  return result;
+}
+
+}  // namespace
+
+RunResult run_scene(const v1::Scene& scene, const RunOptions& options) {
+  Run run(scene, options);
+  return run.execute();
+}
+
+}  // namespace meniscus::runner

@@ -1,0 +1,17 @@
+# Generated C++ for the bus, scene and result schemas (package meniscus.v1).
+set(MENISCUS_PROTOS
+  ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/scene.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/result.proto
+)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto)
+  list(APPEND MENISCUS_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto)
+endif()
+
+add_library(meniscus_proto STATIC)
+add_library(meniscus::proto ALIAS meniscus_proto)
+target_sources(meniscus_proto PRIVATE ${MENISCUS_PROTOS})
+target_link_libraries(meniscus_proto PUBLIC protobuf::libprotobuf)
+target_include_directories(meniscus_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+protobuf_generate(TARGET meniscus_proto LANGUAGE cpp
+  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
