@@ -1,0 +1,11 @@
+meniscus_add_test(NAME acquisition_tests LABEL unit
+  SOURCES
+    test_support.cpp
+    annular_log_test.cpp
+    real_files_test.cpp
+    units_test.cpp
+  LIBS meniscus::acquisition)
+# meniscus_add_test's MENISCUS_TEST_DATA_DIR is taken relative to the calling folder, so name the
+# sample files' folder explicitly.
+target_compile_definitions(acquisition_tests PRIVATE
+  ACQUISITION_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rheometer")

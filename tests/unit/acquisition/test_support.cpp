@@ -1,0 +1,209 @@
+#include "test_support.hpp"
+
+#include <iconv.h>
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace acquisition_test {
+namespace {
+
+std::string convert(std::string_view input, const char* to, const char* from) {
+  iconv_t cd = iconv_open(to, from);
+  if (cd == reinterpret_cast<iconv_t>(-1)) throw std::runtime_error("iconv_open");
+  std::string out(input.size() * 4 + 16, '\0');
+  char* in = const_cast<char*>(input.data());
+  std::size_t in_left = input.size();
+  char* o = out.data();
+  std::size_t out_left = out.size();
+  const std::size_t rc = iconv(cd, &in, &in_left, &o, &out_left);
+  iconv_close(cd);
+  if (rc == static_cast<std::size_t>(-1)) throw std::runtime_error("iconv failed");
+  out.resize(out.size() - out_left);
+  return out;
+}
+
+bool starts_with(std::string_view s, std::string_view prefix) {
+  return s.starts_with(prefix);
+}
+
+}  // namespace
+
+std::string data_path(const std::string& name) {
+  return std::string(ACQUISITION_TEST_DATA_DIR) + "/" + name;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string read_data(const std::string& name) {
+  return read_bytes(data_path(name));
+}
+
+std::string utf16le_to_utf8(std::string_view bytes) {
+  if (starts_with(bytes, "\xFF\xFE")) bytes.remove_prefix(2);
+  return convert(bytes, "UTF-8", "UTF-16LE");
+}
+
+std::string utf8_to_utf16le(std::string_view text) {
+  return "\xFF\xFE" + convert(text, "UTF-16LE", "UTF-8");
+}
+
+std::vector<std::string> lines_of(std::string_view text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string line(text.substr(start, end - start));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::vector<std::string> split(std::string_view line, char separator) {
+  std::vector<std::string> cells(1);
+  for (char c : line) {
+    if (c == separator) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+std::string join(const std::vector<std::string>& cells, char separator) {
+  std::string out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i > 0) out += separator;
+    out += cells[i];
+  }
+  return out;
+}
+
+std::string replace_all(std::string text, std::string_view from, std::string_view to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+namespace {
+
+std::string strip_brackets(const std::string& unit) {
+  if (unit.size() >= 2 && unit.front() == '[' && unit.back() == ']') {
+    return unit.substr(1, unit.size() - 2);
+  }
+  return unit;
+}
+
+// Labels and units of the non-empty header cells from `first` on.
+void take_columns(ScannedBlock& block, const std::vector<std::string>& header,
+                  const std::vector<std::string>& units, std::size_t first) {
+  for (std::size_t i = first; i < header.size(); ++i) {
+    if (header[i].empty()) continue;
+    block.labels.push_back(header[i]);
+    block.units.push_back(i < units.size() ? strip_brackets(units[i]) : std::string{});
+  }
+}
+
+bool starts_with_digit(const std::string& s) {
+  return !s.empty() && s[0] >= '0' && s[0] <= '9';
+}
+
+}  // namespace
+
+std::vector<ScannedBlock> scan_rheocompass(const std::string& utf8) {
+  const std::vector<std::string> lines = lines_of(utf8);
+  std::vector<ScannedBlock> blocks;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (!starts_with(lines[i], "Interval and data points:")) continue;
+    ScannedBlock block;
+    block.start_line = i + 1;
+    const auto header = split(lines[i + 1], '\t');
+    const auto units = split(lines[i + 3], '\t');  // header, sub-header, units
+    take_columns(block, header, units, 1);
+    for (std::size_t k = i + 4; k < lines.size() && !lines[k].empty(); ++k) {
+      const auto cells = split(lines[k], '\t');
+      if (cells.size() > 1 && cells[0].empty() && starts_with_digit(cells[1])) ++block.data_rows;
+    }
+    blocks.push_back(block);
+  }
+  return blocks;
+}
+
+std::vector<ScannedBlock> scan_rheoplus(const std::string& utf8) {
+  const std::vector<std::string> lines = lines_of(utf8);
+  std::vector<ScannedBlock> blocks;
+  std::size_t interval_line = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (starts_with(lines[i], "Interval:")) interval_line = i + 1;
+    if (!starts_with(lines[i], "Meas. Pts.")) continue;
+    ScannedBlock block;
+    block.start_line = interval_line;
+    take_columns(block, split(lines[i], '\t'), split(lines[i + 1], '\t'), 0);
+    for (std::size_t k = i + 2; k < lines.size() && starts_with_digit(lines[k]); ++k) {
+      ++block.data_rows;
+    }
+    blocks.push_back(block);
+  }
+  return blocks;
+}
+
+AnnularLog read_annular_log() {
+  const std::vector<std::string> lines =
+      lines_of(utf16le_to_utf8(read_data("annular-ps500-eps0.03.csv")));
+  AnnularLog log;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto cells = split(lines[i], '\t');
+    if (cells[0] == "Project:") log.project = cells[1];
+    if (cells[0] == "Test:") log.test = cells[1];
+    if (cells[0] == "Result:") log.result = cells[1];
+    if (cells[0] != "Interval data:") continue;
+    log.header = cells;
+    log.units = split(lines[i + 2], '\t');
+    AnnularInterval interval;
+    for (std::size_t k = i + 3; k < lines.size() && !lines[k].empty(); ++k) {
+      interval.rows.push_back(split(lines[k], '\t'));
+    }
+    log.intervals.push_back(interval);
+  }
+  return log;
+}
+
+std::string write_rheocompass(const AnnularLog& log, const RheoCompassLanguage& language) {
+  const std::string crlf = "\r\n";
+  std::string out = language.project + "\t" + log.project + crlf + crlf;
+  out += language.test + "\t" + log.test + crlf + crlf;
+  out += language.result + "\t" + log.result + crlf + crlf;
+  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
+    const auto& rows = log.intervals[k].rows;
+    out += language.interval_points + "\t" + std::to_string(k + 1) + "\t" +
+           std::to_string(rows.size()) + crlf;
+    std::vector<std::string> header = log.header;
+    header[0] = language.interval_data;
+    for (std::size_t c = 0; c < language.columns.size(); ++c) header[c + 1] = language.columns[c];
+    out += join(header, '\t') + crlf;
+    out += std::string(header.size() - 1, '\t') + crlf;
+    out += join(log.units, '\t') + crlf;
+    for (auto cells : rows) {
+      cells[1] = replace_all(cells[1], "(invalid)", language.invalid);
+      for (std::size_t c = 2; c < cells.size(); ++c) {
+        if (language.decimal == ',') cells[c] = replace_all(cells[c], ".", ",");
+      }
+      out += join(cells, '\t') + crlf;
+    }
+    out += crlf;
+  }
+  return out;
+}
+
+}  // namespace acquisition_test
