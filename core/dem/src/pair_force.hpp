@@ -129,9 +129,6 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   }
 
   tally.contact_stress.add_outer(out.force, d);
-  tally.stiffness_isotropic += k_n * r2;
-  const double dy2 = d.y() * d.y();
-  tally.stiffness_yy += k_n * dy2 * dy2 / r2;
   if (overlap > tally.max_overlap) tally.max_overlap = overlap;
   if (overlap > g.radius_i || overlap > g.radius_j) tally.overlap_too_large = true;
 }

@@ -51,9 +51,6 @@ struct PairOutput {
 struct PairTally {
   Tensor3 contact_stress;  // sum f_ij (x) r_ij [N m]
   double max_overlap = 0;  // [m]
-  // Affine stiffness sums for the cell controller: sum k_n r^2 and sum k_n r_y^4 / r^2 [N m].
-  double stiffness_isotropic = 0;
-  double stiffness_yy = 0;
   bool overlap_too_large = false;
 };
 

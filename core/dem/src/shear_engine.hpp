@@ -61,7 +61,10 @@ class ShearEngine final : public Engine {
     check_finite();
   }
 
-  void set_phase(Phase phase) override { phase_ = phase; }
+  void set_phase(Phase phase) override {
+    if (phase != phase_) box_.strain_rate.setZero();  // the wall starts at rest in each phase
+    phase_ = phase;
+  }
   Phase phase() const override { return phase_; }
   void set_shear_rate(double rate) override { shear_rate_ = rate; }
 
@@ -179,8 +182,6 @@ class ShearEngine final : public Engine {
   double affine_since_build_ = 0;  // accumulated |G| dt since the last build
 
   Tensor3 step_stress_;  // this step's stress (contact + kinetic) [Pa]
-  double stiffness_isotropic_ = 0;  // affine stiffness sums of this step [N m]
-  double stiffness_yy_ = 0;
   Tensor3 stress_sum_;
   std::uint64_t steps_averaged_ = 0;
   double max_overlap_ = 0;
@@ -269,12 +270,8 @@ void ShearEngine<E>::compute_forces() {
     grains_.torque[i] = -grains_.radius[i] * arm + roll;
   }
   Tensor3 contact;
-  stiffness_isotropic_ = 0;
-  stiffness_yy_ = 0;
   for (const PairTally& t : tallies_) {
     contact += t.contact_stress;
-    stiffness_isotropic_ += t.stiffness_isotropic;
-    stiffness_yy_ += t.stiffness_yy;
     max_overlap_ = std::max(max_overlap_, t.max_overlap);
     overlap_too_large_ = overlap_too_large_ || t.overlap_too_large;
   }
@@ -299,8 +296,8 @@ void ShearEngine<E>::control() {
   steps_averaged_ += 1;
   const double volume = box_.volume();
   box_.strain_rate =
-      controller_.rates(phase_, step_stress_, grain_volume_ / volume, stiffness_isotropic_ / volume,
-                        stiffness_yy_ / volume, box_.length.y(), dt_);
+      controller_.rates(phase_, box_.strain_rate, step_stress_, grain_volume_ / volume,
+                        box_.length, dt_);
   if (phase_ == Phase::kShear && overlap_too_large_) {
     std::ostringstream what;
     what << "an overlap exceeded a grain radius at step " << clock_.step
@@ -403,8 +400,6 @@ std::string ShearEngine<E>::save() const {
   w.put(affine_since_build_);
   w.put(controller_.approach_done);
   w.put(step_stress_);
-  w.put(stiffness_isotropic_);
-  w.put(stiffness_yy_);
   w.put(stress_sum_);
   w.put(steps_averaged_);
   w.put(max_overlap_);
@@ -440,8 +435,6 @@ void ShearEngine<E>::load(const std::string& bytes) {
   affine_since_build_ = r.get<double>();
   controller_.approach_done = r.get<bool>();
   step_stress_ = r.get<Tensor3>();
-  stiffness_isotropic_ = r.get<double>();
-  stiffness_yy_ = r.get<double>();
   stress_sum_ = r.get<Tensor3>();
   steps_averaged_ = r.get<std::uint64_t>();
   max_overlap_ = r.get<double>();
