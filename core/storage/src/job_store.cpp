@@ -106,10 +106,9 @@ InsertedJob JobStore::insert_job(const NewJob& job) {
                 job.target_strain, now_unix_ms())
       .run();
   if (db_.changes() == 0) {
-    Statement existing = db_.prepare("SELECT job_id FROM jobs WHERE request_id = ?");
-    existing.bind(1, job.request_id);
-    if (!existing.step()) throw StorageError(SQLITE_INTERNAL, "insert_job: conflict without row");
-    return {static_cast<std::uint64_t>(existing.column_int(0)), true};
+    const auto existing = job_for_request(job.request_id);
+    if (!existing) throw StorageError(SQLITE_INTERNAL, "insert_job: conflict without a row");
+    return {*existing, true};
   }
   const auto job_id = static_cast<std::uint64_t>(db_.last_insert_rowid());
   Statement tag = db_.prepare("INSERT OR IGNORE INTO job_tags (job_id, tag) VALUES (?, ?)");
@@ -155,6 +154,13 @@ std::optional<v1::Job> JobStore::find_job(std::uint64_t job_id) {
   statement.bind(1, job_id);
   if (!statement.step()) return std::nullopt;
   return read_job(statement);
+}
+
+std::optional<std::uint64_t> JobStore::job_for_request(std::string_view request_id) {
+  Statement statement = db_.prepare("SELECT job_id FROM jobs WHERE request_id = ?");
+  statement.bind(1, request_id);
+  if (!statement.step()) return std::nullopt;
+  return static_cast<std::uint64_t>(statement.column_int(0));
 }
 
 std::vector<v1::Job> JobStore::list_jobs(const JobFilter& filter) {

@@ -68,6 +68,7 @@ class JobStore {
   InsertedJob insert_job(const NewJob& job);
 
   std::optional<v1::Job> find_job(std::uint64_t job_id);
+  std::optional<std::uint64_t> job_for_request(std::string_view request_id);
   std::vector<v1::Job> list_jobs(const JobFilter& filter);
   std::uint32_t count_jobs(std::string_view client, v1::JobState state);
   std::optional<std::string> scene_json(std::uint64_t job_id);

@@ -1,0 +1,25 @@
+# meniscusd: the simulation job service (ROUTER api, scheduler, workers, SQLite writer, PUB events).
+if(NOT TARGET meniscus::runner OR NOT TARGET meniscus::scene)
+  return()  # the engine libraries are not in this tree yet
+endif()
+
+# Everything but main(), so that tests can link the pieces.
+add_library(meniscusd_core STATIC
+  daemon_config.cpp
+  scheduler.cpp
+  event_publisher.cpp
+  request_handler.cpp
+  api_server.cpp
+  worker_pool.cpp
+  shutdown_signal.cpp
+)
+target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meniscusd_core
+  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::common
+         CLI11::CLI11 spdlog::spdlog Threads::Threads
+  PRIVATE meniscus_warnings)
+target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
+
+add_executable(meniscusd main.cpp)
+target_link_libraries(meniscusd PRIVATE meniscusd_core meniscus_warnings)
+install(TARGETS meniscusd RUNTIME DESTINATION bin)

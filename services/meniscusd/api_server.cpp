@@ -1,0 +1,80 @@
+#include "api_server.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <array>
+#include <zmq_addon.hpp>
+
+#include "meniscus/bus/framing.hpp"
+
+namespace meniscus::daemon {
+namespace {
+
+constexpr std::chrono::milliseconds kStopCheckInterval{100};
+
+std::string peer_address(zmq::message_t& frame) {
+  try {
+    return frame.gets("Peer-Address");
+  } catch (const zmq::error_t&) {
+    return "unknown";  // not a TCP peer (ipc, inproc)
+  }
+}
+
+}  // namespace
+
+ApiServer::ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler)
+    : socket_(context, zmq::socket_type::router), handler_(handler) {
+  socket_.set(zmq::sockopt::linger, 0);
+  // Oversized messages cost the sender its connection, not the daemon its memory.
+  socket_.set(zmq::sockopt::maxmsgsize, bus::kMaxMessageBytes);
+  socket_.bind(endpoint);
+}
+
+ApiServer::~ApiServer() {
+  stop();
+}
+
+void ApiServer::start() {
+  thread_ = std::thread([this] { loop(); });
+}
+
+void ApiServer::stop() {
+  stopping_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void ApiServer::loop() {
+  while (!stopping_) {
+    std::array<zmq::pollitem_t, 1> items{{{socket_.handle(), 0, ZMQ_POLLIN, 0}}};
+    try {
+      zmq::poll(items.data(), items.size(), kStopCheckInterval);
+      if ((items[0].revents & ZMQ_POLLIN) != 0) serve_one();
+    } catch (const std::exception& e) {
+      // Whatever a peer sent, the api goes on serving the others.
+      spdlog::error("api: {}", e.what());
+    }
+  }
+  socket_.close();
+}
+
+void ApiServer::serve_one() {
+  bus::Frames frames;
+  if (!zmq::recv_multipart(socket_, std::back_inserter(frames), zmq::recv_flags::dontwait)) {
+    return;
+  }
+  const std::string peer = frames.empty() ? "unknown" : peer_address(frames.back());
+  bus::RoutedRequest routed = bus::decode_routed_request(frames);
+  if (routed.return_path.empty()) return;  // nobody to answer
+  v1::Reply reply;
+  if (routed.request) {
+    reply = handler_.handle(*routed.request, peer);
+  } else {
+    spdlog::debug("api: bad frames from {}: {}", peer, routed.error.message());
+    reply.set_request_id(routed.request_id);
+    *reply.mutable_error() = routed.error;
+  }
+  zmq::send_multipart(socket_, bus::encode_routed_reply(std::move(routed.return_path), reply),
+                      zmq::send_flags::dontwait);
+}
+
+}  // namespace meniscus::daemon

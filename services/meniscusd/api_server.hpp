@@ -1,0 +1,34 @@
+#pragma once
+// The ROUTER socket at --api, served by one thread: frames in, RequestHandler, frames out.
+#include <atomic>
+#include <string>
+#include <thread>
+#include <zmq.hpp>
+
+#include "request_handler.hpp"
+
+namespace meniscus::daemon {
+
+class ApiServer {
+ public:
+  // Binds `endpoint` now, so that a taken address fails at start-up.
+  ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler);
+  ApiServer(const ApiServer&) = delete;
+  ApiServer& operator=(const ApiServer&) = delete;
+  ~ApiServer();  // stop()
+
+  void start();
+  // Stops accepting: the thread ends after the request in hand and the socket closes.
+  void stop();
+
+ private:
+  void loop();
+  void serve_one();
+
+  zmq::socket_t socket_;
+  RequestHandler& handler_;
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
+
+}  // namespace meniscus::daemon

@@ -1,0 +1,34 @@
+#pragma once
+// meniscusd's settings: command-line flags, which a --config file (CLI11 INI/TOML, keys are the
+// long flag names) can also give.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+namespace meniscus::daemon {
+
+struct DaemonConfig {
+  std::string db_path = "./meniscus.db";
+  std::string api_endpoint;     // default bus::kDefaultApiEndpoint
+  std::string events_endpoint;  // default bus::kDefaultEventsEndpoint
+  int workers = 1;              // default: cores - 1, at least 1
+  std::string log_level = "info";
+
+  // Jobs.
+  int threads_per_job = 1;
+  double checkpoint_interval_s = 60;     // wall time between checkpoints of a running job
+  double progress_interval_s = 0.25;     // between two job/<id>/progress events of a job
+  double progress_store_interval_s = 2;  // between two progress updates in the database
+
+  // Limits; a request over one gets an Error naming it.
+  std::uint32_t max_particles = 100000;
+  std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
+  std::uint32_t max_queued_per_client = 100;
+};
+
+int default_worker_count();
+
+// Adds every flag (and --config) to `app`, bound to `config`, with its default.
+void add_daemon_options(CLI::App& app, DaemonConfig& config);
+
+}  // namespace meniscus::daemon

@@ -1,0 +1,85 @@
+// meniscusd: the simulation job service. Wiring only; each part lives in its own file.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstring>
+#include <zmq.hpp>
+
+#include "api_server.hpp"
+#include "daemon_config.hpp"
+#include "event_publisher.hpp"
+#include "meniscus/storage/job_store.hpp"
+#include "meniscus/storage/writer.hpp"
+#include "request_handler.hpp"
+#include "scheduler.hpp"
+#include "shutdown_signal.hpp"
+#include "worker_pool.hpp"
+
+namespace {
+
+using namespace meniscus;
+
+// Jobs a previous run left queued or running go back to the queue; running ones first, and they
+// resume from their last checkpoint.
+void requeue_unfinished_jobs(const std::string& db_path, daemon::Scheduler& scheduler) {
+  storage::Database reader = storage::Database::open(db_path);
+  int interrupted = 0;
+  const auto jobs = storage::JobStore(reader).unfinished_jobs();
+  for (const auto& job : jobs) {
+    const bool resumed = job.state == v1::JOB_STATE_RUNNING;
+    interrupted += resumed ? 1 : 0;
+    scheduler.enqueue(job.job_id, job.priority, resumed);
+  }
+  if (!jobs.empty()) {
+    spdlog::info("{} unfinished jobs from the last run ({} interrupted while running)", jobs.size(),
+                 interrupted);
+  }
+}
+
+int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) {
+  storage::Writer writer(config.db_path);  // opens and migrates
+  zmq::context_t context(1);
+  daemon::Scheduler scheduler;
+  daemon::EventPublisher events(context, config.events_endpoint);
+  daemon::RequestHandler handler(config, writer, scheduler);
+  daemon::ApiServer api(context, config.api_endpoint, handler);
+  requeue_unfinished_jobs(config.db_path, scheduler);
+  daemon::WorkerPool workers(config, scheduler, writer, events);
+  workers.start();
+  api.start();
+  spdlog::info("meniscusd serving {} (events {}), {} workers, database {}", config.api_endpoint,
+               config.events_endpoint, config.workers, config.db_path);
+
+  const int signal = shutdown.wait();
+  spdlog::info("{}: stopping; no new requests, {} running jobs checkpoint", strsignal(signal),
+               scheduler.running_count());
+  api.stop();
+  scheduler.shutdown();
+  workers.join();
+  events.stop();
+  writer.stop();  // after the workers: their last checkpoints are committed first
+  spdlog::info("stopped");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"meniscusd: the Meniscus simulation job service"};
+  daemon::DaemonConfig config;
+  daemon::add_daemon_options(app, config);
+  CLI11_PARSE(app, argc, argv);
+
+  auto logger = spdlog::stderr_color_mt("meniscusd");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(config.log_level));
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+
+  try {
+    daemon::ShutdownSignal shutdown;  // before any thread starts
+    return serve(config, shutdown);
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,277 @@
+#include "request_handler.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "meniscus/bus/framing.hpp"
+#include "meniscus/common/error.hpp"
+#include "meniscus/scene/derive.hpp"
+#include "meniscus/scene/scene_io.hpp"
+#include "meniscus/storage/job_store.hpp"
+
+#ifndef MENISCUS_VERSION
+#define MENISCUS_VERSION "dev"
+#endif
+
+namespace meniscus::daemon {
+namespace {
+
+// A request that cannot be served: carries the Error to answer with.
+class Refusal : public std::exception {
+ public:
+  Refusal(v1::Error::Code code, std::string message, std::string field = {})
+      : error_(bus::make_error(code, std::move(message), std::move(field))) {}
+  const char* what() const noexcept override { return error_.message().c_str(); }
+  const v1::Error& error() const { return error_; }
+
+ private:
+  v1::Error error_;
+};
+
+constexpr std::size_t kMaxNameLength = 200;
+constexpr std::size_t kMaxTags = 32;
+constexpr std::size_t kMaxTagLength = 64;
+constexpr std::uint32_t kDefaultListLimit = 1000;
+constexpr std::uint32_t kMaxListLimit = 10000;
+
+void check_text(std::string_view text, std::size_t max_length, const std::string& field) {
+  if (text.size() > max_length) {
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  field + " is longer than " + std::to_string(max_length) + " characters", field);
+  }
+  for (const unsigned char c : text) {
+    if (c < 0x20) {
+      throw Refusal(v1::Error::INVALID_ARGUMENT, field + " holds a control character", field);
+    }
+  }
+}
+
+}  // namespace
+
+RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writer,
+                               Scheduler& scheduler)
+    : config_(config),
+      writer_(writer),
+      scheduler_(scheduler),
+      reader_(storage::Database::open(config.db_path)) {}
+
+v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view peer) {
+  v1::Reply reply;
+  reply.set_request_id(request.request_id());
+  try {
+    switch (request.body_case()) {
+      case v1::Request::kSubmitJob: {
+        std::string client = request.client().empty() ? std::string(peer) : request.client();
+        check_text(client, kMaxNameLength, "client");
+        *reply.mutable_submit_job() =
+            submit_job(request.submit_job(), request.request_id(), client);
+        break;
+      }
+      case v1::Request::kGetJob:
+        *reply.mutable_get_job() = get_job(request.get_job());
+        break;
+      case v1::Request::kListJobs:
+        *reply.mutable_list_jobs() = list_jobs(request.list_jobs());
+        break;
+      case v1::Request::kCancelJob:
+        *reply.mutable_cancel_job() = cancel_job(request.cancel_job());
+        break;
+      case v1::Request::kGetResult:
+        *reply.mutable_get_result() = get_result(request.get_result());
+        break;
+      case v1::Request::kPing:
+        *reply.mutable_pong() = ping();
+        break;
+      default:
+        throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
+    }
+  } catch (const Refusal& refusal) {
+    *reply.mutable_error() = refusal.error();
+  } catch (const std::exception& e) {
+    spdlog::error("request {}: {}", request.request_id(), e.what());
+    *reply.mutable_error() = bus::make_error(v1::Error::INTERNAL, e.what());
+  }
+  return reply;
+}
+
+v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
+                                              const std::string& request_id,
+                                              const std::string& client) {
+  if (request_id.empty()) {
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id", "request_id");
+  }
+  check_text(request_id, kMaxNameLength, "request_id");
+  storage::JobStore reads(reader_);
+
+  v1::SubmitJobReply reply;
+
+  storage::NewJob job;
+  job.request_id = request_id;
+  job.client = client;
+  job.name = submit.name().empty() ? submit.scene().name() : submit.name();
+  job.priority = submit.priority();
+  check_text(job.name, kMaxNameLength, "name");
+  if (static_cast<std::size_t>(submit.tags_size()) > kMaxTags) {
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  "at most " + std::to_string(kMaxTags) + " tags per job", "tags");
+  }
+  for (const auto& tag : submit.tags()) {
+    if (tag.empty()) throw Refusal(v1::Error::INVALID_ARGUMENT, "a tag is empty", "tags");
+    check_text(tag, kMaxTagLength, "tags");
+    job.tags.push_back(tag);
+  }
+
+  // A resend is answered with the job the first one created, whatever the limits say now.
+  // (This thread is the only one inserting jobs, so the reader has seen every insert.)
+  if (const auto existing = reads.job_for_request(request_id)) {
+    *reply.mutable_job() = require_job(*existing);
+    reply.set_duplicate(true);
+    return reply;
+  }
+
+  scene::RunPlan plan;
+  try {
+    plan = scene::plan_run(submit.scene(), config_.threads_per_job);
+  } catch (const InputError& e) {
+    throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
+  }
+  const std::uint32_t particles = plan.engine.grains.count;
+  if (particles > config_.max_particles) {
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  "grains.count = " + std::to_string(particles) +
+                      " is over the limit max_particles = " + std::to_string(config_.max_particles),
+                  "max_particles");
+  }
+  const double steps = plan.strain / (plan.shear_rate_per_s * plan.timestep_s);
+  if (!(steps <= static_cast<double>(config_.max_steps))) {
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  "the sheared run needs about " + std::to_string(std::llround(steps)) +
+                      " steps, over the limit max_steps = " + std::to_string(config_.max_steps),
+                  "max_steps");
+  }
+  const std::uint32_t queued = reads.count_jobs(client, v1::JOB_STATE_QUEUED);
+  if (queued >= config_.max_queued_per_client) {
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  client + " already has " + std::to_string(queued) +
+                      " queued jobs, the limit max_queued_per_client",
+                  "max_queued_per_client");
+  }
+
+  job.scene_json = scene::scene_to_json(submit.scene());
+  job.particles = particles;
+  job.target_strain = plan.strain;
+  const storage::InsertedJob inserted =
+      writer_.run([&](storage::Database& db) { return storage::JobStore(db).insert_job(job); });
+  if (!inserted.duplicate) {
+    scheduler_.enqueue(inserted.job_id, job.priority);
+    spdlog::info("job {} submitted by {}: '{}' ({} grains, strain {}, priority {})",
+                 inserted.job_id, client, job.name, particles, plan.strain, job.priority);
+  }
+  *reply.mutable_job() = require_job(inserted.job_id);
+  reply.set_duplicate(inserted.duplicate);
+  return reply;
+}
+
+v1::Job RequestHandler::require_job(std::uint64_t job_id) {
+  auto job = storage::JobStore(reader_).find_job(job_id);
+  if (!job) {
+    throw Refusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
+  }
+  return *std::move(job);
+}
+
+v1::GetJobReply RequestHandler::get_job(const v1::GetJob& get) {
+  v1::GetJobReply reply;
+  *reply.mutable_job() = require_job(get.job_id());
+  if (get.include_scene()) {
+    const auto json = storage::JobStore(reader_).scene_json(get.job_id());
+    if (json)
+      *reply.mutable_job()->mutable_scene() = scene::parse_scene_json(*json, "stored scene");
+  }
+  return reply;
+}
+
+v1::ListJobsReply RequestHandler::list_jobs(const v1::ListJobs& list) {
+  storage::JobFilter filter;
+  for (const int state : list.states()) {
+    const auto typed = static_cast<v1::JobState>(state);
+    if (!v1::JobState_IsValid(state) || typed == v1::JOB_STATE_UNSPECIFIED) {
+      throw Refusal(v1::Error::INVALID_ARGUMENT, "unknown job state " + std::to_string(state),
+                    "states");
+    }
+    filter.states.push_back(typed);
+  }
+  filter.tag = list.tag();
+  filter.client = list.client();
+  filter.submitted_after_unix_ms = list.submitted_after_unix_ms();
+  filter.submitted_before_unix_ms = list.submitted_before_unix_ms();
+  filter.limit = list.limit() == 0 ? kDefaultListLimit : std::min(list.limit(), kMaxListLimit);
+  v1::ListJobsReply reply;
+  for (auto& job : storage::JobStore(reader_).list_jobs(filter)) {
+    *reply.add_jobs() = std::move(job);
+  }
+  return reply;
+}
+
+v1::CancelJobReply RequestHandler::cancel_job(const v1::CancelJob& cancel) {
+  const v1::Job job = require_job(cancel.job_id());
+  v1::CancelJobReply reply;
+  switch (scheduler_.cancel(job.id())) {
+    case CancelOutcome::kDequeued:
+      writer_.run([&](storage::Database& db) {
+        return storage::JobStore(db).finish_job(job.id(), v1::JOB_STATE_CANCELLED,
+                                                "cancelled before it started");
+      });
+      spdlog::info("job {} cancelled while queued", job.id());
+      break;
+    case CancelOutcome::kSignalled:
+      spdlog::info("job {}: cancel requested", job.id());
+      break;
+    case CancelOutcome::kNotHere:
+      break;  // already final: cancelling again changes nothing
+  }
+  *reply.mutable_job() = require_job(job.id());
+  return reply;
+}
+
+v1::GetResultReply RequestHandler::get_result(const v1::GetResult& get) {
+  v1::GetResultReply reply;
+  *reply.mutable_job() = require_job(get.job_id());
+  storage::JobStore reads(reader_);
+  auto summary = reads.result_summary(get.job_id());
+  if (!summary) {
+    const v1::Job& job = reply.job();
+    std::string message = "job " + std::to_string(job.id());
+    if (storage::is_final_state(job.state())) {
+      message += " " + bus::job_state_name(job.state());
+      if (!job.message().empty()) message += " (" + job.message() + ")";
+      message += ": it has no result";
+    } else {
+      message += " is " + bus::job_state_name(job.state());
+      if (job.state() == v1::JOB_STATE_RUNNING) {
+        message += " (" + std::to_string(std::lround(100 * job.progress_fraction())) + " %)";
+      }
+      message += ": no result yet";
+    }
+    throw Refusal(v1::Error::NOT_READY, message, "job_id");
+  }
+  *reply.mutable_summary() = *std::move(summary);
+  if (get.include_series()) {
+    storage::SeriesPage page = reads.series(get.job_id(), get.max_points());
+    reply.set_series_total_points(page.total_points);
+    for (auto& point : page.points) *reply.add_series() = std::move(point);
+  }
+  return reply;
+}
+
+v1::Pong RequestHandler::ping() {
+  v1::Pong pong;
+  pong.set_version(MENISCUS_VERSION);
+  pong.set_workers(static_cast<std::uint32_t>(config_.workers));
+  pong.set_queued_jobs(static_cast<std::uint32_t>(scheduler_.queued_count()));
+  pong.set_running_jobs(static_cast<std::uint32_t>(scheduler_.running_count()));
+  return pong;
+}
+
+}  // namespace meniscus::daemon

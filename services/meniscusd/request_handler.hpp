@@ -1,0 +1,41 @@
+#pragma once
+// What each request does: validation, limits, storage, scheduling. Socket-free, so that the rules
+// read in one place; api_server.cpp moves the frames.
+#include <string>
+#include <string_view>
+
+#include "daemon_config.hpp"
+#include "meniscus/storage/database.hpp"
+#include "meniscus/storage/writer.hpp"
+#include "meniscus/v1/bus.pb.h"
+#include "scheduler.hpp"
+
+namespace meniscus::daemon {
+
+class RequestHandler {
+ public:
+  // Reads go through a connection of the handler's own; writes through `writer`.
+  RequestHandler(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler);
+
+  // Never throws: every failure becomes an Error reply. `peer` names the client when the request
+  // does not (its network address).
+  v1::Reply handle(const v1::Request& request, std::string_view peer);
+
+ private:
+  v1::SubmitJobReply submit_job(const v1::SubmitJob& submit, const std::string& request_id,
+                                const std::string& client);
+  v1::GetJobReply get_job(const v1::GetJob& get);
+  v1::ListJobsReply list_jobs(const v1::ListJobs& list);
+  v1::CancelJobReply cancel_job(const v1::CancelJob& cancel);
+  v1::GetResultReply get_result(const v1::GetResult& get);
+  v1::Pong ping();
+
+  v1::Job require_job(std::uint64_t job_id);
+
+  const DaemonConfig& config_;
+  storage::Writer& writer_;
+  Scheduler& scheduler_;
+  storage::Database reader_;
+};
+
+}  // namespace meniscus::daemon
