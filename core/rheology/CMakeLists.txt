@@ -8,6 +8,7 @@ add_library(meniscus_rheology
   src/friction_fits.cpp
   src/least_squares.cpp
   src/rheometer_reading.cpp
+  src/steady_state.cpp
   src/steady_window.cpp
   src/student_t.cpp)
 add_library(meniscus::rheology ALIAS meniscus_rheology)

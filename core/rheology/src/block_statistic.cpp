@@ -60,11 +60,4 @@ Statistic block_statistic(std::span<const double> values, std::size_t blocks) {
   return statistic;
 }
 
-Statistic window_statistic(std::span<const double> values, const SteadyWindow& window,
-                           std::size_t blocks) {
-  if (window.first >= window.last || window.last > values.size())
-    throw InputError("window", "does not lie inside the series");
-  return block_statistic(values.subspan(window.first, window.last - window.first), blocks);
-}
-
 }  // namespace meniscus::rheology

@@ -202,6 +202,31 @@ TEST(SteadyWindow, NonUniformStrainSampling) {
   EXPECT_LE(kOvershoot * std::exp(-window->from_strain / kRelaxationStrain), 2.0 * kNoise);
 }
 
+TEST(SteadyWindow, AnalyseSteadyStateAveragesEveryChannelOverTheWindow) {
+  const auto strain = uniform_strain();
+  std::mt19937_64 rng(42);
+  const auto mu = noisy(strain, relaxing_friction, rng);
+  const auto phi = noisy(strain, compacting_fraction, rng, 0.1 * kNoise);
+  const auto state = analyse_steady_state(strain, {mu, phi});
+  const auto window = find_steady_window(strain, {mu, phi});
+  ASSERT_TRUE(state && window);
+  EXPECT_EQ(state->window.first, window->first);
+  ASSERT_EQ(state->channels.size(), 2u);
+  const Statistic phi_direct = window_statistic(phi, *window);
+  EXPECT_DOUBLE_EQ(state->channels[1].mean, phi_direct.mean);
+  EXPECT_DOUBLE_EQ(state->channels[1].standard_error, phi_direct.standard_error);
+  // Generating steady values within 3 standard errors; the sample sd is the noise sd within
+  // 3 / sqrt(2 n).
+  EXPECT_NEAR(state->channels[0].mean, kSteadyMu, 3.0 * state->channels[0].standard_error);
+  EXPECT_NEAR(state->channels[1].mean, 0.6, 3.0 * state->channels[1].standard_error);
+  EXPECT_NEAR(state->channels[0].standard_deviation, kNoise,
+              3.0 * kNoise / std::sqrt(2.0 * static_cast<double>(state->channels[0].count)));
+  // No window, no state.
+  std::vector<double> ramp(kSamples);
+  for (std::size_t i = 0; i < kSamples; ++i) ramp[i] = 1e-6 * static_cast<double>(i);
+  EXPECT_FALSE(analyse_steady_state(strain, {ramp}).has_value());
+}
+
 TEST(SteadyWindow, TooLittleDataGivesNoWindow) {
   EXPECT_FALSE(find_steady_window({}, {}).has_value());
   // 15 samples < min_samples = 20.

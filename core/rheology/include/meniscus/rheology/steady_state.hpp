@@ -87,4 +87,15 @@ std::optional<SteadyWindow> find_steady_window(std::span<const double> strain,
 Statistic window_statistic(std::span<const double> values, const SteadyWindow& window,
                            std::size_t blocks = 10);
 
+struct SteadyState {
+  SteadyWindow window;
+  std::vector<Statistic> channels;  // in the order of the channels given
+};
+
+// The whole recipe of physics.md section 5: find_steady_window, then the block statistic
+// (options.blocks blocks) of every channel over that window. nullopt when there is no window.
+std::optional<SteadyState> analyse_steady_state(
+    std::span<const double> strain, const std::vector<std::span<const double>>& channels,
+    const SteadyStateOptions& options = {});
+
 }  // namespace meniscus::rheology
