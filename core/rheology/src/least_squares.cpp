@@ -72,6 +72,7 @@ LeastSquaresResult fit_least_squares(std::span<const DataPoint> points, const Mo
                                      const LeastSquaresOptions& options) {
   if (!model.value) throw InputError("model", "has no value function");
   const auto parameter_count = initial_parameters.size();
+  if (parameter_count == 0) throw InputError("initial_parameters", "needs at least one parameter");
   LeastSquaresResult result;
   const Eigen::VectorXd root_weights = validated_root_weights(
       points, static_cast<std::size_t>(parameter_count), result.errors_given);
