@@ -187,8 +187,8 @@ void ExportAssembler::convert(const PendingRow& row) {
   };
   if (row.cells.size() < layout.needed_cells) {
     const std::string why = "row has " + std::to_string(row.cells.size()) +
-                            " cells but the header at line " + std::to_string(layout.header_line) +
-                            " has " + std::to_string(layout.needed_cells);
+                            " cells, the header at line " + std::to_string(layout.header_line) +
+                            " needs at least " + std::to_string(layout.needed_cells);
     if (!row.terminated) {
       ++block.skipped_rows;
       truncated(row.line, row.cells.size() + 1,

@@ -60,6 +60,16 @@ char decimal_named(std::string_view value, const std::string& source, std::size_
                    "decimal must be comma or point, not '" + std::string(value) + "'");
 }
 
+// A '#' after a space starts a comment, unless a digit follows: "#3" is a column position.
+std::string_view without_comment(std::string_view line) {
+  for (std::size_t i = line.find('#'); i != std::string_view::npos; i = line.find('#', i + 1)) {
+    const bool after_space = i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t';
+    const bool before_digit = i + 1 < line.size() && line[i + 1] >= '0' && line[i + 1] <= '9';
+    if (after_space && !before_digit) return line.substr(0, i);
+  }
+  return line;
+}
+
 }  // namespace
 
 ColumnMapping parse_column_mapping(std::string_view text, const std::string& source) {
@@ -72,9 +82,7 @@ ColumnMapping parse_column_mapping(std::string_view text, const std::string& sou
     std::string_view line = text.substr(start, end - start);
     start = end + 1;
     ++line_number;
-    if (const std::size_t hash = line.find(" #"); hash != std::string_view::npos) {
-      line = line.substr(0, hash);  // a trailing comment; '#3' alone is a column position
-    }
+    line = without_comment(line);
     line = text::trim(line);
     if (line.empty() || line.front() == '#') continue;
     const std::size_t equals = line.find('=');

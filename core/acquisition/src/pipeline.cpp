@@ -87,6 +87,7 @@ void Pipeline::finish() {
   std::vector<text::Line> lines;
   splitter_.append(text, lines);
   splitter_.finish(lines);
+  ends_mid_line_ = !lines.empty() && !lines.back().terminated;
   if (dangling > 0) {
     assembler_.truncated(splitter_.next_line_number() - 1, 0,
                          "the file ends inside a character (" + std::to_string(dangling) +
@@ -100,7 +101,8 @@ void Pipeline::finish() {
   if (document.blocks.empty()) {
     throw ParseError(assembler_.source(), 0, 0,
                      "no data blocks found (read as " + std::string(to_string(document.format)) +
-                         "): the file holds no column header with units");
+                         "): the file holds no column header with units" +
+                         (ends_mid_line_ ? "; it ends in the middle of a line, truncated?" : ""));
   }
   if (document.skipped_rows() > 0) {
     spdlog::warn("{}: {} bad row(s) skipped, see the parse issues", document.source,

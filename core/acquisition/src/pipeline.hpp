@@ -42,6 +42,7 @@ class Pipeline {
   std::unique_ptr<FormatReader> reader_;
   std::vector<text::Line> held_;  // lines read before the format is known
   bool finished_ = false;
+  bool ends_mid_line_ = false;
 };
 
 }  // namespace meniscus::acquisition

@@ -2,6 +2,8 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
   SOURCES
     test_support.cpp
     annular_log_test.cpp
+    bad_inputs_test.cpp
+    layouts_test.cpp
     real_files_test.cpp
     units_test.cpp
   LIBS meniscus::acquisition)
@@ -9,3 +11,5 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
 # sample files' folder explicitly.
 target_compile_definitions(acquisition_tests PRIVATE
   ACQUISITION_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rheometer")
+# The number-style detector is internal, but tested directly.
+target_include_directories(acquisition_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/acquisition/src)

@@ -89,11 +89,16 @@ std::string join(const std::vector<std::string>& cells, char separator) {
 }
 
 std::string replace_all(std::string text, std::string_view from, std::string_view to) {
-  for (std::size_t at = text.find(from); at != std::string::npos;
-       at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
+  // Built anew rather than with string::replace, which GCC 12 warns about (falsely).
+  std::string out;
+  std::size_t start = 0;
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, start)) {
+    out.append(text, start, at - start);
+    out.append(to);
+    start = at + from.size();
   }
-  return text;
+  out.append(text, start);
+  return out;
 }
 
 namespace {

@@ -1,0 +1,246 @@
+// The annular log rewritten in memory in other layouts (rSpace with ';' and decimal comma, French,
+// German and Portuguese RheoCompass, torque in µN·m, TRIOS, a mapped CSV) must give the same SI
+// values as the original, to 1e-12 relative.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "meniscus/acquisition/parse.hpp"
+#include "test_support.hpp"
+
+namespace acquisition = meniscus::acquisition;
+using acquisition::Channel;
+using namespace acquisition_test;
+
+namespace {
+
+constexpr Channel compared[] = {Channel::time, Channel::torque,         Channel::normal_force,
+                                Channel::gap,  Channel::rotation_speed, Channel::deflection_angle};
+
+const acquisition::Export& original() {
+  static const acquisition::Export parsed =
+      acquisition::parse_export(read_data("annular-ps500-eps0.03.csv"), "annular.csv");
+  return parsed;
+}
+
+void expect_same_si_values(const acquisition::Export& other) {
+  const auto& reference = original();
+  EXPECT_FALSE(other.has_errors());
+  ASSERT_EQ(other.blocks.size(), reference.blocks.size());
+  for (std::size_t b = 0; b < reference.blocks.size(); ++b) {
+    const auto& ref = reference.blocks[b];
+    const auto& got = other.blocks[b];
+    ASSERT_EQ(got.points.size(), ref.points.size()) << "block " << b;
+    for (Channel channel : compared) {
+      // TRIOS and rSpace may call the rotation rate an angular velocity: the same quantity.
+      const Channel other_name = channel == Channel::rotation_speed && !got.has(channel)
+                                     ? Channel::angular_velocity
+                                     : channel;
+      ASSERT_TRUE(got.has(other_name)) << acquisition::to_string(channel);
+      const std::vector<double> expected = ref.values(channel);
+      const std::vector<double> actual = got.values(other_name);
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        const double tolerance = 1e-12 * std::abs(expected[i]);
+        ASSERT_NEAR(actual[i], expected[i], tolerance)
+            << acquisition::to_string(channel) << " block " << b << " point " << i;
+      }
+    }
+  }
+}
+
+// The original's value written with 17 significant digits after scaling it.
+std::string scaled(const std::string& cell, double factor, char decimal = '.') {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", std::stod(cell) * factor);
+  std::string out = text;
+  if (decimal == ',') out = replace_all(out, ".", ",");
+  return out;
+}
+
+// Column positions in the original rows: "", Point No., Time, Torque, Normal Force, Gap,
+// Rotational Speed, Deflection Angle, Status.
+namespace cell {
+constexpr std::size_t time = 2, torque = 3, force = 4, gap = 5, speed = 6, angle = 7;
+}  // namespace cell
+
+std::string rspace_text(char separator, char decimal, bool same_action_names) {
+  const AnnularLog log = read_annular_log();
+  const auto number = [&](const std::string& cell) {
+    return decimal == ',' ? replace_all(cell, ".", ",") : cell;
+  };
+  std::string out;
+  const std::vector<std::string> header = {
+      "Action Name", "Time (sequence)(s)", "Time (action)(s)",      "Gap(mm)",
+      "Torque(N m)", "Normal force(N)",    "Rotational speed(rpm)", "Angular displacement(rad)"};
+  out += join(header, separator) + "\r\n";
+  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
+    const auto& rows = log.intervals[k].rows;
+    const double start = std::stod(rows.front()[cell::time]);
+    for (const auto& cells : rows) {
+      const std::string action =
+          same_action_names ? "Shear rate table" : "Step " + std::to_string(k + 1);
+      std::vector<std::string> row = {
+          action,
+          number(cells[cell::time]),
+          scaled(std::to_string(std::stod(cells[cell::time]) - start), 1.0, decimal),
+          number(cells[cell::gap]),
+          scaled(cells[cell::torque], 1e-3, decimal),
+          number(cells[cell::force]),
+          number(cells[cell::speed]),
+          number(cells[cell::angle])};
+      out += join(row, separator) + "\r\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Layouts, RSpaceSemicolonDecimalComma) {
+  const auto parsed = acquisition::parse_export(rspace_text(';', ',', false), "rspace.csv");
+  EXPECT_EQ(parsed.format, acquisition::Format::rspace);
+  EXPECT_EQ(parsed.field_separator, ';');
+  EXPECT_EQ(parsed.number_style.decimal, ',');
+  expect_same_si_values(parsed);
+  EXPECT_EQ(parsed.blocks[2].name, "Step 3");
+}
+
+TEST(Layouts, RSpaceCommaDecimalPointWithBom) {
+  const auto parsed =
+      acquisition::parse_export("\xEF\xBB\xBF" + rspace_text(',', '.', false), "rspace.csv");
+  EXPECT_EQ(parsed.encoding, acquisition::Encoding::utf8_bom);
+  EXPECT_EQ(parsed.number_style.decimal, '.');
+  expect_same_si_values(parsed);
+}
+
+TEST(Layouts, RSpaceStepsToldApartByTheActionClockRestarting) {
+  const auto parsed = acquisition::parse_export(rspace_text(';', ',', true), "rspace.csv");
+  expect_same_si_values(parsed);
+  EXPECT_EQ(parsed.blocks[0].name, "Shear rate table");
+  EXPECT_EQ(parsed.blocks[1].name, "Shear rate table (2)");
+}
+
+TEST(Layouts, FrenchRheoCompass) {
+  RheoCompassLanguage fr;
+  fr.project = "Projet:";
+  fr.result = "Résultat:";
+  fr.interval_points = "Intervalle et points de données:";
+  fr.interval_data = "Interval données:";
+  fr.columns = {"N° de point",        "Temps",    "Couple",
+                "Force Normale",      "Entrefer", "Vitesse de rotation",
+                "Angle de déflexion", "Etat"};
+  fr.invalid = "(invalide)";
+  fr.decimal = ',';
+  const auto parsed = acquisition::parse_export(
+      utf8_to_utf16le(write_rheocompass(read_annular_log(), fr)), "annulaire.csv");
+  EXPECT_EQ(parsed.language, "fr");
+  EXPECT_EQ(parsed.number_style.decimal, ',');
+  expect_same_si_values(parsed);
+  EXPECT_EQ(parsed.blocks[0].invalid_points, 3u);
+  EXPECT_EQ(parsed.blocks[0].points[50].quality, "invalide");
+}
+
+TEST(Layouts, GermanRheoCompass) {
+  RheoCompassLanguage de;
+  de.project = "Projekt:";
+  de.result = "Ergebnis:";
+  de.interval_points = "Intervall und Datenpunkte:";
+  de.interval_data = "Intervalldaten:";
+  de.columns = {"Messpunkt", "Zeit",     "Drehmoment",    "Normalkraft",
+                "Spalt",     "Drehzahl", "Auslenkwinkel", "Status"};
+  de.invalid = "(ungültig)";
+  de.decimal = ',';
+  const auto parsed = acquisition::parse_export(
+      utf8_to_utf16le(write_rheocompass(read_annular_log(), de)), "ringscher.csv");
+  EXPECT_EQ(parsed.language, "de");
+  expect_same_si_values(parsed);
+  EXPECT_EQ(parsed.blocks[0].invalid_points, 3u);
+}
+
+TEST(Layouts, PortugueseRheoCompass) {
+  RheoCompassLanguage pt;
+  pt.project = "Projeto:";
+  pt.test = "Teste:";
+  pt.result = "Resultado:";
+  pt.interval_points = "Intervalo e ponto de dados:";
+  pt.interval_data = "Dados do intervalo:";
+  pt.columns = {"Nº do ponto",        "Tempo", "Torque",
+                "Força Normal",       "Folga", "Velocidade de rotação",
+                "Ângulo de deflexão", "Estado"};
+  pt.decimal = ',';
+  const auto parsed = acquisition::parse_export(
+      utf8_to_utf16le(write_rheocompass(read_annular_log(), pt)), "anular.csv");
+  EXPECT_EQ(parsed.language, "pt");
+  expect_same_si_values(parsed);
+}
+
+TEST(Layouts, TorqueInMicroNewtonMetres) {
+  AnnularLog log = read_annular_log();
+  log.units[cell::torque] = "[\xC2\xB5N\xC2\xB7m]";
+  for (auto& interval : log.intervals) {
+    for (auto& cells : interval.rows) cells[cell::torque] = scaled(cells[cell::torque], 1e3);
+  }
+  const auto parsed = acquisition::parse_export(
+      utf8_to_utf16le(write_rheocompass(log, RheoCompassLanguage{})), "annular-uNm.csv");
+  EXPECT_EQ(parsed.blocks[0].columns[*parsed.blocks[0].find(Channel::torque)].unit,
+            "\xC2\xB5N\xC2\xB7m");
+  expect_same_si_values(parsed);
+}
+
+TEST(Layouts, TriosText) {
+  const AnnularLog log = read_annular_log();
+  std::string out =
+      "Filename\tC:\\TA\\annular.tri\nInstrument name\tDHR-3\nOperator\tLab\n"
+      "rundate\t3/12/2026\nGeometry name\tannular cell\n"
+      "[Geometry Parameters]\nGap\t9800 µm\n";
+  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
+    out += "[step]\nFlow peak hold - " + std::to_string(k + 1) + "\n";
+    out += "Number of points\t" + std::to_string(log.intervals[k].rows.size()) + "\n";
+    out += "Step time\tTime\tTorque\tAxial force\tGap\tVelocity\tDisplacement\n";
+    out += "s\tmin\tµN.m\tN\tµm\trad/s\trad\n";
+    for (const auto& cells : log.intervals[k].rows) {
+      const std::vector<std::string> row = {
+          "0",
+          scaled(cells[cell::time], 1.0 / 60),
+          scaled(cells[cell::torque], 1e3),
+          cells[cell::force],
+          scaled(cells[cell::gap], 1e3),
+          scaled(cells[cell::speed], 2 * 3.14159265358979323846 / 60),
+          cells[cell::angle]};
+      out += join(row, '\t') + "\n";
+    }
+    out += "\n";
+  }
+  const auto parsed = acquisition::parse_export(out, "annular-trios.txt");
+  EXPECT_EQ(parsed.format, acquisition::Format::trios);
+  EXPECT_EQ(parsed.metadata_value("Operator"), "Lab");
+  ASSERT_TRUE(parsed.blocks[0].header_gap_m.has_value());
+  EXPECT_DOUBLE_EQ(*parsed.blocks[0].header_gap_m, 9.8e-3);
+  EXPECT_EQ(parsed.blocks[0].name, "Flow peak hold - 1");
+  expect_same_si_values(parsed);
+}
+
+TEST(Layouts, MappedCsv) {
+  const AnnularLog log = read_annular_log();
+  std::string out = "# lab logger\nstep|t|M|F|h|n|phi\n";
+  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
+    for (const auto& cells : log.intervals[k].rows) {
+      out += join({std::to_string(k + 1), cells[cell::time], cells[cell::torque],
+                   cells[cell::force], cells[cell::gap], cells[cell::speed], cells[cell::angle]},
+                  '|') +
+             "\n";
+    }
+  }
+  const auto mapping = acquisition::parse_column_mapping(
+      "separator = pipe\nheader_line = 2\nblock_column = step\n"
+      "time = t [s]\ntorque = M [mN·m]\nnormal_force = #4 [N]\ngap = h [mm]\n"
+      "rotation_speed = n [1/min]\ndeflection_angle = phi [rad]  # plate angle\n",
+      "mapping.txt");
+  acquisition::ParseOptions options;
+  options.mapping = mapping;
+  const auto parsed = acquisition::parse_export(out, "logger.csv", options);
+  EXPECT_EQ(parsed.format, acquisition::Format::generic_csv);
+  expect_same_si_values(parsed);
+  EXPECT_EQ(parsed.blocks[3].name, "4");
+}
