@@ -15,6 +15,13 @@ option(MENISCUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 set(MENISCUS_ENGINE_VERSION "${PROJECT_VERSION}")
 
+# The engine is built for the machine it runs on (the pair loop gains ~20 % from AVX2 and FMA);
+# set MENISCUS_MARCH to a portable level such as x86-64-v2 to build a binary for other machines.
+set(MENISCUS_MARCH "native" CACHE STRING "value of -march for the whole build (empty: none)")
+if(MENISCUS_MARCH)
+  add_compile_options(-march=${MENISCUS_MARCH})
+endif()
+
 add_library(meniscus_warnings INTERFACE)
 target_compile_options(meniscus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
 if(MENISCUS_SANITIZE)

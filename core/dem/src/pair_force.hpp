@@ -51,22 +51,17 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   const double r2 = d.squaredNorm();
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
-  if constexpr (!E.capillary) {
-    if (!touching) {
-      history = PairHistory<E>{};
-      out = PairOutput<E>{};
-      return;
-    }
-  } else {
-    if (!touching && !history.bonded) {
-      history = PairHistory<E>{};
-      out = PairOutput<E>{};
-      return;
-    }
+  bool apart = !touching;
+  if constexpr (E.capillary) apart = apart && !history.bonded;
+  if (apart) {
+    // Most listed pairs are apart: reset only what an earlier contact left behind.
+    if (history.tangential_stiffness != 0) history = PairHistory<E>{};
+    out = PairOutput<E>{};
+    return;
   }
 
   const double dist = std::sqrt(r2);
-  const Vec3 n = d / dist;  // from j to i
+  const Vec3 n = d * (1.0 / dist);  // from j to i
   const double gap = dist - contact;
   const double r_star = g.radius_i * g.radius_j / contact;
   const double m_star = g.mass_i * g.mass_j / (g.mass_i + g.mass_j);

@@ -37,8 +37,15 @@ struct ShearBox {
       d.y() += ly;
       d.x() += shear_offset;
     }
-    d.x() -= length.x() * std::nearbyint(d.x() / length.x());
-    d.z() -= length.z() * std::nearbyint(d.z() / length.z());
+    // Separations of wrapped positions lie within one period (two in x after the y shift).
+    const double lx = length.x(), lz = length.z();
+    while (d.x() > 0.5 * lx) d.x() -= lx;
+    while (d.x() < -0.5 * lx) d.x() += lx;
+    if (d.z() > 0.5 * lz) {
+      d.z() -= lz;
+    } else if (d.z() < -0.5 * lz) {
+      d.z() += lz;
+    }
     return d;
   }
 

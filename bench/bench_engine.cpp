@@ -1,0 +1,66 @@
+// Particle-steps per second of the engine on the dense dry sheared box (and with effects on).
+// Counters: particle_steps_per_s (the figure of merit), pairs_per_particle, contacts per grain.
+#include <benchmark/benchmark.h>
+
+#include "sheared_box.hpp"
+
+namespace {
+
+using meniscus::bench::BoxSpec;
+
+void run(benchmark::State& state, BoxSpec spec) {
+  auto engine = meniscus::bench::make_sheared_box(spec);
+  const auto n = engine->particles().size();
+  const std::uint64_t steps = std::max<std::uint64_t>(20, 4'000'000 / n);
+  for (auto _ : state) engine->advance(steps);
+  const auto m = engine->measure();
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(n * steps) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["threads"] = spec.threads;
+  state.counters["pairs_per_particle"] = m.pairs_per_grain;
+  state.counters["contacts_per_particle"] = m.coordination;
+}
+
+// N = 1000 tiles^3 ... : 1000, 8000 and 64000 from a 1000-grain cell; 4000 and 16000 from 500
+// and 2000 grains tiled 2x2x2.
+void dry(benchmark::State& state) {
+  BoxSpec spec;
+  const int n = static_cast<int>(state.range(0));
+  spec.threads = static_cast<int>(state.range(1));
+  if (n == 1000) { spec.base_grains = 1000; spec.tiles = 1; }
+  if (n == 4000) { spec.base_grains = 500; spec.tiles = 2; }
+  if (n == 16000) { spec.base_grains = 2000; spec.tiles = 2; }
+  if (n == 64000) { spec.base_grains = 1000; spec.tiles = 4; }
+  run(state, spec);
+}
+
+void effects(benchmark::State& state) {
+  BoxSpec spec;
+  spec.base_grains = 500;
+  spec.tiles = 2;  // N = 4000
+  spec.threads = 1;
+  switch (state.range(0)) {
+    case 0: break;
+    case 1: spec.effects.capillary = true; break;
+    case 2: spec.effects.capillary = true; spec.effects.viscous_bridge = true; break;
+    case 3: spec.effects.rolling_resistance = true; break;
+  }
+  static const char* names[] = {"dry", "capillary", "capillary+viscous_bridge",
+                                "rolling_resistance"};
+  state.SetLabel(names[state.range(0)]);
+  run(state, spec);
+}
+
+}  // namespace
+
+BENCHMARK(dry)
+    ->ArgsProduct({{1000, 4000, 16000, 64000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(effects)->DenseRange(0, 3)->ArgNames({"effects"})->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MinTime(2.0);
+
+BENCHMARK_MAIN();

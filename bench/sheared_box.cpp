@@ -1,0 +1,89 @@
+#include "sheared_box.hpp"
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "meniscus/dem/capillary.hpp"
+#include "meniscus/dem/packing.hpp"
+#include "meniscus/dem/restitution.hpp"
+
+namespace meniscus::bench {
+
+dem::EngineParams benchmark_params(const BoxSpec& spec) {
+  dem::EngineParams p;
+  p.grains = {spec.base_grains * static_cast<std::uint32_t>(spec.tiles * spec.tiles * spec.tiles),
+              0.0005, 0.0, 1050};
+  p.grains.polydispersity = 0.2 / std::sqrt(12.0);  // uniform in [0.45, 0.55] mm
+  p.contact.young_modulus_pa = 1.14e8;               // kappa ~ 1e4 at ~130 Pa
+  p.contact.poisson_ratio = 0.35;
+  p.contact.friction = 0.09;
+  p.contact.damping_ratio = dem::hertz_damping_ratio(0.5);
+  p.shear.mode = dem::CellMode::kVolume;
+  p.shear.shear_rate_per_s = 50;
+  p.shear.solid_fraction = spec.solid_fraction;
+  p.shear.normal_stress_pa = 1000;  // scale of the preparation's compression rate only
+  p.integration.timestep_s = 1e-6;
+  p.integration.skin_m = 0.1 * 0.0005;
+  p.integration.threads = spec.threads;
+  if (spec.effects.capillary) {
+    const double d = 0.0005;
+    p.effects.capillary = dem::CapillaryParams{0.0206, 3 * 3.14159265358979 / 180,
+                                               2 * 0.03 * (3.14159265358979 * d * d * d / 6) / 6,
+                                               dem::CapillaryLaw::kMaugis};
+  }
+  if (spec.effects.viscous_bridge) p.effects.viscous_bridge = dem::ViscousBridgeParams{0.05, 5e-7};
+  if (spec.effects.rolling_resistance) p.effects.rolling_resistance = dem::RollingParams{0.05};
+  return p;
+}
+
+namespace {
+
+// Compress the base cell to the target solid fraction and shear it a little.
+dem::Packing prepared_base(const BoxSpec& spec) {
+  BoxSpec base = spec;
+  base.tiles = 1;
+  dem::EngineParams p = benchmark_params(base);
+  dem::Packing start = dem::random_packing(p.grains, 0.3, 7);
+  auto engine = dem::make_engine(p, std::move(start.grains), start.box);
+  engine->set_phase(dem::Phase::kPreparation);
+  while (engine->measure().solid_fraction < spec.solid_fraction * (1 - 1e-9)) engine->advance(200);
+  engine->advance(2000);
+  return {engine->particles(), engine->box()};
+}
+
+}  // namespace
+
+std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec) {
+  dem::Packing base = prepared_base(spec);
+  base.box.shear_offset = 0;  // unsheared: the base cell tiles seamlessly
+  base.box.strain_rate.setZero();
+  const int k = spec.tiles;
+  const std::size_t n0 = base.grains.size();
+  dem::Particles tiled;
+  tiled.resize(n0 * k * k * k);
+  std::size_t at = 0;
+  for (int ix = 0; ix < k; ++ix)
+    for (int iy = 0; iy < k; ++iy)
+      for (int iz = 0; iz < k; ++iz)
+        for (std::size_t i = 0; i < n0; ++i, ++at) {
+          const dem::Vec3 shift(ix * base.box.length.x(), iy * base.box.length.y(),
+                                iz * base.box.length.z());
+          tiled.position[at] = base.grains.position[i] + shift;
+          tiled.velocity[at] = base.grains.velocity[i];
+          tiled.radius[at] = base.grains.radius[i];
+          tiled.mass[at] = base.grains.mass[i];
+          tiled.id[at] = static_cast<std::uint32_t>(at);
+        }
+  dem::ShearBox box = base.box;
+  box.length *= k;
+  auto engine = dem::make_engine(benchmark_params(spec), std::move(tiled), box);
+  engine->set_phase(dem::Phase::kShear);
+  engine->set_shear_rate(50);
+  const auto warm_steps = static_cast<std::uint64_t>(0.05 / (50 * 1e-6));
+  engine->advance(warm_steps);
+  return engine;
+}
+
+}  // namespace meniscus::bench

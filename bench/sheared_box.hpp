@@ -1,0 +1,26 @@
+#pragma once
+// The benchmark state: a dense dry sheared box at constant volume (phi = 0.615, 50 1/s, Hertz-
+// Mindlin, mu = 0.09, d 0.45-0.55 mm, dt = 1e-6 s, skin 0.1 d), the scene that bench/lammps runs
+// too. Large boxes are tiled from a prepared small one so that setting up N = 64000 costs seconds.
+#include <cstdint>
+#include <memory>
+
+#include "meniscus/dem/effect_set.hpp"
+#include "meniscus/dem/engine.hpp"
+
+namespace meniscus::bench {
+
+struct BoxSpec {
+  std::uint32_t base_grains = 1000;  // grains of the prepared cell that is tiled
+  int tiles = 1;                     // copies per direction: N = base_grains * tiles^3
+  int threads = 1;
+  double solid_fraction = 0.615;
+  dem::EffectSet effects{};
+};
+
+dem::EngineParams benchmark_params(const BoxSpec& spec);
+
+// A sheared engine in steady flow (warmed up over a strain of 0.05).
+std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec);
+
+}  // namespace meniscus::bench
