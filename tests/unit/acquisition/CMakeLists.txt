@@ -3,6 +3,8 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
     test_support.cpp
     annular_log_test.cpp
     bad_inputs_test.cpp
+    encodings_test.cpp
+    follower_test.cpp
     layouts_test.cpp
     real_files_test.cpp
     units_test.cpp
