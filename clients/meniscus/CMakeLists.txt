@@ -5,5 +5,13 @@ add_executable(meniscus
   main.cpp
   cmd_run.cpp
   progress_bar.cpp
+  cmd_submit.cpp
+  cmd_watch.cpp
+  cmd_jobs.cpp
+  cmd_result.cpp
+  cmd_cancel.cpp
+  client_common.cpp
+  client_watch.cpp
 )
 target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
+target_link_libraries(meniscus PRIVATE meniscus::bus)

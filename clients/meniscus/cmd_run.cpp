@@ -23,6 +23,7 @@ struct RunArgs {
   std::string out = "out";
   int threads = 1;
   bool quiet = false;
+  bool energy_audit = false;
 };
 
 void write_outputs(const std::filesystem::path& dir, const runner::RunResult& result) {
@@ -37,6 +38,7 @@ int run(const RunArgs& args) {
   ProgressPrinter printer(terminal);
   runner::RunOptions options;
   options.threads = args.threads;
+  options.energy_audit = args.energy_audit;
   options.progress_interval_s = terminal ? 0.25 : 5.0;
   if (!args.quiet) options.on_progress = [&](const runner::Progress& p) { printer.update(p); };
   try {
@@ -76,6 +78,8 @@ void register_run(CLI::App& app, Context& context) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress output");
+  cmd->add_flag("--energy-audit", args->energy_audit,
+                "book the energy balance of the sheared run (slower; for stability checks)");
   cmd->callback([args, &context] { context.exit_code = run(*args); });
 }
 

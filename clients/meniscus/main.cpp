@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
 
   meniscus::cli::Context context;
   meniscus::cli::register_run(app, context);
+  meniscus::cli::register_submit(app, context);
+  meniscus::cli::register_watch(app, context);
+  meniscus::cli::register_jobs(app, context);
+  meniscus::cli::register_result(app, context);
+  meniscus::cli::register_cancel(app, context);
 
   try {
     app.parse(argc, argv);

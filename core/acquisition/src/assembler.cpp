@@ -130,9 +130,39 @@ std::size_t ExportAssembler::open_block(const BlockSpec& spec) {
     block.columns.push_back(std::move(column));
   }
   layout.text_warned.assign(block.columns.size(), false);
+  if (retain_points_ && spec.declared_points) {
+    constexpr std::size_t max_reserved = 1'000'000;  // the count comes from the file: bound it
+    block.points.reserve(std::min(*spec.declared_points, max_reserved));
+  }
+  infer_channels_from_units(block, spec);
   document_.blocks.push_back(std::move(block));
   layouts_.push_back(std::move(layout));
   return document_.blocks.size() - 1;
+}
+
+void ExportAssembler::infer_channels_from_units(Block& block, const BlockSpec& spec) {
+  // A torque or a force unit says what an unrecognised label means (a template in another
+  // language, a renamed column), when it is the block's only such column.
+  for (const auto& [channel, dimension] :
+       {std::pair{Channel::torque, Dimension::torque},
+        std::pair{Channel::normal_force, Dimension::force}}) {
+    if (block.has(channel)) continue;
+    Column* only = nullptr;
+    std::size_t candidates = 0;
+    for (Column& column : block.columns) {
+      if (column.channel != Channel::other || column.unit.empty()) continue;
+      const auto unit = parse_unit(column.unit);
+      if (unit && unit->dimension == dimension) {
+        only = &column;
+        ++candidates;
+      }
+    }
+    if (candidates != 1) continue;
+    only->channel = channel;
+    warn(spec.units_line != 0 ? spec.units_line : spec.header_line, only->file_column,
+         "column '" + only->label + "' read as " + std::string(to_string(channel)) +
+             " from its unit '" + only->unit + "'");
+  }
 }
 
 void ExportAssembler::close_block(bool at_end) {

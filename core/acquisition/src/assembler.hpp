@@ -76,6 +76,7 @@ class ExportAssembler {
   };
 
   Column make_column(const ColumnSpec& spec, const BlockSpec& block);
+  void infer_channels_from_units(Block& block, const BlockSpec& spec);
   void close_block(bool at_end);
   void flush(bool end_of_input);
   void convert(const PendingRow& row);

@@ -63,6 +63,15 @@ void Pipeline::start_reader(Format format) {
 }
 
 void Pipeline::feed(std::string_view bytes) {
+  // Slices keep the working set small: a whole file in one call is then as fast as a follower's
+  // small chunks, and gives the same result.
+  constexpr std::size_t slice_bytes = 64 * 1024;
+  for (std::size_t at = 0; at < bytes.size(); at += slice_bytes) {
+    feed_slice(bytes.substr(at, slice_bytes));
+  }
+}
+
+void Pipeline::feed_slice(std::string_view bytes) {
   const std::string text = decoder_.feed(bytes, splitter_.next_line_number());
   if (assembler_.document().encoding == Encoding::unknown && decoder_.decided()) {
     assembler_.document().encoding = decoder_.encoding();

@@ -29,6 +29,7 @@ class Pipeline {
   const Export& document() { return assembler_.document(); }
 
  private:
+  void feed_slice(std::string_view bytes);
   void take_lines(std::vector<text::Line>& lines);
   void check_text(text::Line& line);
   void handle(text::Line line);

@@ -1,5 +1,6 @@
 #include "meniscus/bus/client.hpp"
 
+#include <pwd.h>
 #include <unistd.h>
 
 #include <array>
@@ -8,20 +9,8 @@
 #include <zmq_addon.hpp>
 
 namespace meniscus::bus {
-namespace {
-
-std::string describe(const v1::Error& error) {
-  std::string text = error.message();
-  if (!error.field().empty() && text.find(error.field()) == std::string::npos) {
-    text = error.field() + ": " + text;
-  }
-  return text;
-}
-
-}  // namespace
-
 RequestError::RequestError(v1::Error error)
-    : std::runtime_error(describe(error)), error_(std::move(error)) {}
+    : std::runtime_error(error.message()), error_(std::move(error)) {}
 
 Client::Client(ClientOptions options) : options_(std::move(options)), context_(1) {
   if (options_.client_name.empty()) options_.client_name = default_client_name();
@@ -156,6 +145,10 @@ std::string new_request_id() {
 
 std::string default_client_name() {
   const char* user = std::getenv("USER");
+  if (user == nullptr || *user == '\0') {
+    const passwd* entry = getpwuid(getuid());
+    user = entry != nullptr ? entry->pw_name : nullptr;
+  }
   std::array<char, 256> host{};
   if (gethostname(host.data(), host.size() - 1) != 0) host[0] = '\0';
   return std::string(user != nullptr && *user != '\0' ? user : "unknown") + "@" +

@@ -20,6 +20,10 @@ constexpr std::array kSupported = {
     EffectSet{.capillary = true, .viscous_bridge = true, .rolling_resistance = false},
     EffectSet{.capillary = true, .viscous_bridge = false, .rolling_resistance = true},
     EffectSet{.capillary = true, .viscous_bridge = true, .rolling_resistance = true},
+    // Energy book-keeping for the stability checks (not for production runs).
+    EffectSet{.energy_audit = true},
+    EffectSet{.capillary = true, .energy_audit = true},
+    EffectSet{.capillary = true, .viscous_bridge = true, .energy_audit = true},
 };
 
 template <std::size_t I>
@@ -27,7 +31,7 @@ std::unique_ptr<Engine> make_from_row(EffectSet wanted, const EngineParams& para
                                       Particles& grains, const ShearBox& box) {
   if constexpr (I == kSupported.size()) {
     throw InputError("effects", "this combination of effects is not supported (viscous_bridge "
-                                "requires capillary)");
+                                "requires capillary; the energy audit has no rolling resistance)");
   } else {
     if (wanted == kSupported[I])
       return std::make_unique<ShearEngine<kSupported[I]>>(params, std::move(grains), box);
@@ -84,10 +88,12 @@ std::vector<std::string> names_of(EffectSet effects) {
   return names;
 }
 
-std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains, ShearBox box) {
+std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains, ShearBox box,
+                                    bool energy_audit) {
   const EffectSet wanted{.capillary = params.effects.capillary.has_value(),
                          .viscous_bridge = params.effects.viscous_bridge.has_value(),
-                         .rolling_resistance = params.effects.rolling_resistance.has_value()};
+                         .rolling_resistance = params.effects.rolling_resistance.has_value(),
+                         .energy_audit = energy_audit};
   if (grains.size() != params.grains.count)
     throw InputError("grains.count", "the packing does not hold grains.count grains");
   if (!(params.integration.timestep_s > 0)) throw InputError("run.timestep_s", "must be > 0");

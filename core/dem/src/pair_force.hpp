@@ -55,7 +55,12 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   if constexpr (E.capillary) apart = apart && !history.bonded;
   if (apart) {
     // Most listed pairs are apart: reset only what an earlier contact left behind.
-    if (history.tangential_stiffness != 0) history = PairHistory<E>{};
+    if (history.tangential_stiffness != 0) {
+      if constexpr (E.energy_audit)
+        tally.dissipated_j +=
+            history.tangential_force.squaredNorm() / (2 * history.tangential_stiffness);
+      history = PairHistory<E>{};
+    }
     out = PairOutput<E>{};
     return;
   }
@@ -70,11 +75,16 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   if constexpr (E.capillary) {
     if (!touching) {
       // A bonded pair apart: the bridge acts until the rupture distance, then is gone.
-      const CapillaryPairForce f = capillary_pair_force<E>(k, r_star, gap, v_n);
+      const CapillaryPairForce f = capillary_pair_force<E>(k, r_star, m_star, gap, v_n);
       if (!f.intact) {
         history = PairHistory<E>{};
         out = PairOutput<E>{};
         return;
+      }
+      if constexpr (E.energy_audit) {
+        if (history.tangential_stiffness > 0)  // the spring of the lost contact
+          tally.dissipated_j +=
+              history.tangential_force.squaredNorm() / (2 * history.tangential_stiffness);
       }
       history.tangential_force.setZero();
       history.tangential_stiffness = 0;
@@ -82,7 +92,17 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
       out = PairOutput<E>{};
       out.force = f.normal * n;
       tally.contact_stress.add_outer(out.force, d);
+      if constexpr (E.energy_audit) tally.dissipated_j += f.viscous_coefficient * v_n * v_n * k.dt;
       return;
+    }
+    if constexpr (E.energy_audit) {
+      // Forming a bridge releases its binding energy (the hysteresis of the rheology).
+      if (!history.bonded) {
+        const double f0 = k.surface_tension_cos * 4.0 * kPi * r_star;
+        tally.dissipated_j -= capillary::bridge_energy(k.law, f0, r_star, k.bridge_volume, 0.0,
+                                                       k.rupture_distance) +
+                              f0 * gap;
+      }
     }
     history.bonded = 1;  // contact forms (or keeps) the bridge
   }
@@ -91,14 +111,22 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   const double overlap = -gap;
   const double k_n = 2.0 * k.effective_modulus * std::sqrt(r_star * overlap);
   const double f_hertz = (2.0 / 3.0) * k_n * overlap;
-  double f_normal = f_hertz - k.two_zeta * std::sqrt(m_star * k_n) * v_n;
+  const double damping = k.two_zeta * std::sqrt(m_star * k_n);
+  double f_normal = f_hertz - damping * v_n;
+  if constexpr (E.energy_audit) tally.dissipated_j += damping * v_n * v_n * k.dt;
   if constexpr (E.capillary) f_normal -= k.surface_tension_cos * 4.0 * kPi * r_star;  // -F0
 
   // Tangential: incremental Mindlin spring carried with the contact, Coulomb cap on F_H.
   const Vec3 v_contact = v_rel - (g.radius_i * w_i + g.radius_j * w_j).cross(n);
   const Vec3 v_t = v_contact - n * v_contact.dot(n);
   Vec3& f_t = history.tangential_force;
+  [[maybe_unused]] double spring_energy_before = 0;
+  if constexpr (E.energy_audit) {
+    if (history.tangential_stiffness > 0)
+      spring_energy_before = f_t.squaredNorm() / (2 * history.tangential_stiffness);
+  }
   carry_onto_plane(f_t, n);
+  [[maybe_unused]] const Vec3 f_t_before = f_t;
   const double k_t = k.tangential_ratio * k_n;
   if (k_t < history.tangential_stiffness) f_t *= k_t / history.tangential_stiffness;
   history.tangential_stiffness = k_t;
@@ -106,6 +134,11 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   const double cap = k.friction * f_hertz;
   const double f_t2 = f_t.squaredNorm();
   if (f_t2 > cap * cap) f_t *= cap / std::sqrt(f_t2);
+  if constexpr (E.energy_audit) {
+    // Work the grains do on the spring minus what it stores: sliding (and unloading) losses.
+    const double work = -0.5 * (f_t_before + f_t).dot(v_t) * k.dt;
+    tally.dissipated_j += work - (f_t.squaredNorm() / (2 * k_t) - spring_energy_before);
+  }
 
   out.force = f_normal * n + f_t;
   out.normal_cross_tangential = n.cross(f_t);

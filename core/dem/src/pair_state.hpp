@@ -52,6 +52,7 @@ struct PairTally {
   Tensor3 contact_stress;  // sum f_ij (x) r_ij [N m]
   double max_overlap = 0;  // [m]
   bool overlap_too_large = false;
+  double dissipated_j = 0;  // this step's dissipation (energy audit only) [J]
 };
 
 }  // namespace meniscus::dem

@@ -69,6 +69,7 @@ class ShearEngine final : public Engine {
   void set_shear_rate(double rate) override { shear_rate_ = rate; }
 
   Measurement measure() const override;
+  EnergyReport energy() const override;
   void reset_averages() override {
     stress_sum_ = Tensor3{};
     steps_averaged_ = 0;
@@ -91,12 +92,27 @@ class ShearEngine final : public Engine {
 
   void step() {
     box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
+    [[maybe_unused]] const ShearBox during = box_;  // the gradient G applied in this step
+    [[maybe_unused]] const Tensor3 stress_before = step_stress_;
     kick();
     drift();
     if (needs_rebuild()) rebuild();
     compute_forces();
     kick();
     control();
+    if constexpr (E.energy_audit) {
+      if (phase_ == Phase::kShear) {
+        // -V sigma : G dt, trapezoidal in the stress; G_xy = gamma_dot, G_aa = dilation rates.
+        auto power = [&](const Tensor3& s) {
+          return -box_.volume() * (s(0, 1) * during.shear_rate +
+                                   s(0, 0) * during.strain_rate.x() +
+                                   s(1, 1) * during.strain_rate.y() +
+                                   s(2, 2) * during.strain_rate.z());
+        };
+        boundary_work_j_ += 0.5 * (power(stress_before) + power(step_stress_)) * dt_;
+        dissipated_j_ += step_dissipated_j_;
+      }
+    }
     clock_.step += 1;
     clock_.time_s += dt_;
     clock_.strain += box_.shear_rate * dt_;
@@ -186,6 +202,9 @@ class ShearEngine final : public Engine {
   std::uint64_t steps_averaged_ = 0;
   double max_overlap_ = 0;
   bool overlap_too_large_ = false;
+  double step_dissipated_j_ = 0;
+  double boundary_work_j_ = 0;  // summed over the sheared phase (energy audit)
+  double dissipated_j_ = 0;
 };
 
 template <EffectSet E>
@@ -270,7 +289,9 @@ void ShearEngine<E>::compute_forces() {
     grains_.torque[i] = -grains_.radius[i] * arm + roll;
   }
   Tensor3 contact;
+  step_dissipated_j_ = 0;
   for (const PairTally& t : tallies_) {
+    step_dissipated_j_ += t.dissipated_j;
     contact += t.contact_stress;
     max_overlap_ = std::max(max_overlap_, t.max_overlap);
     overlap_too_large_ = overlap_too_large_ || t.overlap_too_large;
@@ -374,6 +395,45 @@ Measurement ShearEngine<E>::measure() const {
 }
 
 template <EffectSet E>
+EnergyReport ShearEngine<E>::energy() const {
+  EnergyReport e;
+  const std::size_t n = grains_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    e.kinetic_j += 0.5 * grains_.mass[i] * grains_.velocity[i].squaredNorm() +
+                   0.5 / grains_.inverse_inertia(i) * grains_.angular_velocity[i].squaredNorm();
+  }
+  const double e_star = constants_.effective_modulus;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
+      const double contact = grains_.radius[i] + grains_.radius[j];
+      const double r_star = grains_.radius[i] * grains_.radius[j] / contact;
+      const double gap = d.norm() - contact;
+      if (gap < 0) {
+        e.elastic_normal_j += 8.0 / 15.0 * e_star * std::sqrt(r_star) * std::pow(-gap, 2.5);
+      }
+      const PairHistory<E>& h = history_[k];
+      if (h.tangential_stiffness > 0)
+        e.elastic_tangential_j += h.tangential_force.squaredNorm() / (2 * h.tangential_stiffness);
+      if constexpr (E.capillary) {
+        if (h.bonded && gap <= constants_.rupture_distance) {
+          const double f0 = constants_.surface_tension_cos * 4.0 * kPi * r_star;
+          e.capillary_j += capillary::bridge_energy(constants_.law, f0, r_star,
+                                                    constants_.bridge_volume, std::max(gap, 0.0),
+                                                    constants_.rupture_distance) +
+                           (gap < 0 ? f0 * gap : 0.0);
+        }
+      }
+    }
+  }
+  e.audited = E.energy_audit;
+  e.boundary_work_j = boundary_work_j_;
+  e.dissipated_j = dissipated_j_;
+  return e;
+}
+
+template <EffectSet E>
 std::string ShearEngine<E>::save() const {
   BinaryWriter w;
   w.put_string("meniscus-engine-checkpoint-v1");
@@ -403,6 +463,8 @@ std::string ShearEngine<E>::save() const {
   w.put(stress_sum_);
   w.put(steps_averaged_);
   w.put(max_overlap_);
+  w.put(boundary_work_j_);
+  w.put(dissipated_j_);
   return w.take();
 }
 
@@ -438,6 +500,8 @@ void ShearEngine<E>::load(const std::string& bytes) {
   stress_sum_ = r.get<Tensor3>();
   steps_averaged_ = r.get<std::uint64_t>();
   max_overlap_ = r.get<double>();
+  boundary_work_j_ = r.get<double>();
+  dissipated_j_ = r.get<double>();
   if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
     throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");

@@ -24,6 +24,7 @@ std::string save_run_state(const std::string& scene_bytes, const RunState& s,
   w.put(s.cpu_s);
   w.put(s.preparation_solid_fraction);
   w.put(s.max_overlap_over_d);
+  w.put(s.stored_energy_at_shear_start_j);
   w.put_vector(s.series);
   w.put_vector(s.extras);
   w.put_string(engine_bytes);
@@ -45,6 +46,7 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
     s.cpu_s = r.get<double>();
     s.preparation_solid_fraction = r.get<double>();
     s.max_overlap_over_d = r.get<double>();
+    s.stored_energy_at_shear_start_j = r.get<double>();
     r.get_vector(s.series);
     r.get_vector(s.extras);
     engine_bytes = r.get_string();

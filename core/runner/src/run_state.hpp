@@ -27,6 +27,7 @@ struct RunState {
   double cpu_s = 0;
   double preparation_solid_fraction = 0;
   double max_overlap_over_d = 0;  // over the sheared run
+  double stored_energy_at_shear_start_j = 0;
   std::vector<SeriesRow> series;
   std::vector<SampleExtras> extras;
 };

@@ -51,7 +51,8 @@ class Run {
       : options_(options), plan_(scene::plan_run(scene, options.threads)), key_(scene_key(scene)) {
     dem::Packing packing = dem::random_packing(
         plan_.engine.grains, plan_.engine.preparation.initial_solid_fraction, plan_.seed);
-    engine_ = dem::make_engine(plan_.engine, std::move(packing.grains), packing.box);
+    engine_ = dem::make_engine(plan_.engine, std::move(packing.grains), packing.box,
+                               options.energy_audit);
     if (options.resume_from) {
       std::string engine_bytes;
       load_run_state(*options.resume_from, key_, state_, engine_bytes);
@@ -119,6 +120,7 @@ class Run {
     engine_->set_phase(dem::Phase::kShear);
     engine_->set_shear_rate(plan_.shear_rate_per_s);
     engine_->reset_averages();
+    state_.stored_energy_at_shear_start_j = engine_->energy().stored_j();
     spdlog::info("prepared in {} steps ({:.2f} s): solid fraction {:.4f}", state_.prep_steps,
                  state_.prep_wall_s, state_.preparation_solid_fraction);
     return std::nullopt;
@@ -273,6 +275,14 @@ RunResult Run::finish(const std::string& status) {
   if (plan_.capillary_force_n) s.set_capillary_force_n(*plan_.capillary_force_n);
   if (plan_.rupture_distance_m)
     s.set_rupture_distance_over_d(*plan_.rupture_distance_m / plan_.engine.grains.diameter_m);
+  if (const dem::EnergyReport e = engine_->energy(); e.audited && state_.shearing) {
+    const double change = e.stored_j() - state_.stored_energy_at_shear_start_j;
+    s.set_energy_boundary_work_j(e.boundary_work_j);
+    s.set_energy_dissipated_j(e.dissipated_j);
+    s.set_energy_stored_change_j(change);
+    s.set_energy_balance_error(
+        std::abs(e.boundary_work_j - e.dissipated_j - change) / std::abs(e.boundary_work_j));
+  }
 
   auto column = [&](auto get) {
     std::vector<double> v(n);

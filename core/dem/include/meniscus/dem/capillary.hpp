@@ -38,4 +38,23 @@ inline double bridge_force(CapillaryLaw law, double f0, double r_star, double vo
                                        : maugis_force(f0, r_star, volume_m3, gap_m);
 }
 
+// Potential energy of a bonded bridge at gap h (0 <= h <= D0), zero at rupture: U(h) = -int_h^D0 F.
+// Maugis: int (1 - h / sqrt(h^2 + a^2)) dh = h - sqrt(h^2 + a^2), a^2 = 2 V / (pi R).
+// Willett: int ds / (1 + 1.05 s + 2.5 s^2) = (2 / q) atan((5 s + 1.05) / q), q = sqrt(10 - 1.05^2).
+inline double bridge_energy(CapillaryLaw law, double f0, double r_star, double volume_m3,
+                            double gap_m, double rupture_m) {
+  const double radius = 2.0 * r_star;
+  if (law == CapillaryLaw::kWillett) {
+    const double scale = std::sqrt(volume_m3 / radius);  // h = s * scale
+    const double q = std::sqrt(10.0 - 1.05 * 1.05);
+    auto antiderivative = [&](double h) {
+      return 2.0 / q * std::atan((5.0 * h / scale + 1.05) / q) * scale;
+    };
+    return -f0 * (antiderivative(rupture_m) - antiderivative(gap_m));
+  }
+  const double a2 = 2.0 * volume_m3 / (kPi * radius);
+  auto antiderivative = [&](double h) { return h - std::sqrt(h * h + a2); };
+  return -f0 * (antiderivative(rupture_m) - antiderivative(gap_m));
+}
+
 }  // namespace meniscus::dem::capillary

@@ -8,6 +8,9 @@ struct EffectSet {
   bool capillary = false;
   bool viscous_bridge = false;
   bool rolling_resistance = false;
+  // Not physics: book-keeping of the energy dissipated in each contact, for the energy-balance
+  // checks of the hard cases. Off in production runs, so they do not pay for it.
+  bool energy_audit = false;
   constexpr bool operator==(const EffectSet&) const = default;
 };
 

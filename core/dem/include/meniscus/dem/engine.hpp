@@ -35,6 +35,22 @@ struct Measurement {
   std::uint64_t steps_averaged = 0;
 };
 
+// Energies of the grains (fluctuations) and of their contacts, and, with the energy audit compiled
+// in, the work the deforming cell has done on them and what the contacts dissipated, both summed
+// over the sheared phase. Balance: boundary work = dissipated + change of stored.
+struct EnergyReport {
+  double kinetic_j = 0;             // translational (u) + rotational
+  double elastic_normal_j = 0;      // Hertz, 8/15 E* sqrt(R*) delta^(5/2) = 2/5 F_H delta
+  double elastic_tangential_j = 0;  // Mindlin springs, |F_t|^2 / (2 k_t)
+  double capillary_j = 0;           // bonded bridges, zero at rupture
+  double boundary_work_j = 0;       // -V sigma : G dt, summed
+  double dissipated_j = 0;          // damping, sliding, bridge formation, viscous, summed
+  bool audited = false;             // boundary_work_j and dissipated_j are meaningful
+  double stored_j() const {
+    return kinetic_j + elastic_normal_j + elastic_tangential_j + capillary_j;
+  }
+};
+
 // Where the engine stands in time.
 struct Clock {
   std::uint64_t step = 0;
@@ -55,6 +71,7 @@ class Engine {
   virtual void set_shear_rate(double shear_rate_per_s) = 0;
 
   virtual Measurement measure() const = 0;
+  virtual EnergyReport energy() const = 0;
   virtual void reset_averages() = 0;
 
   virtual const Clock& clock() const = 0;
@@ -72,8 +89,10 @@ class Engine {
   virtual void load(const std::string& bytes) = 0;
 };
 
-// Throws meniscus::InputError when the effect combination is not in the table.
-std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains, ShearBox box);
+// Throws meniscus::InputError when the effect combination is not in the table. energy_audit
+// selects the instantiation that books dissipation (slower; for checks, not production).
+std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains, ShearBox box,
+                                    bool energy_audit = false);
 
 // The supported combinations, for documentation and tests.
 std::vector<EffectSet> supported_effect_sets();

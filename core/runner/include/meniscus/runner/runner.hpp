@@ -55,6 +55,8 @@ struct RunOptions {
   std::optional<std::string> resume_from;
   // Stop (and checkpoint) after this many steps of the sheared run: for tests of resumption.
   std::optional<std::uint64_t> stop_after_steps;
+  // Book the energy balance of the sheared run (a slower instantiation of the engine).
+  bool energy_audit = false;
 };
 
 struct RunResult {

@@ -1,0 +1,61 @@
+#include "client_common.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+#include "meniscus/common/error.hpp"
+
+namespace meniscus::cli {
+
+void add_api_options(CLI::App& command, ApiOptions& options, bool with_events) {
+  command.add_option("--api", options.api, "meniscusd request endpoint")->capture_default_str();
+  command.add_option("--timeout", options.timeout_s, "seconds to wait for each reply")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 3600.0));
+  if (with_events) {
+    command.add_option("--events", options.events,
+                       "meniscusd event endpoint (default: --api with the next port)");
+  }
+}
+
+bus::Client make_client(const ApiOptions& options) {
+  bus::ClientOptions client;
+  client.endpoint = options.api;
+  client.timeout = std::chrono::milliseconds(std::lround(options.timeout_s * 1000));
+  return bus::Client(client);
+}
+
+std::string events_endpoint(const ApiOptions& options) {
+  if (!options.events.empty()) return options.events;
+  // tcp://HOST:PORT -> tcp://HOST:PORT+1, as the daemon's defaults pair them.
+  const auto colon = options.api.rfind(':');
+  int port = 0;
+  if (options.api.starts_with("tcp://") && colon != std::string::npos) {
+    const char* begin = options.api.data() + colon + 1;
+    const char* end = options.api.data() + options.api.size();
+    const auto [last, error] = std::from_chars(begin, end, port);
+    if (error == std::errc() && last == end && port > 0 && port < 65535) {
+      return options.api.substr(0, colon + 1) + std::to_string(port + 1);
+    }
+  }
+  return bus::kDefaultEventsEndpoint;
+}
+
+int run_client_command(const std::string& name, const std::function<int()>& body) {
+  const std::string prefix = "meniscus " + name + ": ";
+  try {
+    return body();
+  } catch (const bus::RequestError& e) {
+    std::cerr << prefix << e.what() << "\n";
+    return e.error().code() == v1::Error::INVALID_ARGUMENT ? 2 : 1;
+  } catch (const InputError& e) {
+    std::cerr << prefix << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << prefix << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace meniscus::cli

@@ -1,0 +1,29 @@
+#pragma once
+// What the daemon subcommands (submit, watch, jobs, result, cancel) share: the --api option, the
+// client, job ids and the mapping of failures to one line and an exit code.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "meniscus/bus/client.hpp"
+
+namespace meniscus::cli {
+
+struct ApiOptions {
+  std::string api = bus::kDefaultApiEndpoint;
+  std::string events;  // empty: the api endpoint with the next port (the daemon's default pairing)
+  double timeout_s = 5;
+};
+
+// --api and --timeout; with `with_events`, --events too.
+void add_api_options(CLI::App& command, ApiOptions& options, bool with_events = false);
+
+bus::Client make_client(const ApiOptions& options);
+std::string events_endpoint(const ApiOptions& options);
+
+// Runs `body` and turns what it throws into one line on stderr ("meniscus NAME: ...") and an exit
+// code: 2 for bad input (a scene, an invalid argument), 1 for anything else.
+int run_client_command(const std::string& name, const std::function<int()>& body);
+
+}  // namespace meniscus::cli
