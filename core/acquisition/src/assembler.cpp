@@ -143,9 +143,8 @@ std::size_t ExportAssembler::open_block(const BlockSpec& spec) {
 void ExportAssembler::infer_channels_from_units(Block& block, const BlockSpec& spec) {
   // A torque or a force unit says what an unrecognised label means (a template in another
   // language, a renamed column), when it is the block's only such column.
-  for (const auto& [channel, dimension] :
-       {std::pair{Channel::torque, Dimension::torque},
-        std::pair{Channel::normal_force, Dimension::force}}) {
+  for (const auto& [channel, dimension] : {std::pair{Channel::torque, Dimension::torque},
+                                           std::pair{Channel::normal_force, Dimension::force}}) {
     if (block.has(channel)) continue;
     Column* only = nullptr;
     std::size_t candidates = 0;

@@ -6,6 +6,7 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
     encodings_test.cpp
     follower_test.cpp
     layouts_test.cpp
+    mutation_test.cpp
     real_files_test.cpp
     units_test.cpp
   LIBS meniscus::acquisition)

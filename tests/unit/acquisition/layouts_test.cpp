@@ -244,3 +244,20 @@ TEST(Layouts, MappedCsv) {
   expect_same_si_values(parsed);
   EXPECT_EQ(parsed.blocks[3].name, "4");
 }
+
+TEST(Layouts, UnknownLabelsReadFromTheirUnits) {
+  // A Spanish template: "Par" and "Fuerza normal" are not in the label tables, their units are.
+  const std::string text =
+      "Action Name;Tiempo(s);Time (action)(s);Par(mN m);Fuerza normal(N);Gap(mm);"
+      "Angular displacement(rad)\n"
+      "Paso 1;0,5;0,5;4,2;2,95;9,7;0,026\nPaso 1;1,0;1,0;8,0;2,96;9,7;0,052\n";
+  const auto parsed = acquisition::parse_export(text, "es.csv");
+  const auto& block = parsed.blocks[0];
+  ASSERT_TRUE(block.has(Channel::torque));
+  EXPECT_EQ(block.columns[*block.find(Channel::torque)].label, "Par");
+  EXPECT_DOUBLE_EQ(block.points[1].values[*block.find(Channel::torque)], 8e-3);
+  ASSERT_TRUE(block.has(Channel::normal_force));
+  EXPECT_FALSE(parsed.has_errors());
+  ASSERT_FALSE(parsed.issues.empty());
+  EXPECT_NE(parsed.issues[0].message.find("read as torque from its unit"), std::string::npos);
+}
