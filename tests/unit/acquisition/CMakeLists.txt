@@ -5,6 +5,7 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
     bad_inputs_test.cpp
     encodings_test.cpp
     follower_test.cpp
+    formats_test.cpp
     layouts_test.cpp
     mutation_test.cpp
     real_files_test.cpp

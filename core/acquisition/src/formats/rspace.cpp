@@ -41,6 +41,11 @@ class RSpaceReader final : public FormatReader {
       std::vector<std::string> cells = text::split_cells(line.text, separator);
       if (is_header_row(cells)) {
         take_header(std::move(cells), separator, line);
+      } else if (line.number > detection_lines) {
+        throw ParseError(out_.source(), line.number, 0,
+                         "no rSpace header row in the first " + std::to_string(detection_lines) +
+                             " lines (labels with units in parentheses, such as "
+                             "'Action Name;Time (action)(s);Torque(N m)')");
       } else {
         out_.document().metadata.emplace_back(
             std::string(text::trim(cells[0])),
