@@ -2,8 +2,20 @@ include(GoogleTest)
 
 # meniscus_add_test(NAME name LABEL label SOURCES ... LIBS ... [TIMEOUT s])
 # One executable per area; each gtest case becomes a ctest test with the given label.
+# For development trees where another area is mid-edit: skip a test whose sources are missing
+# instead of failing the configure. Off by default, so CI never silently runs fewer tests.
+option(MENISCUS_SKIP_INCOMPLETE_TESTS "skip test executables with missing sources" OFF)
+
 function(meniscus_add_test)
   cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(MENISCUS_SKIP_INCOMPLETE_TESTS)
+    foreach(source ${T_SOURCES})
+      if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+        message(WARNING "skipping ${T_NAME}: ${source} is missing")
+        return()
+      endif()
+    endforeach()
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()

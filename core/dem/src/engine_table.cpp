@@ -70,7 +70,8 @@ CellController make_cell_controller(const EngineParams& params) {
   const double sigma = params.shear.normal_stress_pa;
   c.inertial_time_s = params.grains.diameter_m * std::sqrt(params.grains.density_kg_m3 / sigma);
   c.density_kg_m3 = params.grains.density_kg_m3;
-  c.max_rate = 0.05 / c.inertial_time_s;
+  c.approach_rate = 0.05 / c.inertial_time_s;
+  c.max_rate = 0.5 / c.inertial_time_s;
   return c;
 }
 
