@@ -200,11 +200,25 @@ void ExportAssembler::add_row(std::size_t line, std::vector<std::string> cells, 
 void ExportAssembler::flush(bool end_of_input) {
   if (!decimal_) {
     decimal_ = detector_.decision(end_of_input);
-    if (!decimal_) return;
-    document_.number_style.decimal = *decimal_;
+    if (decimal_) document_.number_style.decimal = *decimal_;
   }
-  for (const PendingRow& row : pending_) convert(row);
-  pending_.clear();
+  // Until the separator is known, rows that read the same either way (integers, text) need not
+  // wait; the first row that depends on it holds back itself and every row after it.
+  std::size_t done = 0;
+  while (done < pending_.size() && (decimal_ || reads_the_same_either_way(pending_[done]))) {
+    convert(pending_[done]);
+    ++done;
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
+}
+
+bool ExportAssembler::reads_the_same_either_way(const PendingRow& row) const {
+  for (const Column& column : document_.blocks[row.block].columns) {
+    if (column.channel == Channel::point_number || is_text_channel(column.channel)) continue;
+    if (column.file_column > row.cells.size()) continue;
+    if (row.cells[column.file_column - 1].find_first_of(".,") != std::string::npos) return false;
+  }
+  return true;
 }
 
 void ExportAssembler::convert(const PendingRow& row) {
@@ -236,6 +250,8 @@ void ExportAssembler::convert(const PendingRow& row) {
     }
   }
 
+  // Without a decision yet the row holds no separator, so either reading gives the same.
+  const char decimal = decimal_.value_or('.');
   Point point;
   point.line = row.line;
   point.values.assign(block.columns.size(), nan);
@@ -264,10 +280,10 @@ void ExportAssembler::convert(const PendingRow& row) {
       if (number.number) point.values[c] = static_cast<double>(*number.number);
       continue;
     }
-    const ParsedNumber parsed = parse_number(cell, *decimal_);
+    const ParsedNumber parsed = parse_number(cell, decimal);
     if (parsed.kind == NumberParse::value) {
       point.values[c] = parsed.value * column.scale + column.offset;
-      if (parsed.grouped) document_.number_style.thousands = *decimal_ == '.' ? ',' : '.';
+      if (parsed.grouped) document_.number_style.thousands = decimal == '.' ? ',' : '.';
     } else if (parsed.kind == NumberParse::missing) {
       missing += (missing.empty() ? "" : ", ") + column_name(column);
       if (first_missing == 0) first_missing = column.file_column;
@@ -282,7 +298,7 @@ void ExportAssembler::convert(const PendingRow& row) {
       skip(column.file_column, "not a number: " + text::quote_cell(cell) + " in " +
                                    column_name(column) + ", read as " +
                                    std::string(to_string(column.channel)) +
-                                   (*decimal_ == ',' ? " (decimal comma)" : ""));
+                                   (decimal_ == ',' ? " (decimal comma)" : ""));
       return;
     }
   }

@@ -79,6 +79,7 @@ class ExportAssembler {
   void infer_channels_from_units(Block& block, const BlockSpec& spec);
   void close_block(bool at_end);
   void flush(bool end_of_input);
+  bool reads_the_same_either_way(const PendingRow& row) const;
   void convert(const PendingRow& row);
   void store(std::size_t block, Point point);
 

@@ -141,3 +141,14 @@ TEST(Follower, TruncationIsOnlyJudgedAtTheEnd) {
   EXPECT_NO_THROW(follower.feed(std::string_view(bytes).substr(0, bytes.size() / 2 + 1)));
   EXPECT_THROW(follower.finish(), acquisition::ParseError);
 }
+
+TEST(Follower, RowsWithoutSeparatorsAreNotHeldBack) {
+  // Whole numbers read the same with either decimal separator: they flow at once.
+  acquisition::ExportFollower follower("r.csv");
+  const auto points = follower.feed("Action Name;Time (action)(s);Torque(N m)\na;1;2\na;2;3\n");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_DOUBLE_EQ(points[1].point.values[2], 3.0);
+  // A row that depends on the separator waits, and so do the rows behind it.
+  EXPECT_TRUE(follower.feed("a;3,460;2,125\na;4;5\n").empty());
+  EXPECT_EQ(follower.finish().size(), 2u);
+}

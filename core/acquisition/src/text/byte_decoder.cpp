@@ -77,17 +77,13 @@ void ByteDecoder::decide(bool final) {
   } else if (!final && head.size() < sniff_bytes) {
     return;  // not enough bytes to tell UTF-16 without a BOM from 8-bit text
   } else {
-    // Text in UTF-16 without a BOM has a NUL in nearly every other byte.
-    const std::size_t n = std::min(head.size(), sniff_bytes) & ~std::size_t{1};
-    std::size_t zero_even = 0;
-    std::size_t zero_odd = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (head[i] == '\0') (i % 2 == 0 ? zero_even : zero_odd) += 1;
-    }
-    const std::size_t pairs = n / 2;
-    if (pairs >= 4 && zero_odd * 10 >= pairs * 3 && zero_even * 20 < pairs) {
+    // UTF-16 without a BOM: exports start with ASCII labels, so the first two code units each
+    // have one NUL byte. Four bytes decide, so a follower decides as early as a whole parse.
+    const auto zero = [&](std::size_t i) { return i < head.size() && head[i] == '\0'; };
+    const bool enough = head.size() >= sniff_bytes;
+    if (enough && zero(1) && zero(3) && !zero(0) && !zero(2)) {
       encoding_ = Encoding::utf16le;
-    } else if (pairs >= 4 && zero_even * 10 >= pairs * 3 && zero_odd * 20 < pairs) {
+    } else if (enough && zero(0) && zero(2) && !zero(1) && !zero(3)) {
       encoding_ = Encoding::utf16be;
     } else {
       encoding_ = Encoding::utf8;

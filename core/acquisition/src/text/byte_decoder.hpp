@@ -34,7 +34,7 @@ class Iconv {
 class ByteDecoder {
  public:
   // Bytes the encoding decision looks at (or all of them when the input is shorter).
-  static constexpr std::size_t sniff_bytes = 256;
+  static constexpr std::size_t sniff_bytes = 4;
 
   explicit ByteDecoder(std::string source);
 
