@@ -1,0 +1,24 @@
+# DEM engine unit tests: analytic contact mechanics, conservation laws, neighbour search,
+# determinism, checkpoints, scene validation and the capillary laws (issues 2 and 3).
+meniscus_add_test(NAME dem_tests LABEL unit
+  SOURCES
+    hertz_collision_test.cpp
+    sliding_test.cpp
+    energy_test.cpp
+    neighbor_list_test.cpp
+    run_reproducibility_test.cpp
+    engine_checkpoint_test.cpp
+    scene_validation_test.cpp
+    capillary_test.cpp
+  LIBS meniscus::dem meniscus::scene meniscus::runner
+  TIMEOUT 300)
+# White-box tests of the pair law include the engine's private headers.
+target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/dem/src)
+# meniscus_add_test's MENISCUS_TEST_DATA_DIR is relative to the calling folder: name ours.
+target_compile_definitions(dem_tests PRIVATE
+  DEM_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes")
+if(TARGET meniscus)
+  # The scene-validation test checks the CLI's exit code.
+  add_dependencies(dem_tests meniscus)
+  target_compile_definitions(dem_tests PRIVATE MENISCUS_CLI_PATH="$<TARGET_FILE:meniscus>")
+endif()

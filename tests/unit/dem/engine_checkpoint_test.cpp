@@ -1,0 +1,115 @@
+// Engine::save() / load(): "load() of those bytes into an engine made from the same params
+// continues the same trajectory bit for bit" (engine.hpp), whatever packing the receiving engine
+// was constructed from (a resumed run builds its engine from a fresh random packing first).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "meniscus/dem/engine.hpp"
+#include "meniscus/dem/packing.hpp"
+#include "meniscus/scene/derive.hpp"
+#include "meniscus/scene/scene_io.hpp"
+
+namespace meniscus::dem {
+namespace {
+
+scene::RunPlan small_plan() {
+  return scene::plan_run(scene::load_scene_file(DEM_TEST_SCENES_DIR "/small-dry.json"), 1);
+}
+
+template <typename T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+void expect_same_state(const Engine& a, const Engine& b) {
+  EXPECT_EQ(a.clock().step, b.clock().step);
+  EXPECT_EQ(std::memcmp(&a.clock().strain, &b.clock().strain, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.box(), &b.box(), sizeof(ShearBox)), 0);
+  EXPECT_TRUE(same_bytes(a.particles().id, b.particles().id));
+  EXPECT_TRUE(same_bytes(a.particles().position, b.particles().position));
+  EXPECT_TRUE(same_bytes(a.particles().velocity, b.particles().velocity));
+  EXPECT_TRUE(same_bytes(a.particles().angular_velocity, b.particles().angular_velocity));
+  EXPECT_TRUE(a.save() == b.save()) << "the complete saved states differ";
+}
+
+// A sheared engine prepared from a loose (non-overlapping) start, saved after some shear.
+struct Saved {
+  std::unique_ptr<Engine> engine;
+  std::string bytes;
+};
+Saved sheared_and_saved(const scene::RunPlan& plan) {
+  Packing loose = random_packing(plan.engine.grains, 0.3, plan.seed);
+  Saved s;
+  s.engine = make_engine(plan.engine, std::move(loose.grains), loose.box);
+  s.engine->advance(3000);  // preparation: compression towards sigma_n
+  s.engine->set_phase(Phase::kShear);
+  s.engine->set_shear_rate(plan.shear_rate_per_s);
+  s.engine->advance(1000);
+  s.bytes = s.engine->save();
+  return s;
+}
+
+TEST(EngineCheckpoint, LoadContinuesTheSameTrajectoryBitForBit) {
+  const scene::RunPlan plan = small_plan();
+  Saved a = sheared_and_saved(plan);
+  Packing other = random_packing(plan.engine.grains, 0.3, plan.seed + 1);
+  auto b = make_engine(plan.engine, std::move(other.grains), other.box);
+  b->load(a.bytes);
+  {
+    SCOPED_TRACE("right after load()");
+    expect_same_state(*a.engine, *b);
+  }
+  a.engine->advance(2000);
+  b->advance(2000);
+  SCOPED_TRACE("2000 steps after load()");
+  expect_same_state(*a.engine, *b);
+}
+
+// The receiving engine is built from a packing denser than jamming (preparation
+// initial_solid_fraction > 0.35 places grains with overlaps, some deeper than a radius): the
+// loaded state has no such overlap, so continuing must not fail.
+TEST(EngineCheckpoint, LoadIntoAnEngineBuiltFromAnOverlappingPackingContinues) {
+  const scene::RunPlan plan = small_plan();
+  Saved a = sheared_and_saved(plan);
+  Packing dense = random_packing(plan.engine.grains, 0.6, plan.seed);
+  auto b = make_engine(plan.engine, std::move(dense.grains), dense.box);
+  b->load(a.bytes);
+  a.engine->advance(2000);
+  ASSERT_NO_THROW(b->advance(2000));
+  SCOPED_TRACE("2000 steps after load()");
+  expect_same_state(*a.engine, *b);
+}
+
+// Determinism in a dense sheared state (issue 2: "deterministic for a fixed thread count"; the
+// design sums forces in a fixed order, so 1 and 2 threads agree bit for bit): prepared on one
+// thread from a start denser than jamming, then continued on 1 and on 2 threads.
+TEST(EngineDeterminism, DenseShearedStateEvolvesIdenticallyOnOneAndTwoThreads) {
+  const scene::RunPlan plan = small_plan();
+  Packing dense = random_packing(plan.engine.grains, 0.5, plan.seed);
+  auto prepared = make_engine(plan.engine, std::move(dense.grains), dense.box);
+  prepared->advance(15000);  // ~5.6 t_i of preparation: jammed at about sigma_n
+  prepared->set_phase(Phase::kShear);
+  prepared->set_shear_rate(plan.shear_rate_per_s);
+  prepared->advance(500);
+  ASSERT_GT(prepared->measure().coordination, 3.0);  // a contact network, not a gas
+  const std::string bytes = prepared->save();
+
+  std::unique_ptr<Engine> runs[2];
+  for (int t = 0; t < 2; ++t) {
+    scene::RunPlan p = plan;
+    p.engine.integration.threads = t + 1;
+    // Same seed, so the same radii as the saved state; loose, so no initial overlap.
+    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
+    runs[t] = make_engine(p.engine, std::move(loose.grains), loose.box);
+    runs[t]->load(bytes);
+    runs[t]->advance(3000);
+  }
+  expect_same_state(*runs[0], *runs[1]);
+  EXPECT_GT(runs[0]->clock().strain, 0.05);
+}
+
+}  // namespace
+}  // namespace meniscus::dem

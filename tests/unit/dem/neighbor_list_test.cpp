@@ -1,0 +1,162 @@
+// The cell-list pair search against brute force across the sliding (Lees-Edwards) boundary, at
+// accumulated strains up to 50, for several box shapes and densities (issue 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "meniscus/dem/neighbor_list.hpp"
+
+namespace meniscus::dem {
+namespace {
+
+// Pairs within `range` by testing all 27 images of each pair under Lees-Edwards: the image
+// (kx, ky, kz) of r_j is r_j + (kx L_x + ky offset, ky L_y, kz L_z). Independent of
+// ShearBox::minimum_image, so it checks that too. Unique when every length exceeds 2 range.
+std::vector<std::vector<std::uint32_t>> all_images_reference(const std::vector<Vec3>& r,
+                                                             const ShearBox& box, double range) {
+  std::vector<std::vector<std::uint32_t>> rows(r.size());
+  const Vec3 l = box.length;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    for (std::size_t j = i + 1; j < r.size(); ++j) {
+      bool near = false;
+      for (int ky = -1; ky <= 1 && !near; ++ky) {
+        // The shifted image row can lie up to one L_x further: scan kx in [-2, 2].
+        for (int kx = -2; kx <= 2 && !near; ++kx) {
+          for (int kz = -1; kz <= 1 && !near; ++kz) {
+            const Vec3 image =
+                r[j] + Vec3(kx * l.x() + ky * box.shear_offset, ky * l.y(), kz * l.z());
+            near = (r[i] - image).squaredNorm() < range * range;
+          }
+        }
+      }
+      if (near) rows[i].push_back(static_cast<std::uint32_t>(j));
+    }
+  }
+  return rows;
+}
+
+std::vector<std::vector<std::uint32_t>> rows_of(const PairList& list) {
+  std::vector<std::vector<std::uint32_t>> rows(list.grains());
+  for (std::size_t i = 0; i < list.grains(); ++i)
+    rows[i].assign(list.neighbor.begin() + list.row_start[i],
+                   list.neighbor.begin() + list.row_start[i + 1]);
+  return rows;
+}
+
+struct Shape {
+  std::string name;
+  Vec3 length;  // in units of the range
+};
+
+TEST(NeighborList, CellListEqualsBruteForceAcrossTheSlidingBoundary) {
+  const double range = 1.0;
+  const std::vector<Shape> shapes = {
+      {"cubic", {8.3, 8.3, 8.3}},       {"flat", {11.7, 3.2, 9.1}},      {"tall", {3.4, 14.6, 3.1}},
+      {"elongated", {19.3, 3.6, 4.05}}, {"minimal", {3.05, 3.05, 3.05}},
+  };
+  // Densities: points per range^3 (a dense packing of unit-range spheres is ~1.2).
+  const std::vector<double> densities = {0.05, 0.6, 1.5};
+  std::vector<double> strains = {0.0, 1e-3, 0.1, 0.37, 0.5, 1.0, 2.718, 7.3, 13.0, 24.9, 50.0};
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t checked_pairs = 0, crossing_pairs = 0;
+  for (const Shape& shape : shapes) {
+    for (double density : densities) {
+      ShearBox box;
+      box.length = shape.length * range;
+      const std::size_t n =
+          std::max<std::size_t>(20, static_cast<std::size_t>(density * box.volume()));
+      // Random strains too, and offsets landing exactly on cell boundaries.
+      std::vector<double> offsets;
+      for (double s : strains) offsets.push_back(std::fmod(s * box.length.y(), box.length.x()));
+      for (int k = 0; k < 4; ++k)
+        offsets.push_back(std::fmod(50 * unit(rng) * box.length.y(), box.length.x()));
+      const CellGrid grid0 = make_cell_grid(box, range);
+      for (int c = 1; c < grid0.nx; ++c) offsets.push_back(c * grid0.cell_size.x());
+      offsets.push_back(std::nextafter(box.length.x(), 0.0));
+      for (double offset : offsets) {
+        box.shear_offset = offset;
+        std::vector<Vec3> r(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          r[i] = Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.length);
+          // A fifth of the points hug the sliding boundary (y within a range of 0 or L_y).
+          if (i % 5 == 0)
+            r[i].y() = (i % 10 == 0) ? range * unit(rng)
+                                     : box.length.y() - range * unit(rng) * (1 - 1e-12);
+          box.wrap(r[i]);
+        }
+        const CellGrid grid = make_cell_grid(box, range);
+        const PairList fast = build_pair_list(r, box, grid, range);
+        const PairList brute = build_pair_list_brute_force(r, box, range);
+        const auto reference = all_images_reference(r, box, range);
+        const std::string where = shape.name + ", density " + std::to_string(density) +
+                                  ", offset " + std::to_string(offset);
+        ASSERT_EQ(rows_of(brute), reference) << "brute force vs all images: " << where;
+        ASSERT_EQ(fast.row_start, brute.row_start) << where;
+        ASSERT_EQ(fast.neighbor, brute.neighbor) << where;
+        ASSERT_EQ(fast.incoming_start, brute.incoming_start) << where;
+        ASSERT_EQ(fast.incoming_pair, brute.incoming_pair) << where;
+        checked_pairs += fast.pairs();
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::uint32_t k = fast.row_start[i]; k < fast.row_start[i + 1]; ++k)
+            if (std::abs(r[i].y() - r[fast.neighbor[k]].y()) > 0.5 * box.length.y())
+              ++crossing_pairs;
+      }
+    }
+  }
+  // The test must exercise the sliding boundary.
+  EXPECT_GT(checked_pairs, 10000u);
+  EXPECT_GT(crossing_pairs, 1000u);
+}
+
+// Strain accumulated step by step (ShearBox::advance) rather than set: the offset stays in
+// [0, L_x) and the lists still agree after a strain of 50.
+TEST(NeighborList, AgreesAfterTheBoxAdvancedToStrainFifty) {
+  ShearBox box;
+  box.length = Vec3(6.2, 4.7, 5.3);
+  box.shear_rate = 1.0;
+  const double range = 1.2;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> r(150);
+  for (auto& p : r) p = Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.length);
+  const double dt = 0.01;
+  for (int step = 1; step <= 5000; ++step) {  // strain = shear_rate * dt * steps = 50
+    box.advance(dt);
+    ASSERT_GE(box.shear_offset, 0);
+    ASSERT_LT(box.shear_offset, box.length.x());
+    if (step % 250 != 0) continue;
+    const PairList fast = build_pair_list(r, box, make_cell_grid(box, range), range);
+    const PairList brute = build_pair_list_brute_force(r, box, range);
+    ASSERT_EQ(fast.neighbor, brute.neighbor) << "strain " << step * dt;
+    ASSERT_EQ(fast.row_start, brute.row_start) << "strain " << step * dt;
+  }
+  EXPECT_NEAR(box.shear_offset, std::fmod(50 * box.length.y(), box.length.x()), 1e-9);
+}
+
+TEST(NeighborList, MinimumImageAndWrapFollowLeesEdwards) {
+  ShearBox box;
+  box.length = Vec3(10, 8, 6);
+  box.shear_offset = 3.5;
+  // A point just above the top re-enters at the bottom shifted back by the offset in x.
+  Vec3 r(2.0, 8.5, 1.0);
+  box.wrap(r);
+  EXPECT_NEAR(r.x(), 10 + 2.0 - 3.5, 1e-12);
+  EXPECT_NEAR(r.y(), 0.5, 1e-12);
+  EXPECT_NEAR(r.z(), 1.0, 1e-12);
+  // Separation across the top: the image of j below (y - L_y) sits at x - offset... so
+  // r_i - r_j with r_i near the top and r_j near the bottom.
+  const Vec3 top(5.0, 7.9, 3.0), bottom(1.6, 0.1, 3.0);
+  // bottom's image above the top: (1.6 + 3.5, 8.1, 3.0), 0.1 away in x and 0.2 in y.
+  const Vec3 d = box.minimum_image(top - bottom);
+  EXPECT_NEAR(d.x(), 5.0 - 5.1, 1e-12);
+  EXPECT_NEAR(d.y(), -0.2, 1e-12);
+  EXPECT_NEAR(d.z(), 0.0, 1e-12);
+  EXPECT_THROW(make_cell_grid(box, 2.5), std::exception);  // L_z = 6 < 3 ranges
+}
+
+}  // namespace
+}  // namespace meniscus::dem
