@@ -51,6 +51,8 @@ class ShearEngine final : public Engine {
                                           std::max(params.shear.normal_stress_pa, 1e-300)));
     prep_max_step_ = 1e-3 * mean_diameter_;
     displacement_.assign(grains_.size(), Vec3::Zero());
+    lever_.assign(grains_.size(), Vec3::Zero());
+    if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
     for (auto& r : grains_.position) box_.wrap(r);
     rebuild();
     compute_forces();
@@ -169,6 +171,8 @@ class ShearEngine final : public Engine {
 
   void rebuild();
   void compute_forces();
+  template <bool kDirect>
+  void pair_loop();
   void control();
   void check_finite() const;
 
@@ -194,6 +198,8 @@ class ShearEngine final : public Engine {
   std::vector<PairOutput<E>> output_;
   std::vector<PairTally> tallies_;
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
+  std::vector<Vec3> lever_;         // sum of n x F_t per grain (single-thread loop)
+  std::vector<Vec3> rolling_;       // rolling torque per grain (single-thread loop)
   double max_displacement_ = 0;
   double affine_since_build_ = 0;  // accumulated |G| dt since the last build
 
@@ -241,20 +247,27 @@ void ShearEngine<E>::rebuild() {
   }
   list_ = std::move(next);
   history_ = std::move(carried);
-  output_.assign(list_.pairs(), PairOutput<E>{});
+  if (threads_ > 1) output_.assign(list_.pairs(), PairOutput<E>{});
   std::fill(displacement_.begin(), displacement_.end(), Vec3::Zero());
   max_displacement_ = 0;
   affine_since_build_ = 0;
 }
 
 template <EffectSet E>
-void ShearEngine<E>::compute_forces() {
+template <bool kDirect>
+void ShearEngine<E>::pair_loop() {
   const std::size_t n = grains_.size();
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   tallies_.assign(chunks, PairTally{});
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  if constexpr (kDirect) {
+    std::fill(grains_.force.begin(), grains_.force.end(), Vec3::Zero());
+    std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
+    if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
+  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(kDirect ? 1 : threads_)
   for (std::size_t c = 0; c < chunks; ++c) {
     PairTally tally;
+    PairOutput<E> local;
     const std::size_t end = std::min(n, (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < end; ++i) {
       const Vec3 r_i = grains_.position[i];
@@ -265,28 +278,59 @@ void ShearEngine<E>::compute_forces() {
         const std::uint32_t j = list_.neighbor[k];
         const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
         const Vec3 v_rel = u_i - grains_.velocity[j] + box_.affine_velocity(d);
+        PairOutput<E>& out = kDirect ? local : output_[k];
         evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
-                         v_rel, w_i, grains_.angular_velocity[j], history_[k], output_[k], tally);
+                         v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
+        if constexpr (kDirect) {
+          // One thread: Newton's third law applied at once, in the same order as the gather.
+          grains_.force[i] += out.force;
+          grains_.force[j] -= out.force;
+          lever_[i] += out.normal_cross_tangential;
+          lever_[j] += out.normal_cross_tangential;
+          if constexpr (E.rolling_resistance) {
+            rolling_[i] += out.rolling_torque;
+            rolling_[j] -= out.rolling_torque;
+          }
+        }
       }
     }
     tallies_[c] = tally;
   }
+  if constexpr (kDirect) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 roll = Vec3::Zero();
+      if constexpr (E.rolling_resistance) roll = rolling_[i];
+      grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+    }
+  } else {
+    // Gather: the pairs where the grain is second (they come from earlier rows), then its own
+    // row; the order in which the direct loop meets them, so both give the same bits.
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      f += output_[k].force;
-      arm += output_[k].normal_cross_tangential;
-      if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+      for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
+        const std::uint32_t k = list_.incoming_pair[q];
+        f -= output_[k].force;
+        arm += output_[k].normal_cross_tangential;
+        if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+      }
+      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+        f += output_[k].force;
+        arm += output_[k].normal_cross_tangential;
+        if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+      }
+      grains_.force[i] = f;
+      grains_.torque[i] = -grains_.radius[i] * arm + roll;
     }
-    for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
-      const std::uint32_t k = list_.incoming_pair[q];
-      f -= output_[k].force;
-      arm += output_[k].normal_cross_tangential;
-      if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
-    }
-    grains_.force[i] = f;
-    grains_.torque[i] = -grains_.radius[i] * arm + roll;
+  }
+}
+
+template <EffectSet E>
+void ShearEngine<E>::compute_forces() {
+  if (threads_ == 1) {
+    pair_loop<true>();
+  } else {
+    pair_loop<false>();
   }
   Tensor3 contact;
   step_dissipated_j_ = 0;
@@ -505,7 +549,7 @@ void ShearEngine<E>::load(const std::string& bytes) {
   if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
     throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");
-  output_.assign(list_.pairs(), PairOutput<E>{});
+  if (threads_ > 1) output_.assign(list_.pairs(), PairOutput<E>{});
 }
 
 }  // namespace meniscus::dem
