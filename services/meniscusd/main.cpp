@@ -2,6 +2,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include <cstring>
 #include <zmq.hpp>
 
@@ -74,6 +76,14 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(config.log_level));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+  // protobuf reports each unparsable request on stderr by itself; it is a client's mistake,
+  // already answered with an Error, so it belongs to the debug log.
+  google::protobuf::SetLogHandler(
+      [](google::protobuf::LogLevel level, const char* file, int line, const std::string& text) {
+        spdlog::log(level >= google::protobuf::LOGLEVEL_FATAL ? spdlog::level::critical
+                                                              : spdlog::level::debug,
+                    "protobuf {}:{}: {}", file, line, text);
+      });
 
   try {
     daemon::ShutdownSignal shutdown;  // before any thread starts

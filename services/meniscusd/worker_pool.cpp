@@ -129,13 +129,20 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
   double strain_done = job->checkpoint_strain();
   Clock::time_point last_stored{};
   const auto store_interval = std::chrono::duration<double>(config_.progress_store_interval_s);
+  Clock::time_point last_published{};
+  const auto publish_interval = std::chrono::duration<double>(config_.progress_interval_s);
   options.on_progress = [&](const runner::Progress& progress) {
     strain_done = progress.strain;
+    const auto now = Clock::now();
+    // The engine may report more often than asked (each chunk of the preparation): the bus gets
+    // at most one event per interval.
+    if (now - last_published < publish_interval) return;
+    last_published = now;
     v1::Event event = progress_event(job_id, progress);
     const double fraction = event.job_progress().progress_fraction();
     events_.publish(progress_topic, std::move(event));
-    if (Clock::now() - last_stored >= store_interval) {
-      last_stored = Clock::now();
+    if (now - last_stored >= store_interval) {
+      last_stored = now;
       write_in_background(writer_, job_id, "progress", [=](storage::Database& db) {
         storage::JobStore(db).update_progress(job_id, fraction, progress.strain);
       });

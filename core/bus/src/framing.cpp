@@ -13,7 +13,12 @@ std::string salvage_request_id(std::string_view bytes) {
   if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x0a) return {};
   const auto length = static_cast<unsigned char>(bytes[1]);
   if (length >= 0x80 || bytes.size() < 2u + length) return {};  // one-byte lengths only
-  return std::string(bytes.substr(2, length));
+  const std::string_view id = bytes.substr(2, length);
+  // Only ids a client could have meant: a reply must not carry bytes that are not UTF-8 text.
+  const bool printable = std::all_of(id.begin(), id.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
+  });
+  return printable ? std::string(id) : std::string();
 }
 
 }  // namespace

@@ -101,7 +101,8 @@ TEST(Client, AnErrorReplyBecomesARequestError) {
     FAIL() << "expected a RequestError";
   } catch (const RequestError& e) {
     EXPECT_EQ(e.error().code(), v1::Error::NOT_FOUND);
-    EXPECT_STREQ(e.what(), "job_id: no job 9");
+    EXPECT_STREQ(e.what(), "no job 9");
+    EXPECT_EQ(e.error().field(), "job_id");
   }
 }
 

@@ -91,6 +91,20 @@ TEST(Framing, ATruncatedRequestIsMalformedButKeepsItsId) {
   EXPECT_EQ(routed.request_id, "r4");
 }
 
+TEST(Framing, AnIdThatIsNotTextIsNotEchoed) {
+  v1::Request request;
+  request.set_request_id("ok-id");
+  std::string bytes = request.SerializeAsString() + "\x52";  // truncated: field 10, no length
+  bytes[3] = '\xff';
+  Frames frames = frames_of({"peer", bytes});
+  RoutedRequest routed = decode_routed_request(frames);
+  EXPECT_FALSE(routed.request);
+  EXPECT_EQ(routed.request_id, "");
+  v1::Reply reply = error_reply(routed.request_id, routed.error.code(), routed.error.message());
+  v1::Reply parsed;
+  EXPECT_TRUE(parsed.ParseFromString(reply.SerializeAsString()));
+}
+
 TEST(Framing, RandomBytesNeverThrow) {
   std::mt19937 random(42);
   for (int i = 0; i < 2000; ++i) {
@@ -100,6 +114,10 @@ TEST(Framing, RandomBytesNeverThrow) {
     RoutedRequest routed;
     EXPECT_NO_THROW(routed = decode_routed_request(frames));
     EXPECT_TRUE(routed.request || routed.error.code() != v1::Error::CODE_UNSPECIFIED);
+    // Whatever came in, the reply can be read back.
+    v1::Reply reply = error_reply(routed.request_id, v1::Error::MALFORMED, "x");
+    v1::Reply parsed;
+    EXPECT_TRUE(parsed.ParseFromString(reply.SerializeAsString()));
   }
 }
 

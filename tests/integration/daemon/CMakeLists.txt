@@ -1,0 +1,16 @@
+# The real meniscusd on loopback with a temporary database; each test starts and stops its own.
+if(NOT TARGET meniscusd OR NOT TARGET meniscus)
+  return()
+endif()
+meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 180
+  SOURCES
+    daemon_harness.cpp
+    submit_result_test.cpp
+    restart_test.cpp
+    concurrency_test.cpp
+    bad_frames_test.cpp
+    cancel_test.cpp
+    limits_test.cpp
+  LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene Threads::Threads)
+# The tests run the binaries: build them first.
+add_dependencies(daemon_integration_tests meniscusd meniscus)

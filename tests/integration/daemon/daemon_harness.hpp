@@ -1,0 +1,91 @@
+#pragma once
+// The real meniscusd binary on loopback for integration tests: free ports, a temporary database,
+// start, stop (SIGTERM), kill -9; plus the tiny scene and a way to run the CLI.
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meniscus/bus/client.hpp"
+#include "meniscus/runner/runner.hpp"
+#include "meniscus/v1/scene.pb.h"
+
+namespace meniscus::testing {
+
+// A fresh directory, removed with everything in it.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A TCP port on 127.0.0.1 that nothing listened on a moment ago.
+int free_port();
+
+class Daemon {
+ public:
+  // Picks free ports; the database lives in `dir`.
+  explicit Daemon(const std::filesystem::path& dir, std::vector<std::string> extra_args = {});
+  ~Daemon();  // kills the process if it still runs
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  // Starts the binary and waits until it answers a Ping.
+  void start();
+  // SIGTERM, then waits; returns the exit code (-1 when it died of a signal or did not exit).
+  int terminate(std::chrono::seconds patience = std::chrono::seconds(30));
+  // SIGKILL, then reaps it.
+  void kill_hard();
+  bool running();
+
+  std::string api() const { return "tcp://127.0.0.1:" + std::to_string(api_port_); }
+  std::string events() const { return "tcp://127.0.0.1:" + std::to_string(events_port_); }
+  std::filesystem::path db_path() const { return dir_ / "meniscus.db"; }
+  std::filesystem::path log_path() const { return dir_ / "meniscusd.log"; }
+  std::string log() const;
+
+  bus::ClientOptions client_options(const std::string& client_name = "tester") const;
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::string> extra_args_;
+  int api_port_;
+  int events_port_;
+  pid_t pid_ = -1;
+};
+
+// The tiny dry scene of data/tiny-dry.json (a few seconds of work), optionally with more strain.
+v1::Scene tiny_scene(std::optional<double> strain = std::nullopt);
+std::string tiny_scene_path();
+
+// What run_scene gives locally for `scene` with one thread (as the daemon's workers run it).
+runner::RunResult run_locally(const v1::Scene& scene);
+
+// The summary without the fields that measure the machine rather than the physics.
+v1::Summary without_timings(v1::Summary summary);
+
+// Polls GetJob until `done(job)` or the timeout; returns the last job seen.
+v1::Job wait_for_job(bus::Client& client, std::uint64_t job_id,
+                     const std::function<bool(const v1::Job&)>& done,
+                     std::chrono::milliseconds timeout = std::chrono::seconds(60));
+bool is_final(const v1::Job& job);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+// Runs the meniscus CLI with these arguments.
+CommandResult run_cli(const std::vector<std::string>& args);
+
+}  // namespace meniscus::testing
