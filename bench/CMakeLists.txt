@@ -1,3 +1,6 @@
 # Google Benchmark programs; results are written into docs/benchmarks.md by bench/run_benchmarks.sh.
 add_executable(bench_engine bench_engine.cpp sheared_box.cpp)
-target_link_libraries(bench_engine PRIVATE meniscus::dem benchmark::benchmark meniscus_warnings)
+target_link_libraries(bench_engine PRIVATE meniscus::dem benchmark::benchmark OpenMP::OpenMP_CXX meniscus_warnings)
+# The selection benchmark instantiates the engine template directly (a private header).
+target_include_directories(bench_engine PRIVATE ${PROJECT_SOURCE_DIR}/core/dem/src)
+target_compile_options(bench_engine PRIVATE -O3)

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sheared_box.hpp"
+#include "shear_engine.hpp"
 
 namespace {
 
@@ -52,8 +53,37 @@ void effects(benchmark::State& state) {
   run(state, spec);
 }
 
+// "A dry scene pays nothing for the effects": the dry state run through the full build's
+// selection table (make_engine) against the contact-law-alone instantiation built directly.
+void selection(benchmark::State& state) {
+  BoxSpec spec;
+  spec.base_grains = 500;
+  spec.tiles = 2;  // N = 4000
+  auto prepared = meniscus::bench::make_sheared_box(spec);
+  const auto params = meniscus::bench::benchmark_params(spec);
+  std::unique_ptr<meniscus::dem::Engine> engine;
+  if (state.range(0) == 0) {
+    engine = meniscus::dem::make_engine(params, prepared->particles(), prepared->box());
+    state.SetLabel("make_engine table (full build)");
+  } else {
+    engine = std::make_unique<meniscus::dem::ShearEngine<meniscus::dem::EffectSet{}>>(
+        params, prepared->particles(), prepared->box());
+    state.SetLabel("contact law alone, direct");
+  }
+  engine->set_phase(meniscus::dem::Phase::kShear);
+  engine->set_shear_rate(50);
+  engine->advance(200);
+  const auto n = engine->particles().size();
+  const std::uint64_t steps = 1000;
+  for (auto _ : state) engine->advance(steps);
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(n * steps) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK(selection)->DenseRange(0, 1)->ArgNames({"direct"})->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MinTime(2.0)->Repetitions(3);
 BENCHMARK(dry)
     ->ArgsProduct({{1000, 4000, 16000, 64000}, {1, 2}})
     ->ArgNames({"N", "threads"})

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs LAMMPS (Debian package `lammps`) on the benchmark scene, single-threaded, and prints its
+# particle-steps per second, so that the ratio to Meniscus can be reproduced side by side.
+# Usage: bench/run_lammps.sh [N=4000] [PHI=0.615] [STEPS=5000]
+set -euo pipefail
+n=${1:-4000}; phi=${2:-0.615}; steps=${3:-5000}
+command -v lmp >/dev/null || { echo "lammps is not installed (apt-get install lammps)"; exit 1; }
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+OMP_NUM_THREADS=1 lmp -nocite -log none -var N "$n" -var PHI "$phi" -var STEPS "$steps" \
+  -in "$here/lammps/sheared_box.in" > out.txt
+loop=$(grep "^Loop time" out.txt | tail -1 | awk '{print $4}')
+contacts=$(grep -A1 "^Neighbor list builds" out.txt | head -1 || true)
+awk -v n="$n" -v s="$steps" -v t="$loop" \
+  'BEGIN { printf "lammps N=%d phi=%s steps=%d loop %.3f s: %.3g particle-steps/s\n", n, "'"$phi"'", s, t, n*s/t }'
+grep -E "^Ave neighs/atom|^Neighbor list builds" out.txt || true
