@@ -15,11 +15,11 @@ add_library(meniscus_acquisition
   src/units.cpp
   src/formats/generic_csv.cpp
   src/formats/header_gap.cpp
+  src/formats/reader.cpp
   src/formats/rheocompass.cpp
   src/formats/rheoplus.cpp
   src/formats/rspace.cpp
   src/formats/trios.cpp
-  src/formats/reader.cpp
   src/text/byte_decoder.cpp
   src/text/cells.cpp
   src/text/line_splitter.cpp

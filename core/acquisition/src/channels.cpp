@@ -58,7 +58,6 @@ constexpr std::array labels{
     Label{"meas. pts", Channel::point_number},
     Label{"no de point", Channel::point_number},
     Label{"no du point", Channel::point_number},
-    Label{"point no.", Channel::point_number},
     Label{"numero de point", Channel::point_number},
     Label{"punkt nr.", Channel::point_number},
     Label{"punktnr.", Channel::point_number},

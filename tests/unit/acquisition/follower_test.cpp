@@ -152,3 +152,11 @@ TEST(Follower, RowsWithoutSeparatorsAreNotHeldBack) {
   EXPECT_TRUE(follower.feed("a;3,460;2,125\na;4;5\n").empty());
   EXPECT_EQ(follower.finish().size(), 2u);
 }
+
+TEST(Follower, AFatalErrorSticks) {
+  acquisition::ExportFollower follower("bin.dat");
+  EXPECT_THROW(follower.feed(std::string("Project:\tx\r\n\0\0\0\r\n", 17)),
+               acquisition::ParseError);
+  EXPECT_THROW(follower.feed("Test:\ty\r\n"), acquisition::ParseError);
+  EXPECT_THROW(follower.finish(), acquisition::ParseError);
+}

@@ -1,6 +1,7 @@
 #include "text/cells.hpp"
 
-#include <cstdint>
+#include "meniscus/acquisition/channel.hpp"
+#include "meniscus/acquisition/units.hpp"
 
 namespace meniscus::acquisition::text {
 
@@ -79,10 +80,6 @@ std::string fold(std::string_view text) {
   return out;
 }
 
-bool starts_with_folded(std::string_view line, std::string_view folded_prefix) {
-  return fold(line).starts_with(folded_prefix);
-}
-
 bool all_empty(const std::vector<std::string>& cells) {
   for (const auto& cell : cells) {
     if (!trim(cell).empty()) return false;
@@ -114,13 +111,6 @@ std::string quote_cell(std::string_view cell) {
   out += "'";
   return out;
 }
-
-}  // namespace meniscus::acquisition::text
-
-#include "meniscus/acquisition/channel.hpp"
-#include "meniscus/acquisition/units.hpp"
-
-namespace meniscus::acquisition::text {
 
 LabelAndUnit split_label_unit(std::string_view text) {
   const std::string_view whole = trim(text);

@@ -12,15 +12,10 @@ std::string_view trim(std::string_view text);
 // Lower case, Latin-1 accents dropped (é -> e, ß -> ss, º/° -> o), runs of spaces collapsed,
 // surrounding spaces and one trailing ':' removed.
 std::string fold(std::string_view text);
-bool starts_with_folded(std::string_view line, std::string_view folded_prefix);
 // True when every cell is empty after trimming.
 bool all_empty(const std::vector<std::string>& cells);
 // A short printable rendering of a cell for messages: quotes, escapes, cut after 40 characters.
 std::string quote_cell(std::string_view cell);
-
-}  // namespace meniscus::acquisition::text
-
-namespace meniscus::acquisition::text {
 
 struct LabelAndUnit {
   std::string label;

@@ -26,7 +26,8 @@ class ExportFollower {
   ExportFollower(ExportFollower&&) noexcept;
   ExportFollower& operator=(ExportFollower&&) noexcept;
 
-  // Appended bytes in, completed points out. Throws ParseError on fatal problems.
+  // Appended bytes in, completed points out. Throws ParseError on fatal problems; after one,
+  // every later call throws it again.
   std::vector<FollowedPoint> feed(std::string_view bytes);
   // The writer is done: flushes what is held back (a last line without its line break) and runs
   // the end-of-file checks (truncation as in ParseOptions::accept_truncated).
