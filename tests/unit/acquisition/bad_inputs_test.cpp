@@ -279,3 +279,25 @@ TEST(BadInputs, RSpaceWithoutGapSaysWhichChannelIsMissing) {
   EXPECT_EQ(report.blocks[0].find(Channel::rotation_speed)->availability,
             acquisition::Availability::derivable);
 }
+
+TEST(BadInputs, RSpaceHeaderChangingMidFile) {
+  const std::string text =
+      "Action Name;Time (action)(s);Torque(N m);Gap(mm)\n"
+      "Step 1;0,5;0,0042;9,7\nStep 1;1,0;0,0043;9,7\n"
+      "Action Name;Time (action)(s);Torque(N m)\n"
+      "Step 1;1,5;0,0044\n"
+      "Action Name;Time (action)(s);Torque(N m)\n"
+      "Step 1;2,0;0,0045\n";
+  const auto parsed = acquisition::parse_export(text, "changing.csv");
+  ASSERT_EQ(parsed.blocks.size(), 2u);
+  EXPECT_TRUE(parsed.blocks[0].has(Channel::gap));
+  EXPECT_FALSE(parsed.blocks[1].has(Channel::gap));
+  EXPECT_EQ(parsed.blocks[1].points.size(), 2u);
+  const auto* changed = find_issue(parsed, 4);
+  ASSERT_NE(changed, nullptr);
+  EXPECT_EQ(changed->severity, ParseIssue::Severity::error);
+  EXPECT_NE(changed->message.find("the columns change here"), std::string::npos);
+  const auto* repeated = find_issue(parsed, 6);
+  ASSERT_NE(repeated, nullptr);
+  EXPECT_EQ(repeated->severity, ParseIssue::Severity::warning);
+}
