@@ -90,6 +90,18 @@ TEST(SubmitWatchResult, AResultIsRefusedWithOneLineWhileTheJobRuns) {
   EXPECT_EQ(daemon.terminate(), 0);
 }
 
+TEST(SubmitWatchResult, WatchFallsBackToPollingWhenNoEventsArrive) {
+  TempDir dir;
+  Daemon daemon(dir.path());
+  daemon.start();
+  const std::string nowhere = "tcp://127.0.0.1:" + std::to_string(free_port());
+  const CommandResult watched =
+      run_cli({"submit", tiny_scene_path(), "--watch", "--api", daemon.api(), "--events", nowhere});
+  ASSERT_EQ(watched.exit_code, 0) << watched.err << "\n" << daemon.log();
+  EXPECT_NE(watched.out.find("done: mu_eff"), std::string::npos) << watched.out;
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
 TEST(SubmitWatchResult, ABadSceneFileIsRefusedWithTheFieldNamed) {
   TempDir dir;
   const auto bad = dir.path() / "bad.json";
