@@ -23,7 +23,7 @@ function(meniscus_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock meniscus_warnings)
   target_compile_definitions(${T_NAME} PRIVATE
     MENISCUS_EXAMPLES_DIR="${MENISCUS_EXAMPLES_DIR}"
-    MENISCUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    MENISCUS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"  # the calling folder's data/
     MENISCUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
