@@ -10,6 +10,7 @@ meniscus_add_test(NAME dem_tests LABEL unit
     engine_checkpoint_test.cpp
     scene_validation_test.cpp
     capillary_test.cpp
+    measurement_test.cpp
   LIBS meniscus::dem meniscus::scene meniscus::runner
   TIMEOUT 300)
 # White-box tests of the pair law include the engine's private headers.

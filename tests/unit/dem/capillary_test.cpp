@@ -3,6 +3,7 @@
 // equilibrium of two bonded grains at rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -263,6 +264,44 @@ TEST(Capillary, BondedGrainsAtRestSitWhereHertzBalancesF0) {
   EXPECT_NEAR(overlap / overlap_eq, 1.0, 1e-8);
   EXPECT_LT((p.velocity[0] - p.velocity[1]).norm(), 1e-12);
   EXPECT_NEAR(engine->measure().bridges_per_grain, 1.0, 1e-15);  // 2 bridges / N = 2 * 1 / 2
+}
+
+// Viscous bridge (physics.md section 4, Pitois et al. 2000):
+//   F_v = -6 pi eta R^2 v_n / max(h, h_min) * (1 - 1/sqrt(1 + 2V/(pi R h^2)))^2,
+// added to the capillary law for 0 < h <= D0. The engine applies the coefficient c as an implicit
+// step would, c / (1 + c dt / m*); with c dt / m* < 1e-14 here that is c to 1e-14.
+TEST(ViscousBridge, BondedSeparatingPairFeelsThePitoisForce) {
+  constexpr EffectSet kViscous{.capillary = true, .viscous_bridge = true};
+  const double eta = 0.05, h_min = 5e-7;  // the lab's oil; h_min = 1e-3 d
+  const double a = 0.25e-3, b = 0.25e-3, radius = 2 * a * b / (a + b);
+  PairConstants k;
+  k.effective_modulus = 1e7 / (2 * (1 - 0.09));
+  k.tangential_ratio = 2 * (1 - 0.3) / (2 - 0.3);
+  k.dt = 1e-15;
+  k.surface_tension_cos = kGamma * std::cos(kTheta);
+  k.bridge_volume = kVolume;
+  k.rupture_distance = d0_formula();
+  k.viscosity = eta;
+  k.min_gap = h_min;
+  const PairGrains g{a, b, 1.0, 1.0};  // m* = 0.5 kg: c dt / m* ~ 1e-16
+  const Vec3 n(0, 0, 1);
+  for (double v_n : {1e-3, -2e-2}) {
+    for (double h : twenty_gaps()) {
+      PairHistory<kViscous> history;
+      history.bonded = 1;
+      PairOutput<kViscous> out;
+      PairTally tally;
+      const Vec3 d = n * (a + b + h);
+      const double seen = d.norm() - (a + b);
+      evaluate_pair<kViscous>(k, g, d, v_n * n, Vec3::Zero(), Vec3::Zero(), history, out, tally);
+      const double shape = 1 - 1 / std::sqrt(1 + 2 * kVolume / (kPi * radius * seen * seen));
+      const double viscous =
+          -6 * kPi * eta * radius * radius * v_n / std::max(seen, h_min) * shape * shape;
+      const double expected = -maugis_formula(a, b, seen) + viscous;
+      EXPECT_NEAR(out.force.dot(n), expected, 1e-12 * std::abs(expected))
+          << "h = " << h << ", v_n = " << v_n;
+    }
+  }
 }
 
 TEST(Capillary, ScenePlanDerivesF0AndD0FromTheLiquidContent) {

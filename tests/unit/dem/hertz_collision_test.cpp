@@ -31,19 +31,25 @@ double exact_prefactor() {
   return 0.8 * beta * std::pow(15.0 / 16.0, 0.4);
 }
 
-// Two equal grains approaching head-on along x at relative speed v in a big fixed box; the step
-// is t_c / steps_per_contact. Contact start and end are interpolated linearly between steps.
-Collision collide(double v, double damping_ratio, double steps_per_contact = 20000) {
+// Two grains (radii R and ratio * R) approaching head-on along x at relative speed v in a big
+// fixed box; the step is t_c / steps_per_contact. Contact start and end are interpolated
+// linearly between steps.
+Collision collide(double v, double damping_ratio, double steps_per_contact = 20000,
+                  double ratio = 1.0) {
   FixedBoxMaterial mat;
   mat.diameter_m = 1e-3;
   mat.density_kg_m3 = 2500;
   mat.young_modulus_pa = 7e7;
   mat.poisson_ratio = 0.3;
   mat.damping_ratio = damping_ratio;
-  const double radius = 0.5 * mat.diameter_m;
-  const double mass = testing::sphere_mass(radius, mat.density_kg_m3);
-  const double m_star = 0.5 * mass, r_star = 0.5 * radius;
+  const double radii[2] = {0.5 * mat.diameter_m, 0.5 * mat.diameter_m * ratio};
+  const double masses[2] = {testing::sphere_mass(radii[0], mat.density_kg_m3),
+                            testing::sphere_mass(radii[1], mat.density_kg_m3)};
+  // physics.md section 2: R* = R_i R_j / (R_i + R_j), m* = m_i m_j / (m_i + m_j).
+  const double m_star = masses[0] * masses[1] / (masses[0] + masses[1]);
+  const double r_star = radii[0] * radii[1] / (radii[0] + radii[1]);
   const double e_star = mat.young_modulus_pa / (2 * (1 - mat.poisson_ratio * mat.poisson_ratio));
+  const double contact = radii[0] + radii[1];
 
   Collision out;
   const double scale = std::pow(m_star * m_star / (e_star * e_star * r_star * v), 0.2);
@@ -59,21 +65,22 @@ Collision collide(double v, double damping_ratio, double steps_per_contact = 200
   grains.resize(2);
   for (int k = 0; k < 2; ++k) {
     const double sign = k == 0 ? -1.0 : 1.0;
-    grains.position[k] = Vec3(0.5 * side + sign * (radius + 0.5 * gap), 0.5 * side, 0.5 * side);
+    grains.position[k] = Vec3(0.5 * side + sign * (radii[k] + 0.5 * gap), 0.5 * side, 0.5 * side);
     grains.velocity[k] = Vec3(-sign * 0.5 * v, 0, 0);
-    grains.radius[k] = radius;
-    grains.mass[k] = mass;
+    grains.radius[k] = radii[k];
+    grains.mass[k] = masses[k];
     grains.id[k] = k;
   }
-  auto engine = testing::make_fixed_engine(
-      testing::fixed_box_params(2, mat, dt, 0.1 * mat.diameter_m), grains, box);
+  auto params = testing::fixed_box_params(2, mat, dt, 0.1 * mat.diameter_m);
+  params.grains.diameter_m = contact;  // the mean diameter
+  auto engine = testing::make_fixed_engine(params, grains, box);
 
   auto gap_and_speed = [&](double& h, double& separating_speed) {
     const Particles& p = engine->particles();
     const std::size_t a = testing::index_of_id(p, 0), b = testing::index_of_id(p, 1);
     // d = r_b - r_a points from a to b; the separation speed is (u_b - u_a) . n.
     const Vec3 d = engine->box().minimum_image(p.position[b] - p.position[a]);
-    h = d.norm() - 2 * radius;
+    h = d.norm() - contact;
     separating_speed = (p.velocity[b] - p.velocity[a]).dot(d.normalized());
   };
 
@@ -116,6 +123,21 @@ TEST(HertzCollision, UndampedContactDurationMatchesHertz) {
     EXPECT_NEAR(c.duration_s / c.exact_duration_s, 1.0, 1e-6) << "v = " << v;
     // Velocity Verlet without damping: the collision is elastic to the integrator's error.
     EXPECT_NEAR(c.restitution, 1.0, 1e-6) << "v = " << v;
+  }
+}
+
+// Unequal grains (radii 0.5 mm and 0.3 mm, masses 4.6 : 1): the same law with R* and m* of the
+// pair; momentum is exchanged so that the relative velocity reverses with e.
+TEST(HertzCollision, UnequalGrainsUseEffectiveRadiusAndMass) {
+  for (double zeta : {0.0, hertz_damping_ratio(0.7)}) {
+    const Collision c = collide(0.2, zeta, 20000, 0.6);
+    if (zeta == 0) {
+      EXPECT_NEAR(c.duration_s / c.analytic_duration_s, 1.0, 1e-3);
+      EXPECT_NEAR(c.duration_s / c.exact_duration_s, 1.0, 1e-6);
+      EXPECT_NEAR(c.restitution, 1.0, 1e-6);
+    } else {
+      EXPECT_NEAR(c.restitution, 0.7, 1e-3);
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,7 @@ TEST(SceneValidation, EachBadSceneNamesTheField) {
       ADD_FAILURE() << "accepted: " << bad.json;
     } catch (const InputError& e) {
       const std::string what = e.what();
+      std::cout << bad.label << " -> field \"" << e.field() << "\": " << what << "\n";
       if (!bad.field.empty()) {
         EXPECT_EQ(e.field(), bad.field) << what;
       }
