@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "dem_test_support.hpp"
 #include "meniscus/dem/neighbor_list.hpp"
+#include "meniscus/dem/packing.hpp"
 
 namespace meniscus::dem {
 namespace {
@@ -156,6 +158,60 @@ TEST(NeighborList, MinimumImageAndWrapFollowLeesEdwards) {
   EXPECT_NEAR(d.y(), -0.2, 1e-12);
   EXPECT_NEAR(d.z(), 0.0, 1e-12);
   EXPECT_THROW(make_cell_grid(box, 2.5), std::exception);  // L_z = 6 < 3 ranges
+}
+
+// In the engine: a sheared granular gas (constant volume, inelastic, frictional) to strain 50,
+// checked every strain 2.5: the contacts the engine sees through its Verlet list (measure()
+// walks the list) are all the contacts a brute-force search finds across the sliding boundary,
+// and the grains stay wrapped in the cell.
+TEST(NeighborList, EngineSeesEveryContactWhileShearedToStrainFifty) {
+  GrainParams spec;
+  spec.count = 120;
+  spec.diameter_m = 1e-3;
+  spec.polydispersity = 0.1;
+  spec.density_kg_m3 = 1000;
+  Packing packing = random_packing(spec, 0.35, 3);
+  testing::FixedBoxMaterial mat;
+  mat.young_modulus_pa = 1e7;
+  mat.friction = 0.5;
+  mat.damping_ratio = 0.2;
+  // Impacts at ~gamma_dot d = 0.1 m/s last ~1e-4 s; 40 steps per contact.
+  const double rate = 100, dt = 2.5e-6;
+  auto params = testing::fixed_box_params(spec.count, mat, dt, 0.1 * spec.diameter_m);
+  params.grains.polydispersity = spec.polydispersity;
+  auto engine = make_engine(params, packing.grains, packing.box);
+  engine->set_phase(Phase::kShear);
+  engine->set_shear_rate(rate);
+  const std::uint64_t per_check = static_cast<std::uint64_t>(2.5 / (rate * dt));
+  int contacts_seen = 0;
+  for (int check = 1; check <= 20; ++check) {
+    engine->advance(per_check);
+    const Particles& p = engine->particles();
+    const ShearBox& box = engine->box();
+    int contacts = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_TRUE(p.position[i].x() >= 0 && p.position[i].x() < box.length.x());
+      ASSERT_TRUE(p.position[i].y() >= 0 && p.position[i].y() < box.length.y());
+      ASSERT_TRUE(p.position[i].z() >= 0 && p.position[i].z() < box.length.z());
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        const double reach = p.radius[i] + p.radius[j];
+        if (box.minimum_image(p.position[i] - p.position[j]).squaredNorm() < reach * reach)
+          ++contacts;
+      }
+    }
+    contacts_seen += contacts;
+    const double strain = engine->clock().strain;
+    ASSERT_NEAR(engine->measure().coordination, 2.0 * contacts / p.size(), 1e-12)
+        << "strain " << strain;
+    // The offset is the accumulated strain times L_y, modulo L_x (compared on the circle).
+    const double drift =
+        std::abs(box.shear_offset - std::fmod(strain * box.length.y(), box.length.x()));
+    ASSERT_LT(std::min(drift, box.length.x() - drift), 1e-9 * box.length.x())
+        << "strain " << strain;
+    ASSERT_LT(engine->measure().max_overlap_over_d, 0.05) << "strain " << strain;
+  }
+  EXPECT_NEAR(engine->clock().strain, 50.0, 1e-6);
+  EXPECT_GT(contacts_seen, 20);  // collisions did happen at the checks
 }
 
 }  // namespace

@@ -4,13 +4,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "meniscus/common/constants.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
@@ -161,6 +164,66 @@ TEST(SceneValidation, CliExitsWithCodeTwoOnABadScene) {
   EXPECT_NE(text.find("0.25"), std::string::npos) << text;
   std::filesystem::remove_all(dir);
 #endif
+}
+
+}  // namespace
+}  // namespace meniscus
+
+namespace meniscus {
+namespace {
+
+// The derived numbers of a valid scene (physics.md sections 1 and 5), recomputed here.
+TEST(ScenePlan, DerivedNumbersFollowPhysicsMd) {
+  const scene::RunPlan plan = scene::plan_run(scene::parse_scene_json(scene_json()), 2);
+  const double d = 5e-4, rho = 1050, sigma = 129.4, nu = 0.35, kappa = 1e4, f = 0.05;
+  // I = gamma_dot d / sqrt(sigma_n / rho).
+  EXPECT_NEAR(plan.shear_rate_per_s, 0.05 * std::sqrt(sigma / rho) / d,
+              1e-12 * plan.shear_rate_per_s);
+  EXPECT_NEAR(plan.inertial_number, 0.05, 1e-15);
+  EXPECT_NEAR(plan.inertial_time_s, d * std::sqrt(rho / sigma), 1e-12 * plan.inertial_time_s);
+  // kappa = (E / (1 - nu^2) / sigma_n)^(2/3): stiffness_level sets E.
+  const double young = sigma * std::pow(kappa, 1.5) * (1 - nu * nu);
+  EXPECT_NEAR(plan.engine.contact.young_modulus_pa, young, 1e-12 * young);
+  EXPECT_NEAR(plan.kappa, kappa, 1e-9 * kappa);
+  // dt = f sqrt(m_min / k_ref), k_ref = 2 E* sqrt(R* delta_ref) at F_H(delta_ref) = sigma_n d^2
+  // (dry), R* = d/4 for two mean grains, m_min of the smallest grain d (1 - sqrt(3) p).
+  const double e_star = young / (2 * (1 - nu * nu));
+  const double r_star = d / 4;
+  const double delta_ref =
+      std::pow(sigma * d * d / (4.0 / 3.0 * e_star * std::sqrt(r_star)), 2.0 / 3.0);
+  const double k_ref = 2 * e_star * std::sqrt(r_star * delta_ref);
+  const double d_min = d * (1 - std::sqrt(3.0) * 0.05);
+  const double m_min = rho * kPi * d_min * d_min * d_min / 6;
+  EXPECT_NEAR(plan.reference_stiffness_n_m, k_ref, 1e-12 * k_ref);
+  EXPECT_NEAR(plan.timestep_s, f * std::sqrt(m_min / k_ref), 1e-12 * plan.timestep_s);
+  EXPECT_EQ(plan.timestep_fraction, f);
+  EXPECT_EQ(plan.engine.integration.threads, 2);
+  // Restitution 0.5 becomes the Hertz damping ratio.
+  EXPECT_NEAR(plan.engine.contact.damping_ratio, 0.196682, 1e-6);
+  EXPECT_EQ(plan.engine.shear.mode, dem::CellMode::kPressure);
+  EXPECT_FALSE(plan.reduced_pressure.has_value());
+}
+
+// timestep_s instead of timestep_fraction: accepted up to the bound, refused above it with a
+// message that gives the largest allowed step (issue 2).
+TEST(ScenePlan, TimestepInSecondsIsCheckedAgainstTheSameBound) {
+  const scene::RunPlan reference = scene::plan_run(scene::parse_scene_json(scene_json()), 1);
+  const double bound = reference.timestep_s / reference.timestep_fraction * 0.25;
+  const auto with_step = [](double dt) {
+    std::ostringstream run;
+    run.precision(17);
+    run << ", \"timestep_s\": " << dt;
+    return scene_json("", R"("inertial_number": 0.05, "normal_stress_pa": 129.4)", "", run.str());
+  };
+  const scene::RunPlan ok = scene::plan_run(scene::parse_scene_json(with_step(0.99 * bound)), 1);
+  EXPECT_NEAR(ok.timestep_fraction, 0.2475, 1e-9);
+  try {
+    (void)scene::plan_run(scene::parse_scene_json(with_step(1.2 * bound)), 1);
+    ADD_FAILURE() << "a step above the bound was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "run.timestep_s");
+    EXPECT_NE(std::string(e.what()).find("largest allowed"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
