@@ -15,8 +15,8 @@
 namespace meniscus::dem {
 namespace {
 
-scene::RunPlan small_plan() {
-  return scene::plan_run(scene::load_scene_file(DEM_TEST_SCENES_DIR "/small-dry.json"), 1);
+scene::RunPlan small_plan(const char* file = "small-dry.json") {
+  return scene::plan_run(scene::load_scene_file(std::string(DEM_TEST_SCENES_DIR "/") + file), 1);
 }
 
 template <typename T>
@@ -109,6 +109,39 @@ TEST(EngineDeterminism, DenseShearedStateEvolvesIdenticallyOnOneAndTwoThreads) {
   }
   expect_same_state(*runs[0], *runs[1]);
   EXPECT_GT(runs[0]->clock().strain, 0.05);
+}
+
+// Wet: the bridges (history flag "bonded", which persists while grains are apart) are part of
+// the saved state. Prepared on one thread, saved, restored into a 1-thread and a 2-thread engine:
+// both continue exactly as the original.
+TEST(EngineCheckpoint, WetStateWithBridgesContinuesBitForBitOnOneAndTwoThreads) {
+  const scene::RunPlan plan = small_plan("small-wet.json");
+  ASSERT_TRUE(plan.engine.effects.capillary.has_value());
+  Packing dense = random_packing(plan.engine.grains, 0.5, plan.seed);
+  auto original = make_engine(plan.engine, std::move(dense.grains), dense.box);
+  original->advance(15000);
+  original->set_phase(Phase::kShear);
+  original->set_shear_rate(plan.shear_rate_per_s);
+  original->advance(500);
+  const Measurement m = original->measure();
+  ASSERT_GT(m.bridges_per_grain, m.coordination);  // some bridges are stretched, not in contact
+  const std::string bytes = original->save();
+  std::unique_ptr<Engine> restored[2];
+  for (int t = 0; t < 2; ++t) {
+    scene::RunPlan p = plan;
+    p.engine.integration.threads = t + 1;
+    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
+    restored[t] = make_engine(p.engine, std::move(loose.grains), loose.box);
+    restored[t]->load(bytes);
+    restored[t]->advance(2000);
+  }
+  original->advance(2000);
+  {
+    SCOPED_TRACE("1 thread");
+    expect_same_state(*original, *restored[0]);
+  }
+  SCOPED_TRACE("2 threads");
+  expect_same_state(*original, *restored[1]);
 }
 
 }  // namespace
