@@ -10,4 +10,6 @@ add_library(meniscus::dem ALIAS meniscus_dem)
 target_include_directories(meniscus_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meniscus_dem PUBLIC meniscus::common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
-target_compile_options(meniscus_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+# No FMA contraction: the single-thread and multi-thread force paths must round identically,
+# so that results do not depend on --threads (the compiler would fuse differently in each).
+target_compile_options(meniscus_dem PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=off)

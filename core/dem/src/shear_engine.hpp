@@ -96,11 +96,11 @@ class ShearEngine final : public Engine {
     box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
     [[maybe_unused]] const ShearBox during = box_;  // the gradient G applied in this step
     [[maybe_unused]] const Tensor3 stress_before = step_stress_;
-    kick();
+    kick(false);
     drift();
     if (needs_rebuild()) rebuild();
     compute_forces();
-    kick();
+    kick(true);
     control();
     if constexpr (E.energy_audit) {
       if (phase_ == Phase::kShear) {
@@ -120,25 +120,34 @@ class ShearEngine final : public Engine {
     clock_.strain += box_.shear_rate * dt_;
   }
 
-  // Half a kick: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I.
-  void kick() {
+  // Half a kick: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I. The closing half
+  // also sums the kinetic stress, per fixed chunk of grains.
+  void kick(bool closing) {
     const double h = 0.5 * dt_;
     const bool prep = phase_ == Phase::kPreparation;
     const double damping = prep ? prep_damping_rate_ : 0.0;
     const std::size_t n = grains_.size();
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    if (closing) kinetic_.assign(chunks, Tensor3{});
 #pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec3& u = grains_.velocity[i];
-      const Vec3 accel = grains_.force[i] * grains_.inverse_mass(i) - box_.gradient_times(u) -
-                         damping * u;
-      u += h * accel;
-      Vec3& w = grains_.angular_velocity[i];
-      w += h * (grains_.torque[i] * grains_.inverse_inertia(i) - damping * w);
-      if (prep) {
-        // A start denser than jamming must not explode: cap the fluctuation step.
-        const double step = u.norm() * dt_;
-        if (step > prep_max_step_) u *= prep_max_step_ / step;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t end = std::min(n, (c + 1) * kChunk);
+      Tensor3 kinetic;
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3& u = grains_.velocity[i];
+        const Vec3 accel = grains_.force[i] * grains_.inverse_mass(i) -
+                           box_.gradient_times(u) - damping * u;
+        u += h * accel;
+        Vec3& w = grains_.angular_velocity[i];
+        w += h * (grains_.torque[i] * grains_.inverse_inertia(i) - damping * w);
+        if (prep) {
+          // A start denser than jamming must not explode: cap the fluctuation step.
+          const double step = u.norm() * dt_;
+          if (step > prep_max_step_) u *= prep_max_step_ / step;
+        }
+        if (closing) kinetic.add_outer(grains_.mass[i] * u, u);
       }
+      if (closing) kinetic_[c] = kinetic;
     }
   }
 
@@ -146,17 +155,17 @@ class ShearEngine final : public Engine {
     const std::size_t n = grains_.size();
     double max_d2 = 0;
     const ShearBox before = box_;
+    box_.advance(dt_);
+    const ShearBox& after = box_;
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
     for (std::size_t i = 0; i < n; ++i) {
       Vec3& r = grains_.position[i];
       const Vec3 du = grains_.velocity[i] * dt_;
       r += du + before.affine_velocity(r) * dt_;
+      after.wrap(r);
       displacement_[i] += du;
       max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
     }
-    box_.advance(dt_);
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::size_t i = 0; i < n; ++i) box_.wrap(grains_.position[i]);
     max_displacement_ = std::sqrt(max_d2);
     affine_since_build_ +=
         (std::abs(box_.shear_rate) + box_.strain_rate.cwiseAbs().maxCoeff()) * dt_;
@@ -197,6 +206,7 @@ class ShearEngine final : public Engine {
   std::vector<PairHistory<E>> history_;
   std::vector<PairOutput<E>> output_;
   std::vector<PairTally> tallies_;
+  std::vector<Tensor3> kinetic_;  // per chunk, from the closing kick
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
   std::vector<Vec3> lever_;         // sum of n x F_t per grain (single-thread loop)
   std::vector<Vec3> rolling_;       // rolling torque per grain (single-thread loop)
@@ -345,17 +355,7 @@ void ShearEngine<E>::compute_forces() {
 
 template <EffectSet E>
 void ShearEngine<E>::control() {
-  // Kinetic part of the stress, in fixed chunks as well.
-  const std::size_t n = grains_.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<Tensor3> kinetic(chunks);
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t c = 0; c < chunks; ++c) {
-    const std::size_t end = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i)
-      kinetic[c].add_outer(grains_.mass[i] * grains_.velocity[i], grains_.velocity[i]);
-  }
-  for (const Tensor3& t : kinetic) step_stress_ += t;
+  for (const Tensor3& t : kinetic_) step_stress_ += t;  // kinetic part, from the closing kick
   step_stress_ = step_stress_ * (1.0 / box_.volume());
   stress_sum_ += step_stress_;
   steps_averaged_ += 1;

@@ -23,9 +23,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double process_cpu_s() {
+// CPU time of this run: the calling thread's when the engine runs on it alone (a daemon runs
+// several jobs in one process), the whole process's when OpenMP threads share the work.
+double run_cpu_s(int threads) {
   rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
+  getrusage(threads > 1 ? RUSAGE_SELF : RUSAGE_THREAD, &usage);
   return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
          1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
@@ -65,7 +67,7 @@ class Run {
         std::max<std::uint64_t>(1, std::llround(plan_.sample_every_strain / strain_per_step));
     total_steps_ = std::max<std::uint64_t>(steps_per_sample_,
                                            std::llround(plan_.strain / strain_per_step));
-    cpu_at_start_ = process_cpu_s();
+    cpu_at_start_ = run_cpu_s(options_.threads);
   }
 
   RunResult execute() {
@@ -86,6 +88,7 @@ class Run {
     double total_mass = 0;
     for (double m : engine_->particles().mass) total_mass += m;
     const double d = plan_.engine.grains.diameter_m;
+    auto last_progress = Clock::now() - std::chrono::hours(1);
     engine_->set_phase(dem::Phase::kPreparation);
     while (true) {
       engine_->advance(chunk);
@@ -112,7 +115,10 @@ class Run {
                      plan_.preparation_max_time_s, pressure, v_rms);
         break;
       }
-      report("preparation", 0, m);
+      if (seconds_since(last_progress) >= options_.progress_interval_s) {
+        last_progress = Clock::now();
+        report("preparation", 0, m);
+      }
       if (auto stopped = obey_control()) return stopped;
     }
     state_.preparation_solid_fraction = engine_->measure().solid_fraction;
@@ -148,10 +154,10 @@ class Run {
       if (state_.shear_steps == next_sample) record_sample();
       state_.shear_wall_s = wall_before + seconds_since(t0);
 
-      if (seconds_since(last_progress) >= options_.progress_interval_s) {
+      if (options_.on_progress && seconds_since(last_progress) >= options_.progress_interval_s) {
         last_progress = Clock::now();
         report("shear", engine_->clock().strain,
-               state_.series.empty() ? dem::Measurement{} : engine_->measure());
+               state_.series.empty() ? engine_->measure() : dem::Measurement{});
       }
       if (options_.stop_after_steps && state_.shear_steps == *options_.stop_after_steps &&
           state_.shear_steps < total_steps_)
@@ -222,8 +228,8 @@ class Run {
   }
 
   std::string checkpoint() {
-    state_.cpu_s += process_cpu_s() - cpu_at_start_;
-    cpu_at_start_ = process_cpu_s();
+    state_.cpu_s += run_cpu_s(options_.threads) - cpu_at_start_;
+    cpu_at_start_ = run_cpu_s(options_.threads);
     return save_run_state(key_, state_, engine_->save());
   }
 
@@ -257,7 +263,7 @@ RunResult Run::finish(const std::string& status) {
   s.set_strain(engine_->clock().strain);
   s.set_wall_s(state_.prep_wall_s + state_.shear_wall_s);
   s.set_prep_wall_s(state_.prep_wall_s);
-  s.set_cpu_s(state_.cpu_s + process_cpu_s() - cpu_at_start_);
+  s.set_cpu_s(state_.cpu_s + run_cpu_s(options_.threads) - cpu_at_start_);
   s.set_particle_steps_per_s(
       state_.shear_wall_s > 0 ? plan_.engine.grains.count * state_.shear_steps / state_.shear_wall_s
                               : 0);
