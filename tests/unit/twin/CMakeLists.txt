@@ -1,0 +1,10 @@
+if(NOT TARGET meniscus::twin)
+  return()
+endif()
+meniscus_add_test(NAME twin_tests LABEL unit
+  SOURCES
+    comparator_test.cpp
+    law_interpolation_test.cpp
+    auto_scene_test.cpp
+    report_data_test.cpp
+  LIBS meniscus::twin meniscus::scene)
