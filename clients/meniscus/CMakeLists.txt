@@ -12,6 +12,9 @@ add_executable(meniscus
   cmd_cancel.cpp
   client_common.cpp
   client_watch.cpp
+  cmd_inspect.cpp
+  export_input.cpp
 )
 target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
 target_link_libraries(meniscus PRIVATE meniscus::bus)
+target_link_libraries(meniscus PRIVATE meniscus::experiment)

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   meniscus::cli::register_jobs(app, context);
   meniscus::cli::register_result(app, context);
   meniscus::cli::register_cancel(app, context);
+  meniscus::cli::register_inspect(app, context);
 
   try {
     app.parse(argc, argv);

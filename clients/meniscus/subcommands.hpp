@@ -16,6 +16,7 @@ void register_watch(CLI::App& app, Context& context);
 void register_jobs(CLI::App& app, Context& context);
 void register_result(CLI::App& app, Context& context);
 void register_cancel(CLI::App& app, Context& context);
+void register_inspect(CLI::App& app, Context& context);
 // Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
 // compare, report, study) declare their register_* function here.
 
