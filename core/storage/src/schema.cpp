@@ -226,8 +226,28 @@ CREATE TABLE comparisons (
 CREATE INDEX comparisons_by_run ON comparisons (run_id);
 )sql";
 
+
+// Migration 2 (the twin): what a comparison needs beyond migration 1's columns: the experiment's
+// block, the simulation's values, where they came from, the z-scores, and the whole comparison
+// as protobuf JSON of meniscus.v1.Comparison (what compare/<run_id> published).
+constexpr std::string_view kMigration2 = R"sql(
+ALTER TABLE comparisons ADD COLUMN block TEXT NOT NULL DEFAULT '';
+ALTER TABLE comparisons ADD COLUMN inertial_number REAL;
+ALTER TABLE comparisons ADD COLUMN reduced_pressure REAL;
+ALTER TABLE comparisons ADD COLUMN simulation_source TEXT NOT NULL DEFAULT 'measured'
+  CHECK (simulation_source IN ('measured', 'interpolated'));
+ALTER TABLE comparisons ADD COLUMN simulation_mu_eff REAL;
+ALTER TABLE comparisons ADD COLUMN simulation_mu_eff_err REAL;
+ALTER TABLE comparisons ADD COLUMN simulation_solid_fraction REAL;
+ALTER TABLE comparisons ADD COLUMN simulation_solid_fraction_err REAL;
+ALTER TABLE comparisons ADD COLUMN z_mu_eff REAL;
+ALTER TABLE comparisons ADD COLUMN z_solid_fraction REAL;
+ALTER TABLE comparisons ADD COLUMN comparison_json TEXT NOT NULL DEFAULT '';
+CREATE INDEX comparisons_by_experiment_steady_state ON comparisons (experiment_steady_state_id);
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 1> kMigrations = {kMigration1};
+constexpr std::array<std::string_view, 2> kMigrations = {kMigration1, kMigration2};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.
