@@ -246,8 +246,51 @@ ALTER TABLE comparisons ADD COLUMN comparison_json TEXT NOT NULL DEFAULT '';
 CREATE INDEX comparisons_by_experiment_steady_state ON comparisons (experiment_steady_state_id);
 )sql";
 
+// Migration 3 (acquisition): runs remember the request that opened them (a resent OpenRun finds
+// its run), who ran them and the highest sequence stored without a gap (what is acknowledged);
+// the export's blocks keep their labels and units; raw samples keep the file's own values; an
+// experiment's steady states are per block, the whole record as protobuf JSON beside the columns.
+constexpr std::string_view kMigration3 = R"sql(
+ALTER TABLE experiment_runs ADD COLUMN request_id TEXT;
+ALTER TABLE experiment_runs ADD COLUMN client TEXT NOT NULL DEFAULT '';
+ALTER TABLE experiment_runs ADD COLUMN operator_name TEXT NOT NULL DEFAULT '';
+ALTER TABLE experiment_runs ADD COLUMN source_encoding TEXT NOT NULL DEFAULT '';
+ALTER TABLE experiment_runs ADD COLUMN cell_json TEXT NOT NULL DEFAULT '';
+ALTER TABLE experiment_runs ADD COLUMN status_message TEXT NOT NULL DEFAULT '';
+ALTER TABLE experiment_runs ADD COLUMN acked_seq INTEGER NOT NULL DEFAULT 0;  -- 1..acked_seq stored
+ALTER TABLE experiment_runs ADD COLUMN stored_samples INTEGER NOT NULL DEFAULT 0;
+CREATE UNIQUE INDEX experiment_runs_by_request ON experiment_runs (request_id);
+
+-- The blocks (intervals, steps) of a run's export, with their columns as written.
+CREATE TABLE run_blocks (
+  run_id        INTEGER NOT NULL REFERENCES experiment_runs (run_id) ON DELETE CASCADE,
+  block_index   INTEGER NOT NULL,  -- 0-based, in file order
+  name          TEXT NOT NULL,
+  source_line   INTEGER,
+  block_json    TEXT NOT NULL,     -- meniscus.v1.RunBlock: labels, unit strings, channels
+  analysed      INTEGER NOT NULL DEFAULT 0,  -- its steady state was looked for
+  steady_note   TEXT NOT NULL DEFAULT '',    -- why it has none
+  PRIMARY KEY (run_id, block_index)
+);
+
+ALTER TABLE raw_samples ADD COLUMN block_index INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE raw_samples ADD COLUMN marked_invalid INTEGER NOT NULL DEFAULT 0;
+-- The point's values in the file's units, tab-separated, in the order of the block's columns.
+ALTER TABLE raw_samples ADD COLUMN original_values TEXT NOT NULL DEFAULT '';
+ALTER TABLE derived_samples ADD COLUMN block_index INTEGER NOT NULL DEFAULT 0;
+
+ALTER TABLE steady_states ADD COLUMN block_index INTEGER;
+ALTER TABLE steady_states ADD COLUMN block_name TEXT NOT NULL DEFAULT '';
+ALTER TABLE steady_states ADD COLUMN shear_stress_pa REAL;
+ALTER TABLE steady_states ADD COLUMN shear_stress_std_pa REAL;
+ALTER TABLE steady_states ADD COLUMN gap_m REAL;
+ALTER TABLE steady_states ADD COLUMN reduced_pressure_err REAL;
+ALTER TABLE steady_states ADD COLUMN steady_json TEXT NOT NULL DEFAULT '';  -- meniscus.v1.SteadyState
+CREATE UNIQUE INDEX steady_states_by_run_block ON steady_states (run_id, block_index);
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 2> kMigrations = {kMigration1, kMigration2};
+constexpr std::array<std::string_view, 3> kMigrations = {kMigration1, kMigration2, kMigration3};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.
