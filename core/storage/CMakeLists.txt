@@ -6,9 +6,10 @@ add_library(meniscus_storage STATIC
   src/job_store.cpp
   src/twin_store.cpp
   src/writer.cpp
+  src/run_store.cpp
 )
 add_library(meniscus::storage ALIAS meniscus_storage)
 target_include_directories(meniscus_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_storage
   PUBLIC meniscus::proto PkgConfig::SQLITE3 Threads::Threads
-  PRIVATE meniscus_warnings)
+  PRIVATE meniscus_warnings fmt::fmt)
