@@ -13,6 +13,7 @@
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "request_handler.hpp"
+#include "run_ingest.hpp"
 #include "scheduler.hpp"
 #include "shutdown_signal.hpp"
 #include "worker_pool.hpp"
@@ -43,7 +44,8 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   zmq::context_t context(1);
   daemon::Scheduler scheduler;
   daemon::EventPublisher events(context, config.events_endpoint);
-  daemon::RequestHandler handler(config, writer, scheduler);
+  daemon::RunIngest runs(config.db_path, writer, &events);
+  daemon::RequestHandler handler(config, writer, scheduler, &runs);
   daemon::ApiServer api(context, config.api_endpoint, handler);
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::WorkerPool workers(config, scheduler, writer, events);

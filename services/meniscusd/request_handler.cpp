@@ -50,10 +50,11 @@ void check_text(std::string_view text, std::size_t max_length, const std::string
 }  // namespace
 
 RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writer,
-                               Scheduler& scheduler)
+                               Scheduler& scheduler, RunIngest* runs)
     : config_(config),
       writer_(writer),
       scheduler_(scheduler),
+      runs_(runs),
       reader_(storage::Database::open(config.db_path)) {}
 
 v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view peer) {
@@ -83,11 +84,18 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
       case v1::Request::kPing:
         *reply.mutable_pong() = ping();
         break;
-      default:
-        throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
+      default: {
+        std::string client = request.client().empty() ? std::string(peer) : request.client();
+        check_text(client, kMaxNameLength, "client");
+        if (!handle_run_request(request, client, reply)) {
+          throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
+        }
+      }
     }
   } catch (const Refusal& refusal) {
     *reply.mutable_error() = refusal.error();
+  } catch (const IngestRefusal& refusal) {
+    *reply.mutable_error() = bus::make_error(refusal.code(), refusal.what(), refusal.field());
   } catch (const std::exception& e) {
     spdlog::error("request {}: {}", request.request_id(), e.what());
     *reply.mutable_error() = bus::make_error(v1::Error::INTERNAL, e.what());
@@ -263,6 +271,34 @@ v1::GetResultReply RequestHandler::get_result(const v1::GetResult& get) {
     for (auto& point : page.points) *reply.add_series() = std::move(point);
   }
   return reply;
+}
+
+bool RequestHandler::handle_run_request(const v1::Request& request, const std::string& client,
+                                        v1::Reply& reply) {
+  if (runs_ == nullptr) return false;
+  switch (request.body_case()) {
+    case v1::Request::kOpenRun:
+      check_text(request.request_id(), kMaxNameLength, "request_id");
+      *reply.mutable_open_run() = runs_->open_run(request.open_run(), request.request_id(), client);
+      return true;
+    case v1::Request::kAppendSamples:
+      *reply.mutable_ack() = runs_->append(request.append_samples());
+      return true;
+    case v1::Request::kFinishRun:
+      *reply.mutable_finish_run() = runs_->finish_run(request.finish_run());
+      return true;
+    case v1::Request::kListRuns:
+      *reply.mutable_list_runs() = runs_->list_runs(request.list_runs());
+      return true;
+    case v1::Request::kGetRunSteady:
+      *reply.mutable_get_run_steady() = runs_->get_run_steady(request.get_run_steady());
+      return true;
+    case v1::Request::kGetRunSeries:
+      *reply.mutable_get_run_series() = runs_->get_run_series(request.get_run_series());
+      return true;
+    default:
+      return false;
+  }
 }
 
 v1::Pong RequestHandler::ping() {

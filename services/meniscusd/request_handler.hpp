@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "daemon_config.hpp"
+#include "run_ingest.hpp"
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "meniscus/v1/bus.pb.h"
@@ -15,7 +16,9 @@ namespace meniscus::daemon {
 class RequestHandler {
  public:
   // Reads go through a connection of the handler's own; writes through `writer`.
-  RequestHandler(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler);
+  // `runs` serves the acquisition requests; without it they get UNKNOWN_BODY.
+  RequestHandler(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler,
+                 RunIngest* runs = nullptr);
 
   // Never throws: every failure becomes an Error reply. `peer` names the client when the request
   // does not (its network address).
@@ -29,12 +32,15 @@ class RequestHandler {
   v1::CancelJobReply cancel_job(const v1::CancelJob& cancel);
   v1::GetResultReply get_result(const v1::GetResult& get);
   v1::Pong ping();
+  // The acquisition requests (OpenRun ... GetRunSeries), or false when the body is not one.
+  bool handle_run_request(const v1::Request& request, const std::string& client, v1::Reply& reply);
 
   v1::Job require_job(std::uint64_t job_id);
 
   const DaemonConfig& config_;
   storage::Writer& writer_;
   Scheduler& scheduler_;
+  RunIngest* runs_;
   storage::Database reader_;
 };
 
