@@ -14,6 +14,10 @@ add_executable(meniscus
   client_watch.cpp
   cmd_inspect.cpp
   export_input.cpp
+  cmd_acquire.cpp
+  outbox.cpp
+  cmd_runs.cpp
+  cmd_steady.cpp
 )
 target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
 target_link_libraries(meniscus PRIVATE meniscus::bus)

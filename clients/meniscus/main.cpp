@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   meniscus::cli::register_result(app, context);
   meniscus::cli::register_cancel(app, context);
   meniscus::cli::register_inspect(app, context);
+  meniscus::cli::register_acquire(app, context);
+  meniscus::cli::register_runs(app, context);
+  meniscus::cli::register_steady(app, context);
 
   try {
     app.parse(argc, argv);

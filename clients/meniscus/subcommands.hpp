@@ -17,6 +17,9 @@ void register_jobs(CLI::App& app, Context& context);
 void register_result(CLI::App& app, Context& context);
 void register_cancel(CLI::App& app, Context& context);
 void register_inspect(CLI::App& app, Context& context);
+void register_acquire(CLI::App& app, Context& context);
+void register_runs(CLI::App& app, Context& context);
+void register_steady(CLI::App& app, Context& context);
 // Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
 // compare, report, study) declare their register_* function here.
 
