@@ -22,3 +22,6 @@ add_executable(meniscus
 target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment)
+# The twin's commands: report (and compare).
+target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::twin_store)

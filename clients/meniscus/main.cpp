@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   meniscus::cli::register_acquire(app, context);
   meniscus::cli::register_runs(app, context);
   meniscus::cli::register_steady(app, context);
+  meniscus::cli::register_report(app, context);
 
   try {
     app.parse(argc, argv);

@@ -13,3 +13,12 @@ target_link_libraries(meniscus_twin
   PUBLIC meniscus::rheology meniscus::proto meniscus::common
   PRIVATE meniscus_warnings)
 target_compile_features(meniscus_twin PUBLIC cxx_std_20)
+
+# Adapter from stored rows (core/storage) to the twin's points, for the daemon and the CLI.
+if(TARGET meniscus::storage)
+  add_library(meniscus_twin_store src/stored_points.cpp)
+  add_library(meniscus::twin_store ALIAS meniscus_twin_store)
+  target_link_libraries(meniscus_twin_store
+    PUBLIC meniscus::twin meniscus::storage
+    PRIVATE meniscus_warnings)
+endif()

@@ -13,7 +13,12 @@ bool finite(const Estimate& e) {
 
 // sqrt(g^T C g): first-order propagation of the fit's covariance to one prediction.
 double propagated_error(const Eigen::VectorXd& gradient, const Eigen::MatrixXd& covariance) {
-  return std::sqrt(std::max(0.0, gradient.dot(covariance * gradient)));
+  // Plain loops: the sizes are 3, and GCC 12 warns spuriously on Eigen's vectorised product.
+  double variance = 0;
+  for (Eigen::Index r = 0; r < gradient.size(); ++r)
+    for (Eigen::Index c = 0; c < gradient.size(); ++c)
+      variance += gradient[r] * covariance(r, c) * gradient[c];
+  return std::sqrt(std::max(0.0, variance));
 }
 
 // Fit errors only from points that all carry one (least_squares refuses a mix or zeros).

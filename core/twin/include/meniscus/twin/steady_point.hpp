@@ -31,6 +31,7 @@ struct SteadyPoint {
   std::optional<std::int64_t> steady_state_id;  // row in storage, when stored
   std::string block;  // the experiment's step label (e.g. "3"); empty for simulations
   MaterialKey material;
+  std::string material_name;  // the sample's or the scene's name, for selection by name
   double inertial_number = 0;
   std::optional<double> reduced_pressure;  // nullopt when dry
   Estimate mu_eff;
