@@ -1,6 +1,9 @@
 #include "sheared_box.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <string>
 #include <tuple>
@@ -55,7 +58,34 @@ dem::Packing prepared_base(const BoxSpec& spec) {
 
 }  // namespace
 
+std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec);
+
+// With MENISCUS_BENCH_CACHE=DIR the warmed-up state is kept there as an engine checkpoint, so a
+// rerun (or a run under valgrind) skips the preparation.
 std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec) {
+  const char* cache = std::getenv("MENISCUS_BENCH_CACHE");
+  if (!cache) return make_sheared_box_uncached(spec);
+  const std::string path = std::string(cache) + "/box-" + std::to_string(spec.base_grains) + "x" +
+                           std::to_string(spec.tiles) + "-phi" +
+                           std::to_string(spec.solid_fraction) + "-fx" +
+                           std::to_string(spec.effects.capillary) +
+                           std::to_string(spec.effects.viscous_bridge) +
+                           std::to_string(spec.effects.rolling_resistance) + ".bin";
+  if (std::ifstream in(path, std::ios::binary); in) {
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    const dem::EngineParams params = benchmark_params(spec);
+    dem::Packing shape = dem::random_packing(params.grains, 0.3, 7);
+    auto engine = dem::make_engine(params, std::move(shape.grains), shape.box);
+    engine->load(bytes.str());
+    return engine;
+  }
+  auto engine = make_sheared_box_uncached(spec);
+  std::ofstream(path, std::ios::binary) << engine->save();
+  return engine;
+}
+
+std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec) {
   dem::Packing base = prepared_base(spec);
   base.box.shear_offset = 0;  // unsheared: the base cell tiles seamlessly
   base.box.strain_rate.setZero();

@@ -2,6 +2,7 @@
 // One evaluator for one pair, inlined into the generic pair loop. The contact law is always on
 // (Hertz + damping + Mindlin with Coulomb sliding); the effects compile in only when enabled.
 #include <cmath>
+#include <type_traits>
 
 #include "capillary_pair.hpp"
 #include "meniscus/dem/capillary.hpp"
@@ -42,12 +43,26 @@ inline void carry_onto_plane(Vec3& t, const Vec3& n) {
   if (after2 > 0) t *= std::sqrt(before2 / after2);
 }
 
+// The relative velocity of the centres, given as a value or as a callable that computes it only
+// for pairs that interact (most listed pairs do not).
+template <typename V>
+inline Vec3 relative_velocity(const V& v) {
+  if constexpr (std::is_invocable_v<const V&>) {
+    return v();
+  } else {
+    return v;
+  }
+}
+
 // d = r_i - r_j (nearest image), v_rel = u_i - u_j + G d (the relative velocity of the centres),
-// w_i, w_j angular velocities. A pair that does not interact gets a zero output and history.
-template <EffectSet E>
-inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec3& d,
-                          const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j,
-                          PairHistory<E>& history, PairOutput<E>& out, PairTally& tally) {
+// w_i, w_j angular velocities. A pair that does not interact gets a zero output and history, and
+// the result false.
+template <EffectSet E, typename V>
+[[gnu::always_inline]] inline bool evaluate_pair(const PairConstants& k, const PairGrains& g,
+                                                 const Vec3& d, const V& v_rel_of,
+                                                 const Vec3& w_i, const Vec3& w_j,
+                                                 PairHistory<E>& history, PairOutput<E>& out,
+                                                 PairTally& tally) {
   const double r2 = d.squaredNorm();
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
@@ -62,7 +77,7 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
       history = PairHistory<E>{};
     }
     out = PairOutput<E>{};
-    return;
+    return false;
   }
 
   const double dist = std::sqrt(r2);
@@ -70,6 +85,7 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   const double gap = dist - contact;
   const double r_star = g.radius_i * g.radius_j / contact;
   const double m_star = g.mass_i * g.mass_j / (g.mass_i + g.mass_j);
+  const Vec3 v_rel = relative_velocity(v_rel_of);
   const double v_n = v_rel.dot(n);
 
   if constexpr (E.capillary) {
@@ -79,7 +95,7 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
       if (!f.intact) {
         history = PairHistory<E>{};
         out = PairOutput<E>{};
-        return;
+        return false;
       }
       if constexpr (E.energy_audit) {
         if (history.tangential_stiffness > 0)  // the spring of the lost contact
@@ -93,7 +109,7 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
       out.force = f.normal * n;
       tally.contact_stress.add_outer(out.force, d);
       if constexpr (E.energy_audit) tally.dissipated_j += f.viscous_coefficient * v_n * v_n * k.dt;
-      return;
+      return true;
     }
     if constexpr (E.energy_audit) {
       // Forming a bridge releases its binding energy (the hysteresis of the rheology).
@@ -159,6 +175,7 @@ inline void evaluate_pair(const PairConstants& k, const PairGrains& g, const Vec
   tally.contact_stress.add_outer(out.force, d);
   if (overlap > tally.max_overlap) tally.max_overlap = overlap;
   if (overlap > g.radius_i || overlap > g.radius_j) tally.overlap_too_large = true;
+  return true;
 }
 
 }  // namespace meniscus::dem

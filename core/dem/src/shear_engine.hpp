@@ -38,14 +38,8 @@ class ShearEngine final : public Engine {
         threads_(std::max(1, params.integration.threads)),
         dt_(params.integration.timestep_s) {
     constants_.dt = dt_;
-    double r_max = 0;
-    grain_volume_ = 0;
-    for (std::size_t i = 0; i < grains_.size(); ++i) {
-      r_max = std::max(r_max, grains_.radius[i]);
-      grain_volume_ += 4.0 / 3.0 * kPi * std::pow(grains_.radius[i], 3);
-    }
+    derive_from_grains();
     mean_diameter_ = params.grains.diameter_m;
-    list_range_ = 2 * r_max + interaction_range(params) + params.integration.skin_m;
     prep_damping_rate_ = 1.0 / (params.grains.diameter_m *
                                 std::sqrt(params.grains.density_kg_m3 /
                                           std::max(params.shear.normal_stress_pa, 1e-300)));
@@ -56,6 +50,13 @@ class ShearEngine final : public Engine {
     for (auto& r : grains_.position) box_.wrap(r);
     rebuild();
     compute_forces();
+    overlap_too_large_ = false;  // a loose or dense start may overlap; only the shear is checked
+    // The stress of the initial state, so that a measurement before the first step is in Pa.
+    Tensor3 kinetic;
+    for (std::size_t i = 0; i < grains_.size(); ++i)
+      kinetic.add_outer(grains_.mass[i] * grains_.velocity[i], grains_.velocity[i]);
+    step_stress_ += kinetic;
+    step_stress_ = step_stress_ * (1.0 / box_.volume());
   }
 
   void advance(std::uint64_t steps) override {
@@ -178,6 +179,21 @@ class ShearEngine final : public Engine {
            params_.integration.skin_m;
   }
 
+  // Quantities that follow from the grains' sizes (recomputed when a checkpoint is loaded).
+  void derive_from_grains() {
+    // Summed in the grains' original order (id), which reordering does not change, so that an
+    // engine loaded from a checkpoint gets the very same bits.
+    std::vector<double> volume_by_id(grains_.size(), 0.0);
+    double r_max = 0;
+    for (std::size_t i = 0; i < grains_.size(); ++i) {
+      r_max = std::max(r_max, grains_.radius[i]);
+      volume_by_id.at(grains_.id[i]) = 4.0 / 3.0 * kPi * std::pow(grains_.radius[i], 3);
+    }
+    grain_volume_ = 0;
+    for (double v : volume_by_id) grain_volume_ += v;
+    list_range_ = 2 * r_max + interaction_range(params_) + params_.integration.skin_m;
+  }
+
   void rebuild();
   void compute_forces();
   template <bool kDirect>
@@ -284,24 +300,37 @@ void ShearEngine<E>::pair_loop() {
       const Vec3 u_i = grains_.velocity[i];
       const Vec3 w_i = grains_.angular_velocity[i];
       const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
+      // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
+      [[maybe_unused]] Vec3 force_i, lever_i, rolling_i;
+      if constexpr (kDirect) {
+        force_i = grains_.force[i];
+        lever_i = lever_[i];
+        if constexpr (E.rolling_resistance) rolling_i = rolling_[i];
+      }
       for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
         const std::uint32_t j = list_.neighbor[k];
         const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
-        const Vec3 v_rel = u_i - grains_.velocity[j] + box_.affine_velocity(d);
+        const auto v_rel = [&] { return u_i - grains_.velocity[j] + box_.affine_velocity(d); };
         PairOutput<E>& out = kDirect ? local : output_[k];
-        evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
-                         v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
-        if constexpr (kDirect) {
+        const bool interacting = evaluate_pair<E>(
+            constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d, v_rel, w_i,
+            grains_.angular_velocity[j], history_[k], out, tally);
+        if (kDirect && interacting) {
           // One thread: Newton's third law applied at once, in the same order as the gather.
-          grains_.force[i] += out.force;
+          force_i += out.force;
           grains_.force[j] -= out.force;
-          lever_[i] += out.normal_cross_tangential;
+          lever_i += out.normal_cross_tangential;
           lever_[j] += out.normal_cross_tangential;
           if constexpr (E.rolling_resistance) {
-            rolling_[i] += out.rolling_torque;
+            rolling_i += out.rolling_torque;
             rolling_[j] -= out.rolling_torque;
           }
         }
+      }
+      if constexpr (kDirect) {
+        grains_.force[i] = force_i;
+        lever_[i] = lever_i;
+        if constexpr (E.rolling_resistance) rolling_[i] = rolling_i;
       }
     }
     tallies_[c] = tally;
@@ -549,6 +578,11 @@ void ShearEngine<E>::load(const std::string& bytes) {
   if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
     throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");
+  derive_from_grains();
+  overlap_too_large_ = false;
+  displacement_.resize(grains_.size(), Vec3::Zero());
+  lever_.assign(grains_.size(), Vec3::Zero());
+  if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
   if (threads_ > 1) output_.assign(list_.pairs(), PairOutput<E>{});
 }
 

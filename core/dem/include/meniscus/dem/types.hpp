@@ -8,14 +8,20 @@ namespace meniscus::dem {
 
 using Vec3 = Eigen::Vector3d;
 
-// Full (not symmetrised) 3x3 tensor sum f (x) r, kept as 9 doubles so accumulators are plain data.
+// Stress-like sum f (x) r as plain data. Only the diagonal and the upper triangle (a <= b:
+// xx, xy, xz, yy, yz, zz) are accumulated: the rheology reads sigma_xy and the normal stresses,
+// and the pair loop saves three products per contact; the lower triangle stays zero.
 struct Tensor3 {
-  std::array<double, 9> c{};  // row-major: c[3*a + b] = sum f_a r_b
+  std::array<double, 9> c{};  // row-major: c[3*a + b] = sum f_a r_b for a <= b
   double& operator()(int a, int b) { return c[3 * a + b]; }
   double operator()(int a, int b) const { return c[3 * a + b]; }
   void add_outer(const Vec3& f, const Vec3& r) {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) c[3 * a + b] += f[a] * r[b];
+    c[0] += f[0] * r[0];
+    c[1] += f[0] * r[1];
+    c[2] += f[0] * r[2];
+    c[4] += f[1] * r[1];
+    c[5] += f[1] * r[2];
+    c[8] += f[2] * r[2];
   }
   Tensor3& operator+=(const Tensor3& o) {
     for (int k = 0; k < 9; ++k) c[k] += o.c[k];
