@@ -23,5 +23,5 @@ target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::C
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment)
 # The twin's commands: report (and compare).
-target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp)
+target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)

@@ -21,6 +21,7 @@ void register_acquire(CLI::App& app, Context& context);
 void register_runs(CLI::App& app, Context& context);
 void register_steady(CLI::App& app, Context& context);
 void register_report(CLI::App& app, Context& context);
+void register_compare(CLI::App& app, Context& context);
 // Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
 // compare, report, study) declare their register_* function here.
 

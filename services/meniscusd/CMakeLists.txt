@@ -13,12 +13,15 @@ add_library(meniscusd_core STATIC
   worker_pool.cpp
   shutdown_signal.cpp
   run_ingest.cpp
+  twin_comparator.cpp
+  twin_queries.cpp
 )
 target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meniscusd_core
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::experiment meniscus::common
          CLI11::CLI11 spdlog::spdlog Threads::Threads
   PRIVATE meniscus_warnings)
+target_link_libraries(meniscusd_core PUBLIC meniscus::twin_store)
 target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
 
 add_executable(meniscusd main.cpp)

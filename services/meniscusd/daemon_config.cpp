@@ -51,6 +51,31 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
   app.add_option("--max-queued-per-client", config.max_queued_per_client,
                  "limit: queued jobs of one client")
       ->capture_default_str();
+
+  // The twin. Both spellings, so that a config file may say auto_simulate = "quick".
+  app.add_option("--auto-simulate,--auto_simulate", config.auto_simulate,
+                 "simulate an experiment state no simulation covers: quick, standard or off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"quick", "standard", "off"}));
+  const auto tolerance = [&](const char* name, double& value, const char* help) {
+    app.add_option(name, value, help)->capture_default_str()->check(CLI::NonNegativeNumber);
+  };
+  tolerance("--match-friction-abs", config.match_friction_abs,
+            "comparator: largest |friction difference| of the same material");
+  tolerance("--match-diameter-rel", config.match_diameter_rel,
+            "comparator: relative tolerance on the grain diameter");
+  tolerance("--match-density-rel", config.match_density_rel,
+            "comparator: relative tolerance on the grain density");
+  tolerance("--match-liquid-content-rel", config.match_liquid_content_rel,
+            "comparator: relative tolerance on the liquid content");
+  tolerance("--match-surface-tension-rel", config.match_surface_tension_rel,
+            "comparator: relative tolerance on the surface tension");
+  tolerance("--match-reduced-pressure-rel", config.match_reduced_pressure_rel,
+            "comparator: relative tolerance on P*");
+  tolerance("--match-inertial-number-rel", config.match_inertial_number_rel,
+            "comparator: a simulation this close in I is used as measured");
+  tolerance("--match-max-bracket-ratio", config.match_max_bracket_ratio,
+            "comparator: bracketing simulations at most this factor from the experiment's I");
 }
 
 }  // namespace meniscus::daemon

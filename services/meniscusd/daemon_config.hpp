@@ -24,6 +24,17 @@ struct DaemonConfig {
   std::uint32_t max_particles = 100000;
   std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
   std::uint32_t max_queued_per_client = 100;
+
+  // The twin's comparator (issue 6): auto-simulation preset and the matching tolerances.
+  std::string auto_simulate = "off";  // "quick", "standard" or "off"
+  double match_friction_abs = 0.01;
+  double match_diameter_rel = 0.05;
+  double match_density_rel = 0.05;
+  double match_liquid_content_rel = 0.10;
+  double match_surface_tension_rel = 0.10;
+  double match_reduced_pressure_rel = 0.10;
+  double match_inertial_number_rel = 0.20;
+  double match_max_bracket_ratio = 10.0;
 };
 
 int default_worker_count();

@@ -16,6 +16,8 @@
 #include "run_ingest.hpp"
 #include "scheduler.hpp"
 #include "shutdown_signal.hpp"
+#include "twin_comparator.hpp"
+#include "twin_queries.hpp"
 #include "worker_pool.hpp"
 
 namespace {
@@ -46,9 +48,19 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   daemon::EventPublisher events(context, config.events_endpoint);
   daemon::RunIngest runs(config.db_path, writer, &events);
   daemon::RequestHandler handler(config, writer, scheduler, &runs);
+  daemon::TwinQueries twin_queries(config.db_path);
+  handler.set_twin_queries(&twin_queries);
+  daemon::TwinComparator comparator(config, writer, events, [&handler](const v1::Request& r) {
+    return handler.handle(r, "meniscusd-twin");
+  });
+  comparator.backfill_simulation_steady_states();
+  runs.add_observer(&comparator);
   daemon::ApiServer api(context, config.api_endpoint, handler);
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::WorkerPool workers(config, scheduler, writer, events);
+  workers.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
+    comparator.on_simulation_result(job_id, summary);
+  });
   workers.start();
   api.start();
   spdlog::info("meniscusd serving {} (events {}), {} workers, database {}", config.api_endpoint,

@@ -87,7 +87,8 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
       default: {
         std::string client = request.client().empty() ? std::string(peer) : request.client();
         check_text(client, kMaxNameLength, "client");
-        if (!handle_run_request(request, client, reply)) {
+        if (!handle_run_request(request, client, reply) &&
+            !(twin_ != nullptr && twin_->handle(request, reply))) {
           throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
       }

@@ -10,6 +10,7 @@
 #include "meniscus/storage/writer.hpp"
 #include "meniscus/v1/bus.pb.h"
 #include "scheduler.hpp"
+#include "twin_queries.hpp"
 
 namespace meniscus::daemon {
 
@@ -23,6 +24,9 @@ class RequestHandler {
   // Never throws: every failure becomes an Error reply. `peer` names the client when the request
   // does not (its network address).
   v1::Reply handle(const v1::Request& request, std::string_view peer);
+
+  // The twin's queries (ListComparisons, ListSteadyStates); not owned. Set before the api starts.
+  void set_twin_queries(TwinQueries* twin) { twin_ = twin; }
 
  private:
   v1::SubmitJobReply submit_job(const v1::SubmitJob& submit, const std::string& request_id,
@@ -41,6 +45,7 @@ class RequestHandler {
   storage::Writer& writer_;
   Scheduler& scheduler_;
   RunIngest* runs_;
+  TwinQueries* twin_ = nullptr;
   storage::Database reader_;
 };
 

@@ -184,6 +184,13 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
                  result.summary.solid_fraction(), result.summary.solid_fraction_err(),
                  result.summary.wall_s());
     publish_done(job_id, v1::JOB_STATE_DONE, "", &result.summary);
+    if (result_observer_) {
+      try {
+        result_observer_(job_id, result.summary);
+      } catch (const std::exception& e) {
+        spdlog::error("job {}: result observer: {}", job_id, e.what());
+      }
+    }
   } else if (status == "cancelled") {
     writer_.run([&](storage::Database& db) {
       return storage::JobStore(db).finish_job(job_id, v1::JOB_STATE_CANCELLED,

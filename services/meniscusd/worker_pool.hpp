@@ -2,6 +2,7 @@
 // The workers: each takes the next job from the scheduler and runs it with runner::run_scene,
 // publishing progress, storing checkpoints and finally the result or the failure.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +23,12 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
   ~WorkerPool();  // join()
 
+  // Called on the worker's thread after a job's result is stored and job/<id>/done published
+  // (the twin's comparator). Set before start().
+  void set_result_observer(std::function<void(std::uint64_t, const v1::Summary&)> observer) {
+    result_observer_ = std::move(observer);
+  }
+
   void start();
   // Waits for every worker to end; they end once Scheduler::shutdown() was called and their job
   // (if any) has suspended.
@@ -39,6 +46,7 @@ class WorkerPool {
   storage::Writer& writer_;
   EventPublisher& events_;
   std::vector<std::thread> threads_;
+  std::function<void(std::uint64_t, const v1::Summary&)> result_observer_;
 };
 
 }  // namespace meniscus::daemon

@@ -12,7 +12,8 @@ constexpr std::string_view kSteadyColumns =
     "SELECT s.steady_state_id, s.source, s.run_id, s.job_id, s.mu_eff, s.mu_eff_err, "
     "s.solid_fraction, "
     "s.solid_fraction_err, s.inertial_number, s.reduced_pressure, s.normal_stress_pa, "
-    "s.shear_rate_per_s, s.from_strain, s.to_strain, COALESCE(r.sample_json, j.scene_json, '') "
+    "s.shear_rate_per_s, s.from_strain, s.to_strain, COALESCE(r.sample_json, j.scene_json, ''), "
+    "s.block_name "
     "FROM steady_states s LEFT JOIN experiment_runs r ON r.run_id = s.run_id "
     "LEFT JOIN jobs j ON j.job_id = s.job_id ";
 
@@ -37,6 +38,7 @@ StoredSteadyState read_steady(const Statement& row) {
   s.from_strain = column_or_zero(row, 12);
   s.to_strain = column_or_zero(row, 13);
   s.material_json = row.column_text(14);
+  s.block_name = row.column_text(15);
   return s;
 }
 

@@ -58,6 +58,7 @@ std::optional<SteadyPoint> steady_point(const storage::StoredSteadyState& row) {
     p.owner_id = row.run_id;
     p.material = material_of(sample_description(*sample));
     p.material_name = sample->name();
+    p.block = row.block_name;
   } else {
     const auto scene = parse_json<v1::Scene>(row.material_json);
     if (!scene) return std::nullopt;

@@ -28,6 +28,7 @@ struct StoredSteadyState {
   double shear_rate_per_s = 0;
   double from_strain = 0;
   double to_strain = 0;
+  std::string block_name;  // experiment: the block (step) of the log
   // What the material is: the run's sample file (experiment_runs.sample_json) or the job's scene
   // (jobs.scene_json), both protobuf JSON.
   std::string material_json;

@@ -1,0 +1,123 @@
+// `meniscus compare [RUN] [--json] [--follow [--idle-timeout S]]`: the comparisons of a run with
+// the simulations (all runs without RUN). --json prints a list of meniscus.v1.Comparison objects
+// (protobuf JSON); --follow prints the comparisons published on compare/<run_id> as they come.
+#include <fmt/format.h>
+#include <google/protobuf/util/json_util.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "client_common.hpp"
+#include "subcommands.hpp"
+
+namespace meniscus::cli {
+namespace {
+
+struct CompareArgs {
+  ApiOptions api;
+  std::uint64_t run_id = 0;
+  bool json = false;
+  bool follow = false;
+  double idle_timeout_s = 0;  // --follow: stop after this long without a comparison (0 = never)
+};
+
+std::string to_json(const v1::Comparison& comparison) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  options.always_print_primitive_fields = true;
+  std::string json;
+  const auto status = google::protobuf::util::MessageToJsonString(comparison, &json, options);
+  if (!status.ok()) throw std::runtime_error("comparison to JSON: " + status.ToString());
+  return json;
+}
+
+std::string table_header() {
+  return fmt::format("{:>4} {:>12} {:>9} {:>6}  {:>17} {:>17} {:>7}  {:>15} {:>15} {:>7}  {}",
+                     "run", "block", "I", "P*", "mu_eff exp", "mu_eff sim", "z_mu", "phi exp",
+                     "phi sim", "z_phi", "simulation");
+}
+
+// "Annular shear ... / Flow steps 1 / interval 5" -> "interval 5": the table keeps the step.
+std::string short_block(const std::string& block) {
+  const auto slash = block.rfind(" / ");
+  return slash == std::string::npos ? block : block.substr(slash + 3);
+}
+
+std::string table_row(const v1::Comparison& c) {
+  const std::string source =
+      c.simulation_source() == "measured"
+          ? fmt::format("measured (job {})", c.job_id())
+          : fmt::format("interpolated ({}, {} jobs)", c.method(), c.job_ids_size());
+  return fmt::format(
+      "{:>4} {:>12} {:>9.3g} {:>6}  {:>8.4f} ± {:<6.4f} {:>8.4f} ± {:<6.4f} {:>+7.2f}  "
+      "{:>7.4f} ± {:<5.4f} {:>7.4f} ± {:<5.4f} {:>+7.2f}  {}",
+      c.run_id(), short_block(c.block()), c.inertial_number(),
+      c.has_reduced_pressure() ? fmt::format("{:.3g}", c.reduced_pressure()) : "dry",
+      c.experiment().mu_eff(), c.experiment().mu_eff_err(), c.simulation().mu_eff(),
+      c.simulation().mu_eff_err(), c.z_mu_eff(), c.experiment().solid_fraction(),
+      c.experiment().solid_fraction_err(), c.simulation().solid_fraction(),
+      c.simulation().solid_fraction_err(), c.z_solid_fraction(), source);
+}
+
+int list(const CompareArgs& args) {
+  bus::Client client = make_client(args.api);
+  v1::Request request;
+  request.mutable_list_comparisons()->set_run_id(args.run_id);
+  const v1::Reply reply = client.call(request);
+  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const auto& comparisons = reply.list_comparisons().comparisons();
+  if (args.json) {
+    std::cout << "[";
+    for (int k = 0; k < comparisons.size(); ++k)
+      std::cout << (k == 0 ? "\n  " : ",\n  ") << to_json(comparisons[k]);
+    std::cout << (comparisons.empty() ? "]\n" : "\n]\n");
+    return 0;
+  }
+  if (comparisons.empty()) {
+    std::cout << "no comparisons"
+              << (args.run_id != 0 ? fmt::format(" for run {}", args.run_id) : "") << " yet\n";
+    return 0;
+  }
+  std::cout << table_header() << "\n";
+  for (const auto& c : comparisons) std::cout << table_row(c) << "\n";
+  return 0;
+}
+
+int follow(const CompareArgs& args) {
+  bus::EventSubscriber events(events_endpoint(args.api));
+  events.subscribe(args.run_id != 0 ? fmt::format("compare/{}", args.run_id) : "compare/");
+  if (!args.json) std::cout << table_header() << "\n" << std::flush;
+  auto last = std::chrono::steady_clock::now();
+  const auto idle = std::chrono::duration<double>(args.idle_timeout_s);
+  while (args.idle_timeout_s <= 0 || std::chrono::steady_clock::now() - last < idle) {
+    const auto event = events.receive(std::chrono::milliseconds(200));
+    if (!event || !event->event.has_comparison()) continue;
+    last = std::chrono::steady_clock::now();
+    const auto& c = event->event.comparison();
+    std::cout << (args.json ? to_json(c) : table_row(c)) << "\n" << std::flush;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_compare(CLI::App& app, Context& context) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "experiment steady states of a run beside the simulations (the twin)");
+  cmd->add_option("run", args->run_id, "experiment run id (all runs when omitted)");
+  cmd->add_flag("--json", args->json, "a list of comparison objects (protobuf JSON)");
+  auto* follow_flag =
+      cmd->add_flag("--follow", args->follow, "print comparisons as meniscusd publishes them");
+  cmd->add_option("--idle-timeout", args->idle_timeout_s,
+                  "--follow: stop after this many seconds without a comparison (0 = never)")
+      ->needs(follow_flag);
+  add_api_options(*cmd, args->api, /*with_events=*/true);
+  cmd->callback([args, &context] {
+    context.exit_code =
+        run_client_command("compare", [&] { return args->follow ? follow(*args) : list(*args); });
+  });
+}
+
+}  // namespace meniscus::cli
