@@ -4,7 +4,10 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -76,6 +79,15 @@ std::string plot_commands(const twin::FigureData& figure) {
     return s.str();
   }
   if (figure.log_x) s << "set logscale x\n";
+  // A single abscissa (one P*, one liquid content) gets a range around it: gnuplot cannot
+  // autoscale an empty range.
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const auto& series : figure.series)
+    for (double x : series.x) low = std::min(low, x), high = std::max(high, x);
+  if (low == high) {
+    const double half = low != 0 ? 0.5 * std::abs(low) : 1.0;
+    s << fmt::format("set xrange [{}:{}]\n", number(low - half), number(high + half));
+  }
   s << "plot ";
   bool first = true;
   for (std::size_t k = 0; k < figure.series.size(); ++k) {

@@ -18,6 +18,8 @@ double propagated_error(const Eigen::VectorXd& gradient, const Eigen::MatrixXd& 
   for (Eigen::Index r = 0; r < gradient.size(); ++r)
     for (Eigen::Index c = 0; c < gradient.size(); ++c)
       variance += gradient[r] * covariance(r, c) * gradient[c];
+  // NaN (a parameter the points do not determine) stays NaN: the fit is then not trusted.
+  if (std::isnan(variance)) return variance;
   return std::sqrt(std::max(0.0, variance));
 }
 
