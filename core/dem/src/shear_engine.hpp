@@ -310,7 +310,11 @@ void ShearEngine<E>::pair_loop() {
       for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
         const std::uint32_t j = list_.neighbor[k];
         const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
-        const auto v_rel = [&] { return u_i - grains_.velocity[j] + box_.affine_velocity(d); };
+        // Computed only for interacting pairs. The explicit Vec3 return type matters: with a
+        // deduced one the lambda would return an Eigen expression over a dead temporary.
+        const auto v_rel = [&]() -> Vec3 {
+          return u_i - grains_.velocity[j] + box_.affine_velocity(d);
+        };
         PairOutput<E>& out = kDirect ? local : output_[k];
         const bool interacting = evaluate_pair<E>(
             constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d, v_rel, w_i,
