@@ -1,11 +1,14 @@
 // Dry sheared granular flow against the literature (physics.md sections 5 and 8, issue 2):
 // frictionless spheres in quasistatic shear (Peyneau & Roux 2008), the trend of mu_eff and phi with
 // the inertial number, and the accuracy of the normal-stress control. The numbers are printed so
-// that they can be copied into docs/validation.md.
+// that they can be copied into docs/validation.md. The cheap runs come first, the long
+// frictionless one (~7e6 steps of 1000 grains) last.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -17,7 +20,14 @@
 namespace meniscus {
 namespace {
 
-constexpr int kThreads = 2;
+// 2 threads by default; MENISCUS_VALIDATION_THREADS overrides it (the results do not depend on
+// it: the engine sums forces in a fixed order, see dem_tests EngineDeterminism; on a loaded
+// machine one thread avoids the barrier stalls of an oversubscribed OpenMP team).
+int threads() {
+  const char* env = std::getenv("MENISCUS_VALIDATION_THREADS");
+  return env ? std::max(1, std::atoi(env)) : 2;
+}
+const int kThreads = threads();
 
 v1::Scene example(const std::string& name) {
   return scene::load_scene_file(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/" + name);
@@ -48,19 +58,6 @@ v1::Summary run(const v1::Scene& scene, const std::string& label) {
 // physics.md section 5: steady-state mean sigma_yy within 1 % of the imposed sigma_n.
 void expect_pressure_held(const v1::Summary& s, const std::string& label) {
   EXPECT_NEAR(s.measured_normal_stress_pa() / s.normal_stress_pa(), 1.0, 0.01) << label;
-}
-
-// Peyneau & Roux, PRE 78, 011307 (2008): frictionless spheres in quasistatic shear have
-// mu_0 ~ 0.10 and phi ~ 0.639 as I -> 0. The scene runs at I = 0.003, kappa = 1e4; the bounds
-// (issue 2) allow for the small residual I and the finite stiffness.
-TEST(DryRheologyValidation, FrictionlessQuasistaticMatchesPeyneauRoux) {
-  const v1::Summary s = run(example("frictionless-quasistatic.json"), "frictionless, quasistatic");
-  EXPECT_TRUE(s.steady_state_found());
-  EXPECT_GE(s.mu_eff(), 0.09);
-  EXPECT_LE(s.mu_eff(), 0.13);
-  EXPECT_GE(s.solid_fraction(), 0.625);
-  EXPECT_LE(s.solid_fraction(), 0.645);
-  expect_pressure_held(s, "frictionless");
 }
 
 // mu(I) rises and phi(I) falls with the inertial number (GDR MiDi 2004; da Cruz et al. 2005;
@@ -98,6 +95,19 @@ TEST(DryRheologyValidation, PressureControlHoldsTheMeanNormalStress) {
   std::cout << "pressure control: target " << s.normal_stress_pa() << " Pa, steady mean sigma_yy "
             << s.measured_normal_stress_pa() << " Pa, relative deviation "
             << s.measured_normal_stress_pa() / s.normal_stress_pa() - 1 << std::endl;
+}
+
+// Peyneau & Roux, PRE 78, 011307 (2008): frictionless spheres in quasistatic shear have
+// mu_0 ~ 0.10 and phi ~ 0.639 as I -> 0. The scene runs at I = 0.003, kappa = 1e4; the bounds
+// (issue 2) allow for the small residual I and the finite stiffness.
+TEST(DryRheologyValidation, FrictionlessQuasistaticMatchesPeyneauRoux) {
+  const v1::Summary s = run(example("frictionless-quasistatic.json"), "frictionless, quasistatic");
+  EXPECT_TRUE(s.steady_state_found());
+  EXPECT_GE(s.mu_eff(), 0.09);
+  EXPECT_LE(s.mu_eff(), 0.13);
+  EXPECT_GE(s.solid_fraction(), 0.625);
+  EXPECT_LE(s.solid_fraction(), 0.645);
+  expect_pressure_held(s, "frictionless");
 }
 
 }  // namespace
