@@ -1,4 +1,5 @@
 // `meniscus`: the one command-line client. Subcommands are registered from their own files.
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <exception>
@@ -7,13 +8,14 @@
 #include "subcommands.hpp"
 
 int main(int argc, char** argv) {
+  // Logs go to stderr: stdout carries results (ids, JSON, tables) that scripts read.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("meniscus"));
   CLI::App app{"meniscus: a digital twin for the rheology of wet granular materials"};
   app.require_subcommand(1);
   std::string log_level = "warn";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
-  app.parse_complete_callback(
-      [&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
 
   meniscus::cli::Context context;
   meniscus::cli::register_run(app, context);

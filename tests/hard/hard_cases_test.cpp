@@ -5,8 +5,8 @@
 // energy, within 2 %), as the engine's energy audit books it.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <sys/wait.h>
+#include <cmath>
 
 #include <cstdlib>
 #include <fstream>
@@ -25,9 +25,14 @@ using meniscus::runner::RunResult;
 struct HardCase {
   const char* name;
   std::string scene_json;
-  double max_overlap_over_d;    // bound on the largest overlap
-  double stress_tolerance;      // relative, on the mean sigma_yy of the run's second half
+  double max_overlap_over_d;  // bound on the largest overlap
+  double stress_tolerance;    // relative, on the mean sigma_yy of the run's second half
 };
+
+// ctest lists each case by its name, not by its bytes.
+void PrintTo(const HardCase& c, std::ostream* out) {
+  *out << c.name;
+}
 
 std::string dry(const std::string& grains, const std::string& material, const std::string& shear,
                 const std::string& run, const std::string& extra = "") {
@@ -86,8 +91,9 @@ std::vector<HardCase> hard_cases() {
        0.10},
       {"restitution_099", with(base, R"("restitution": 0.5)", R"("restitution": 0.99)"), 0.02,
        0.10},
-      {"denser_than_jamming", dry(kGrains, kMaterial, kShear, kRun,
-                                  R"(, "preparation": {"initial_solid_fraction": 0.72})"),
+      {"denser_than_jamming",
+       dry(kGrains, kMaterial, kShear, kRun,
+           R"(, "preparation": {"initial_solid_fraction": 0.72})"),
        0.02, 0.10},
       {"collisional_i05",
        dry(kGrains, kMaterial, R"("inertial_number": 0.5, "normal_stress_pa": 129.4)",
@@ -129,7 +135,8 @@ TEST_P(HardCaseTest, StaysStable) {
   // Mean sigma_yy of the second half: the first half holds the start-up transient.
   double sum = 0;
   const std::size_t half = result.series.size() / 2;
-  for (std::size_t i = half; i < result.series.size(); ++i) sum += result.series[i].normal_stress_pa;
+  for (std::size_t i = half; i < result.series.size(); ++i)
+    sum += result.series[i].normal_stress_pa;
   const double mean = sum / (result.series.size() - half);
   EXPECT_NEAR(mean / s.normal_stress_pa(), 1.0, c.stress_tolerance);
 
@@ -167,10 +174,9 @@ TEST(HardCaseLimits, TimestepAboveTheBoundIsRefused) {
   }
   const std::string path = ::testing::TempDir() + "too-large-step.json";
   { std::ofstream(path) << json; }
-  const std::string command = std::string(MENISCUS_BINARY_DIR) +
-                              "/clients/meniscus/meniscus run " + path + " --out " +
-                              ::testing::TempDir() + "too-large-step-out --quiet 2> " + path +
-                              ".err";
+  const std::string command = std::string(MENISCUS_BINARY_DIR) + "/clients/meniscus/meniscus run " +
+                              path + " --out " + ::testing::TempDir() +
+                              "too-large-step-out --quiet 2> " + path + ".err";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);

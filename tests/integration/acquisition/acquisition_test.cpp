@@ -148,13 +148,31 @@ TEST(AcquisitionIntegration, KilledDaemonLosesAndDuplicatesNothing) {
                       "--outbox", (dir.path() / "outbox").string(), "--speed", "250", "--timeout",
                       "0.5", "--retry-for", "60"});
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  // Kill only once samples are arriving (a loaded machine may take long to start the client),
+  // and stay down longer than the bus client's 3 attempts of --timeout, so that the request in
+  // flight must fail and be resent by acquire's own retry loop.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  std::int64_t stored = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(daemon.db_path())) {
+      try {
+        stored = count(daemon.db_path(), "SELECT COUNT(*) FROM raw_samples");
+      } catch (const std::exception&) {
+        stored = 0;  // the schema may not be there yet
+      }
+    }
+    if (stored >= 20) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   daemon.kill_hard();
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ASSERT_GE(stored, 20) << "no samples arrived within 30 s";
+  ASSERT_LT(stored, 1003) << "the acquisition ended before the kill";
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
   daemon.start();
   acquire.join();
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.err.find("retrying"), std::string::npos) << "the kill missed the acquisition";
+  EXPECT_NE(result.err.find("retrying"), std::string::npos)
+      << "the kill missed the acquisition; stderr: " << result.err;
   EXPECT_EQ(count(daemon.db_path(), "SELECT COUNT(*) FROM raw_samples"), 1003);
   EXPECT_EQ(count(daemon.db_path(), "SELECT COUNT(DISTINCT seq) FROM raw_samples"), 1003);
   EXPECT_EQ(count(daemon.db_path(), "SELECT MAX(seq) FROM raw_samples"), 1003);
