@@ -40,9 +40,10 @@ class ShearEngine final : public Engine {
     constants_.dt = dt_;
     derive_from_grains();
     mean_diameter_ = params.grains.diameter_m;
-    prep_damping_rate_ = 1.0 / (params.grains.diameter_m *
-                                std::sqrt(params.grains.density_kg_m3 /
-                                          std::max(params.shear.normal_stress_pa, 1e-300)));
+    prep_damping_rate_ =
+        1.0 /
+        (params.grains.diameter_m *
+         std::sqrt(params.grains.density_kg_m3 / std::max(params.shear.normal_stress_pa, 1e-300)));
     prep_max_step_ = 1e-3 * mean_diameter_;
     displacement_.assign(grains_.size(), Vec3::Zero());
     lever_.assign(grains_.size(), Vec3::Zero());
@@ -107,10 +108,9 @@ class ShearEngine final : public Engine {
       if (phase_ == Phase::kShear) {
         // -V sigma : G dt, trapezoidal in the stress; G_xy = gamma_dot, G_aa = dilation rates.
         auto power = [&](const Tensor3& s) {
-          return -box_.volume() * (s(0, 1) * during.shear_rate +
-                                   s(0, 0) * during.strain_rate.x() +
-                                   s(1, 1) * during.strain_rate.y() +
-                                   s(2, 2) * during.strain_rate.z());
+          return -box_.volume() *
+                 (s(0, 1) * during.shear_rate + s(0, 0) * during.strain_rate.x() +
+                  s(1, 1) * during.strain_rate.y() + s(2, 2) * during.strain_rate.z());
         };
         boundary_work_j_ += 0.5 * (power(stress_before) + power(step_stress_)) * dt_;
         dissipated_j_ += step_dissipated_j_;
@@ -136,8 +136,8 @@ class ShearEngine final : public Engine {
       Tensor3 kinetic;
       for (std::size_t i = c * kChunk; i < end; ++i) {
         Vec3& u = grains_.velocity[i];
-        const Vec3 accel = grains_.force[i] * grains_.inverse_mass(i) -
-                           box_.gradient_times(u) - damping * u;
+        const Vec3 accel =
+            grains_.force[i] * grains_.inverse_mass(i) - box_.gradient_times(u) - damping * u;
         u += h * accel;
         Vec3& w = grains_.angular_velocity[i];
         w += h * (grains_.torque[i] * grains_.inverse_inertia(i) - damping * w);
@@ -158,14 +158,19 @@ class ShearEngine final : public Engine {
     const ShearBox before = box_;
     box_.advance(dt_);
     const ShearBox& after = box_;
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    // By the chunks of the kick and the pair loop: each thread keeps touching its own grains.
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec3& r = grains_.position[i];
-      const Vec3 du = grains_.velocity[i] * dt_;
-      r += du + before.affine_velocity(r) * dt_;
-      after.wrap(r);
-      displacement_[i] += du;
-      max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t end = std::min(n, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3& r = grains_.position[i];
+        const Vec3 du = grains_.velocity[i] * dt_;
+        r += du + before.affine_velocity(r) * dt_;
+        after.wrap(r);
+        displacement_[i] += du;
+        max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
+      }
     }
     max_displacement_ = std::sqrt(max_d2);
     affine_since_build_ +=
@@ -175,8 +180,7 @@ class ShearEngine final : public Engine {
   // A pair's distance changes by at most |D_i| + |D_j| (fluctuations) plus the affine stretch
   // of its separation (< list range): beyond the skin the list may miss a pair.
   bool needs_rebuild() const {
-    return 2 * max_displacement_ + affine_since_build_ * list_range_ >=
-           params_.integration.skin_m;
+    return 2 * max_displacement_ + affine_since_build_ * list_range_ >= params_.integration.skin_m;
   }
 
   // Quantities that follow from the grains' sizes (recomputed when a checkpoint is loaded).
@@ -222,7 +226,7 @@ class ShearEngine final : public Engine {
   std::vector<PairHistory<E>> history_;
   std::vector<PairOutput<E>> output_;
   std::vector<PairTally> tallies_;
-  std::vector<Tensor3> kinetic_;  // per chunk, from the closing kick
+  std::vector<Tensor3> kinetic_;    // per chunk, from the closing kick
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
   std::vector<Vec3> lever_;         // sum of n x F_t per grain (single-thread loop)
   std::vector<Vec3> rolling_;       // rolling torque per grain (single-thread loop)
@@ -290,7 +294,7 @@ void ShearEngine<E>::pair_loop() {
     std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
     if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
   }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(kDirect ? 1 : threads_)
+#pragma omp parallel for schedule(static) num_threads(kDirect ? 1 : threads_)
   for (std::size_t c = 0; c < chunks; ++c) {
     PairTally tally;
     PairOutput<E> local;
@@ -316,9 +320,9 @@ void ShearEngine<E>::pair_loop() {
           return u_i - grains_.velocity[j] + box_.affine_velocity(d);
         };
         PairOutput<E>& out = kDirect ? local : output_[k];
-        const bool interacting = evaluate_pair<E>(
-            constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d, v_rel, w_i,
-            grains_.angular_velocity[j], history_[k], out, tally);
+        const bool interacting =
+            evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
+                             v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
         if (kDirect && interacting) {
           // One thread: Newton's third law applied at once, in the same order as the gather.
           force_i += out.force;
@@ -349,21 +353,24 @@ void ShearEngine<E>::pair_loop() {
     // Gather: the pairs where the grain is second (they come from earlier rows), then its own
     // row; the order in which the direct loop meets them, so both give the same bits.
 #pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
-      for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
-        const std::uint32_t k = list_.incoming_pair[q];
-        f -= output_[k].force;
-        arm += output_[k].normal_cross_tangential;
-        if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t end = std::min(n, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+        for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
+          const std::uint32_t k = list_.incoming_pair[q];
+          f -= output_[k].force;
+          arm += output_[k].normal_cross_tangential;
+          if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+        }
+        for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+          f += output_[k].force;
+          arm += output_[k].normal_cross_tangential;
+          if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+        }
+        grains_.force[i] = f;
+        grains_.torque[i] = -grains_.radius[i] * arm + roll;
       }
-      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        f += output_[k].force;
-        arm += output_[k].normal_cross_tangential;
-        if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
-      }
-      grains_.force[i] = f;
-      grains_.torque[i] = -grains_.radius[i] * arm + roll;
     }
   }
 }
@@ -393,9 +400,8 @@ void ShearEngine<E>::control() {
   stress_sum_ += step_stress_;
   steps_averaged_ += 1;
   const double volume = box_.volume();
-  box_.strain_rate =
-      controller_.rates(phase_, box_.strain_rate, step_stress_, grain_volume_ / volume,
-                        box_.length, dt_);
+  box_.strain_rate = controller_.rates(phase_, box_.strain_rate, step_stress_,
+                                       grain_volume_ / volume, box_.length, dt_);
   if (phase_ == Phase::kShear && overlap_too_large_) {
     std::ostringstream what;
     what << "an overlap exceeded a grain radius at step " << clock_.step
@@ -496,10 +502,10 @@ EnergyReport ShearEngine<E>::energy() const {
       if constexpr (E.capillary) {
         if (h.bonded && gap <= constants_.rupture_distance) {
           const double f0 = constants_.surface_tension_cos * 4.0 * kPi * r_star;
-          e.capillary_j += capillary::bridge_energy(constants_.law, f0, r_star,
-                                                    constants_.bridge_volume, std::max(gap, 0.0),
-                                                    constants_.rupture_distance) +
-                           (gap < 0 ? f0 * gap : 0.0);
+          e.capillary_j +=
+              capillary::bridge_energy(constants_.law, f0, r_star, constants_.bridge_volume,
+                                       std::max(gap, 0.0), constants_.rupture_distance) +
+              (gap < 0 ? f0 * gap : 0.0);
         }
       }
     }
