@@ -2,8 +2,8 @@
 // Counters: particle_steps_per_s (the figure of merit), pairs_per_particle, contacts per grain.
 #include <benchmark/benchmark.h>
 
-#include "sheared_box.hpp"
 #include "shear_engine.hpp"
+#include "sheared_box.hpp"
 
 namespace {
 
@@ -29,10 +29,22 @@ void dry(benchmark::State& state) {
   BoxSpec spec;
   const int n = static_cast<int>(state.range(0));
   spec.threads = static_cast<int>(state.range(1));
-  if (n == 1000) { spec.base_grains = 1000; spec.tiles = 1; }
-  if (n == 4000) { spec.base_grains = 500; spec.tiles = 2; }
-  if (n == 16000) { spec.base_grains = 2000; spec.tiles = 2; }
-  if (n == 64000) { spec.base_grains = 1000; spec.tiles = 4; }
+  if (n == 1000) {
+    spec.base_grains = 1000;
+    spec.tiles = 1;
+  }
+  if (n == 4000) {
+    spec.base_grains = 500;
+    spec.tiles = 2;
+  }
+  if (n == 16000) {
+    spec.base_grains = 2000;
+    spec.tiles = 2;
+  }
+  if (n == 64000) {
+    spec.base_grains = 1000;
+    spec.tiles = 4;
+  }
   run(state, spec);
 }
 
@@ -42,10 +54,18 @@ void effects(benchmark::State& state) {
   spec.tiles = 2;  // N = 4000
   spec.threads = 1;
   switch (state.range(0)) {
-    case 0: break;
-    case 1: spec.effects.capillary = true; break;
-    case 2: spec.effects.capillary = true; spec.effects.viscous_bridge = true; break;
-    case 3: spec.effects.rolling_resistance = true; break;
+    case 0:
+      break;
+    case 1:
+      spec.effects.capillary = true;
+      break;
+    case 2:
+      spec.effects.capillary = true;
+      spec.effects.viscous_bridge = true;
+      break;
+    case 3:
+      spec.effects.rolling_resistance = true;
+      break;
   }
   static const char* names[] = {"dry", "capillary", "capillary+viscous_bridge",
                                 "rolling_resistance"};
@@ -68,7 +88,7 @@ void selection(benchmark::State& state) {
   } else {
     engine = std::make_unique<meniscus::dem::ShearEngine<meniscus::dem::EffectSet{}>>(
         params, prepared->particles(), prepared->box());
-    state.SetLabel("contact law alone, direct");
+    state.SetLabel("contact law alone (direct)");
   }
   engine->set_phase(meniscus::dem::Phase::kShear);
   engine->set_shear_rate(50);
@@ -76,21 +96,36 @@ void selection(benchmark::State& state) {
   const auto n = engine->particles().size();
   const std::uint64_t steps = 1000;
   for (auto _ : state) engine->advance(steps);
+  // The same counters as the other benchmarks: the CSV reporter wants them in every row.
+  const auto m = engine->measure();
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(n * steps) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["threads"] = 1;
+  state.counters["pairs_per_particle"] = m.pairs_per_grain;
+  state.counters["contacts_per_particle"] = m.coordination;
 }
 
 }  // namespace
 
-BENCHMARK(selection)->DenseRange(0, 1)->ArgNames({"direct"})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->MinTime(2.0)->Repetitions(3);
+BENCHMARK(selection)
+    ->DenseRange(0, 1)
+    ->ArgNames({"direct"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0)
+    ->Repetitions(3);
 BENCHMARK(dry)
     ->ArgsProduct({{1000, 4000, 16000, 64000}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
-BENCHMARK(effects)->DenseRange(0, 3)->ArgNames({"effects"})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->MinTime(2.0);
+BENCHMARK(effects)
+    ->DenseRange(0, 3)
+    ->ArgNames({"effects"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 BENCHMARK_MAIN();

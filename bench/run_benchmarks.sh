@@ -7,13 +7,13 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 bin="$build/bench/bench_engine"
 [[ -x $bin ]] || { echo "no $bin: build first (bash deploy/build.sh)"; exit 1; }
-csv=$(mktemp)
-trap 'rm -f "$csv"' EXIT
-"$bin" --benchmark_format=csv > "$csv" 2>/dev/null
+csv=docs/bench_engine.csv  # the raw numbers, kept beside the tables
+mkdir -p docs
+"$bin" --benchmark_format=csv > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
 
 table() {  # $1: name filter (regex)
   awk -F, -v filter="$1" '
-    NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
     $1 ~ filter && $1 !~ /_(mean|median|stddev|cv)"?$/ {
       name = $1; gsub(/"/, "", name); label = $(col["label"]); gsub(/"/, "", label)
       printf "| %s | %s | %.3g | %.2f | %.2f |\n", name, label, $(col["particle_steps_per_s"]),
@@ -24,7 +24,7 @@ table() {  # $1: name filter (regex)
 lammps_line="LAMMPS not installed here (apt-get install lammps), no side-by-side run."
 if command -v lmp >/dev/null; then
   lammps_line=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
-  meniscus_4000=$(awk -F, 'NR==1 { for (i=1;i<=NF;++i) col[$i]=i; next }
+  meniscus_4000=$(awk -F, 'NR==1 { for (i=1;i<=NF;++i) { h=$i; gsub(/"/,"",h); col[h]=i }; next }
     $1 ~ /dry\/N:4000\/threads:1\// { print $(col["particle_steps_per_s"]) }' "$csv")
   lammps_rate=$(echo "$lammps_line" | sed -E 's/.*: ([0-9.e+]+) particle-steps\/s/\1/')
   ratio=$(awk -v a="$meniscus_4000" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')

@@ -2,7 +2,7 @@
 # common <- dem ; common <- rheology ; proto + dem <- scene ; scene + dem + rheology <- runner ;
 # storage (SQLite) ; bus (ZeroMQ + proto) ; acquisition (parsers) <- clients, services.
 set(MENISCUS_SKIP_LIBS "" CACHE STRING "core libraries to leave out of this build (development)")
-foreach(lib common dem rheology scene runner storage bus acquisition experiment twin)
+foreach(lib common dem rheology scene accuracy runner storage bus acquisition experiment twin)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt AND NOT lib IN_LIST MENISCUS_SKIP_LIBS)
     add_subdirectory(${lib})
   endif()

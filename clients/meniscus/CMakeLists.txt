@@ -19,7 +19,7 @@ add_executable(meniscus
   cmd_runs.cpp
   cmd_steady.cpp
 )
-target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
+target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::accuracy meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment)
 # The twin's commands: report (and compare).

@@ -1,7 +1,15 @@
 // `meniscus submit SCENE.json [--watch] [--name N] [--priority P] [--tag T]...`: queue a scene on
 // meniscusd. Without --watch only the job id is printed on stdout, for scripts.
+// `--quote [--json]` prints the configuration and predicted cost instead, without a daemon.
+#include <google/protobuf/util/json_util.h>
+
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
+
+#include "meniscus/accuracy/choose.hpp"
+#include "meniscus/accuracy/model.hpp"
 
 #include "client_common.hpp"
 #include "client_watch.hpp"
@@ -18,9 +26,64 @@ struct SubmitArgs {
   int priority = 0;
   std::vector<std::string> tags;
   bool watch = false;
+  bool quote = false;
+  bool json = false;
+  std::string model;
 };
 
+std::string duration_text(double seconds) {
+  char text[64];
+  if (seconds < 120)
+    std::snprintf(text, sizeof text, "%.3g s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(text, sizeof text, "%.3g min", seconds / 60);
+  else
+    std::snprintf(text, sizeof text, "%.3g h", seconds / 3600);
+  return text;
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+int quote(const SubmitArgs& args) {
+  const v1::Scene scene = scene::load_scene_file(args.scene);
+  const v1::CostAndErrorModel model =
+      args.model.empty() ? accuracy::default_model() : accuracy::load_model(args.model);
+  const v1::Quote q = accuracy::quote_scene(scene, model);
+  if (args.json) {
+    google::protobuf::util::JsonPrintOptions print;
+    print.always_print_primitive_fields = true;
+    print.preserve_proto_field_names = true;
+    print.add_whitespace = true;
+    std::string json;
+    (void)google::protobuf::util::MessageToJsonString(q, &json, print);
+    // The real stiffness is an explicit null, not a missing key.
+    if (!q.has_stiffness_level()) json.insert(1, "\n \"stiffness_level\": null,");
+    std::cout << json;
+    return 0;
+  }
+  std::cout << "configuration: N = " << q.particles() << ", strain " << q.strain()
+            << ", timestep fraction " << q.timestep_fraction() << ", "
+            << (q.has_stiffness_level() ? "stiffness level " + number_text(q.stiffness_level())
+                                        : std::string("real stiffness"))
+            << " (kappa " << q.kappa() << ")\n";
+  std::cout << "predicted: " << duration_text(q.predicted_cpu_s()) << " of CPU (" << q.steps()
+            << " sheared steps), mu_eff +- " << q.predicted_mu_eff_err() << ", phi +- "
+            << q.predicted_solid_fraction_err() << "\n";
+  if (q.has_target_mu_eff_abs() || q.has_target_solid_fraction_abs()) {
+    std::cout << "target:";
+    if (q.has_target_mu_eff_abs()) std::cout << " mu_eff +- " << q.target_mu_eff_abs();
+    if (q.has_target_solid_fraction_abs()) std::cout << " phi +- " << q.target_solid_fraction_abs();
+    std::cout << " (cheapest of " << q.candidates() << " configurations)\n";
+  }
+  return 0;
+}
+
 int submit(const SubmitArgs& args) {
+  if (args.quote) return quote(args);
   v1::SubmitJob request;
   *request.mutable_scene() = scene::load_scene_file(args.scene);  // bad scenes stop here
   request.set_name(args.name);
@@ -45,6 +108,12 @@ void register_submit(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("submit", "queue a scene on meniscusd; prints the job id");
   cmd->add_option("scene", args->scene, "scene file (protobuf JSON)")->required();
   cmd->add_flag("--watch", args->watch, "follow the job until it ends");
+  cmd->add_flag("--quote", args->quote,
+                "print the configuration and its predicted CPU time and errors; submits nothing "
+                "and needs no daemon");
+  cmd->add_flag("--json", args->json, "with --quote: the quote as JSON");
+  cmd->add_option("--model", args->model,
+                  "with --quote: a cost and error model (JSON) instead of the shipped one");
   cmd->add_option("--name", args->name, "job name (default: the scene's name)");
   cmd->add_option("--priority", args->priority, "higher runs first")->capture_default_str();
   cmd->add_option("--tag", args->tags, "a tag to find the job by (repeatable)");

@@ -18,7 +18,7 @@ add_library(meniscusd_core STATIC
 )
 target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meniscusd_core
-  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::experiment meniscus::common
+  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene meniscus::experiment meniscus::common
          CLI11::CLI11 spdlog::spdlog Threads::Threads
   PRIVATE meniscus_warnings)
 target_link_libraries(meniscusd_core PUBLIC meniscus::twin_store)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "meniscus/accuracy/choose.hpp"
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
@@ -141,7 +143,12 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
 
   scene::RunPlan plan;
   try {
-    plan = scene::plan_run(submit.scene(), config_.threads_per_job);
+    // An accuracy target is checked and priced like the worker will resolve it.
+    const v1::Scene concrete =
+        submit.scene().has_accuracy()
+            ? accuracy::resolve_accuracy(submit.scene(), accuracy::default_model()).scene
+            : submit.scene();
+    plan = scene::plan_run(concrete, config_.threads_per_job);
   } catch (const InputError& e) {
     throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
   }

@@ -27,7 +27,8 @@ std::string summary_to_json(const meniscus::v1::Summary& summary) {
   std::string nulls;
   for (const char* key : kNullable) {
     const auto* field = descriptor->FindFieldByName(key);
-    if (field && !reflection->HasField(summary, field)) nulls += std::string(",\n \"") + key + "\": null";
+    if (field && !reflection->HasField(summary, field))
+      nulls += std::string(",\n \"") + key + "\": null";
   }
   const auto close = json.find_last_of('}');
   if (close != std::string::npos && !nulls.empty()) {

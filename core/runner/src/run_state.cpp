@@ -8,8 +8,10 @@
 namespace meniscus::runner {
 
 namespace {
-constexpr const char* kMagic = "meniscus-run-checkpoint-v1";
-}
+// v2 adds the (possibly extended) target of sheared steps; v1 checkpoints still load.
+constexpr const char* kMagic = "meniscus-run-checkpoint-v2";
+constexpr const char* kMagicV1 = "meniscus-run-checkpoint-v1";
+}  // namespace
 
 std::string save_run_state(const std::string& scene_bytes, const RunState& s,
                            const std::string& engine_bytes) {
@@ -25,6 +27,7 @@ std::string save_run_state(const std::string& scene_bytes, const RunState& s,
   w.put(s.preparation_solid_fraction);
   w.put(s.max_overlap_over_d);
   w.put(s.stored_energy_at_shear_start_j);
+  w.put(s.target_shear_steps);
   w.put_vector(s.series);
   w.put_vector(s.extras);
   w.put_string(engine_bytes);
@@ -35,7 +38,9 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
                     std::string& engine_bytes) {
   try {
     dem::BinaryReader r(checkpoint);
-    if (r.get_string() != kMagic) throw InputError("checkpoint", "not a run checkpoint");
+    const std::string magic = r.get_string();
+    if (magic != kMagic && magic != kMagicV1)
+      throw InputError("checkpoint", "not a run checkpoint");
     if (r.get_string() != scene_bytes)
       throw InputError("checkpoint", "the checkpoint belongs to another scene");
     s.shearing = r.get<bool>();
@@ -47,6 +52,7 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
     s.preparation_solid_fraction = r.get<double>();
     s.max_overlap_over_d = r.get<double>();
     s.stored_energy_at_shear_start_j = r.get<double>();
+    s.target_shear_steps = magic == kMagic ? r.get<std::uint64_t>() : 0;
     r.get_vector(s.series);
     r.get_vector(s.extras);
     engine_bytes = r.get_string();

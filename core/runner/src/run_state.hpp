@@ -19,15 +19,16 @@ struct SampleExtras {
 };
 
 struct RunState {
-  bool shearing = false;            // false: still in the preparation
+  bool shearing = false;  // false: still in the preparation
   std::uint64_t prep_steps = 0;
-  std::uint64_t shear_steps = 0;    // steps done in the sheared run
+  std::uint64_t shear_steps = 0;  // steps done in the sheared run
   double prep_wall_s = 0;
   double shear_wall_s = 0;
   double cpu_s = 0;
   double preparation_solid_fraction = 0;
   double max_overlap_over_d = 0;  // over the sheared run
   double stored_energy_at_shear_start_j = 0;
+  std::uint64_t target_shear_steps = 0;  // 0: the plan's; more once extended towards a target
   std::vector<SeriesRow> series;
   std::vector<SampleExtras> extras;
 };
@@ -35,7 +36,7 @@ struct RunState {
 std::string save_run_state(const std::string& scene_bytes, const RunState& state,
                            const std::string& engine_bytes);
 // Throws meniscus::InputError when the checkpoint is corrupt or belongs to another scene.
-void load_run_state(const std::string& checkpoint, const std::string& scene_bytes,
-                    RunState& state, std::string& engine_bytes);
+void load_run_state(const std::string& checkpoint, const std::string& scene_bytes, RunState& state,
+                    std::string& engine_bytes);
 
 }  // namespace meniscus::runner

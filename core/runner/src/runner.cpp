@@ -10,6 +10,8 @@
 #include <cmath>
 #include <memory>
 
+#include "meniscus/accuracy/choose.hpp"
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/packing.hpp"
@@ -47,10 +49,40 @@ std::string scene_key(const v1::Scene& scene) {
 }
 
 // Everything one run needs in one place; the loops below are its methods.
+// A scene with its accuracy target resolved into knobs (the quote kept), or as given.
+struct Resolved {
+  v1::Scene scene;
+  std::optional<v1::Quote> quote;
+  v1::CostAndErrorModel model;
+};
+
+Resolved resolve(const v1::Scene& scene, const RunOptions& options) {
+  Resolved r{scene, std::nullopt,
+             options.accuracy_model ? *options.accuracy_model : accuracy::default_model()};
+  if (scene.has_accuracy()) {
+    accuracy::Resolved chosen = accuracy::resolve_accuracy(scene, r.model);
+    spdlog::info(
+        "accuracy target resolved: N = {}, strain {}, timestep fraction {}, kappa {:.3g}; "
+        "predicted {:.3g} CPU s, mu_eff +- {:.3g}, phi +- {:.3g}",
+        chosen.quote.particles(), chosen.quote.strain(), chosen.quote.timestep_fraction(),
+        chosen.quote.kappa(), chosen.quote.predicted_cpu_s(), chosen.quote.predicted_mu_eff_err(),
+        chosen.quote.predicted_solid_fraction_err());
+    r.scene = std::move(chosen.scene);
+    r.quote = std::move(chosen.quote);
+  }
+  return r;
+}
+
 class Run {
  public:
-  Run(const v1::Scene& scene, const RunOptions& options)
-      : options_(options), plan_(scene::plan_run(scene, options.threads)), key_(scene_key(scene)) {
+  Run(const v1::Scene& scene, const RunOptions& options) : Run(resolve(scene, options), options) {}
+
+  Run(Resolved resolved, const RunOptions& options)
+      : options_(options),
+        plan_(scene::plan_run(resolved.scene, options.threads)),
+        key_(scene_key(resolved.scene)),
+        quote_(std::move(resolved.quote)),
+        model_(std::move(resolved.model)) {
     dem::Packing packing = dem::random_packing(
         plan_.engine.grains, plan_.engine.preparation.initial_solid_fraction, plan_.seed);
     engine_ = dem::make_engine(plan_.engine, std::move(packing.grains), packing.box,
@@ -65,8 +97,9 @@ class Run {
     const double strain_per_step = plan_.shear_rate_per_s * plan_.timestep_s;
     steps_per_sample_ =
         std::max<std::uint64_t>(1, std::llround(plan_.sample_every_strain / strain_per_step));
-    total_steps_ = std::max<std::uint64_t>(steps_per_sample_,
-                                           std::llround(plan_.strain / strain_per_step));
+    planned_steps_ =
+        std::max<std::uint64_t>(steps_per_sample_, std::llround(plan_.strain / strain_per_step));
+    total_steps_ = std::max(planned_steps_, state_.target_shear_steps);
     cpu_at_start_ = run_cpu_s(options_.threads);
   }
 
@@ -74,11 +107,41 @@ class Run {
     if (!state_.shearing) {
       if (auto stopped = prepare()) return *stopped;
     }
-    if (auto stopped = shear()) return *stopped;
+    for (;;) {
+      if (auto stopped = shear()) return *stopped;
+      if (!extend_towards_target()) break;
+    }
     return finish("ok");
   }
 
  private:
+  // An accuracy-targeted run short of its target: longer averaging shrinks the standard error
+  // like 1/sqrt(window), so ask for the window the target needs (10 % more), within the cap.
+  bool extend_towards_target() {
+    if (!quote_) return false;
+    const v1::Summary s = finish("ok").summary;
+    if (s.accuracy_met()) return false;
+    double ratio = 1;
+    if (quote_->has_target_mu_eff_abs() && s.mu_eff_err() > 0)
+      ratio = std::max(ratio, s.mu_eff_err() / quote_->target_mu_eff_abs());
+    if (quote_->has_target_solid_fraction_abs() && s.solid_fraction_err() > 0)
+      ratio = std::max(ratio, s.solid_fraction_err() / quote_->target_solid_fraction_abs());
+    const double window = s.strain() - s.steady_from_strain();
+    const double wanted = s.steady_from_strain() + 1.1 * window * ratio * ratio;
+    const double cap = plan_.strain * std::max(1.0, model_.max_strain_extension());
+    const double strain = std::min(wanted, cap);
+    const double strain_per_step = plan_.shear_rate_per_s * plan_.timestep_s;
+    const auto steps = static_cast<std::uint64_t>(std::llround(strain / strain_per_step));
+    if (steps <= total_steps_ + steps_per_sample_) return false;  // at the cap: report the miss
+    spdlog::info(
+        "standard errors mu_eff {:.3g}, phi {:.3g} miss the target: extending the strain "
+        "from {:.3g} to {:.3g}",
+        s.mu_eff_err(), s.solid_fraction_err(), s.strain(), strain);
+    total_steps_ = steps;
+    state_.target_shear_steps = steps;
+    return true;
+  }
+
   std::optional<RunResult> prepare() {
     const auto t0 = Clock::now();
     const double wall_before = state_.prep_wall_s;
@@ -97,22 +160,22 @@ class Run {
       engine_->reset_averages();
       const double pressure = (m.stress_pa(0, 0) + m.stress_pa(1, 1) + m.stress_pa(2, 2)) / 3;
       const double v_rms = std::sqrt(2 * m.kinetic_energy_j / total_mass);
-      const bool settled =
-          plan_.constant_volume
-              ? m.solid_fraction >= plan_.engine.shear.solid_fraction * (1 - 1e-9)
-              : std::abs(pressure / plan_.normal_stress_pa - 1) < 0.02;
+      const bool settled = plan_.constant_volume
+                               ? m.solid_fraction >= plan_.engine.shear.solid_fraction * (1 - 1e-9)
+                               : std::abs(pressure / plan_.normal_stress_pa - 1) < 0.02;
       const bool calm = v_rms < 1e-3 * d / t_i;
       const double prep_time = engine_->clock().time_s;
-      spdlog::debug("preparation t = {:.3f} t_i: pressure / target {:.4f}, v_rms t_i / d {:.3g}, "
-                    "solid fraction {:.4f}",
-                    prep_time / t_i, pressure / plan_.normal_stress_pa, v_rms * t_i / d,
-                    m.solid_fraction);
+      spdlog::debug(
+          "preparation t = {:.3f} t_i: pressure / target {:.4f}, v_rms t_i / d {:.3g}, "
+          "solid fraction {:.4f}",
+          prep_time / t_i, pressure / plan_.normal_stress_pa, v_rms * t_i / d, m.solid_fraction);
       state_.prep_wall_s = wall_before + seconds_since(t0);
       if (settled && calm) break;
       if (prep_time > plan_.preparation_max_time_s) {
-        spdlog::warn("preparation stopped at its time cap ({:.3g} s) before settling: pressure "
-                     "{:.4g} Pa, v_rms {:.3g} m/s; the shear transient will absorb the rest",
-                     plan_.preparation_max_time_s, pressure, v_rms);
+        spdlog::warn(
+            "preparation stopped at its time cap ({:.3g} s) before settling: pressure "
+            "{:.4g} Pa, v_rms {:.3g} m/s; the shear transient will absorb the rest",
+            plan_.preparation_max_time_s, pressure, v_rms);
         break;
       }
       if (seconds_since(last_progress) >= options_.progress_interval_s) {
@@ -200,7 +263,7 @@ class Run {
     p.phase = phase;
     p.step = engine_->clock().step;
     p.strain = strain;
-    p.target_strain = plan_.strain;
+    p.target_strain = total_steps_ * plan_.shear_rate_per_s * plan_.timestep_s;
     const double wall = state_.shear_wall_s;
     p.steps_per_s = wall > 0 ? state_.shear_steps / wall : 0;
     p.eta_s = p.steps_per_s > 0 ? (total_steps_ - state_.shear_steps) / p.steps_per_s : 0;
@@ -244,8 +307,11 @@ class Run {
   scene::RunPlan plan_;
   std::string key_;
   std::unique_ptr<dem::Engine> engine_;
+  std::optional<v1::Quote> quote_;  // accuracy-targeted scenes only
+  v1::CostAndErrorModel model_;
   RunState state_;
   std::uint64_t steps_per_sample_ = 1;
+  std::uint64_t planned_steps_ = 1;
   std::uint64_t total_steps_ = 1;
   double cpu_at_start_ = 0;
 };
@@ -264,9 +330,9 @@ RunResult Run::finish(const std::string& status) {
   s.set_wall_s(state_.prep_wall_s + state_.shear_wall_s);
   s.set_prep_wall_s(state_.prep_wall_s);
   s.set_cpu_s(state_.cpu_s + run_cpu_s(options_.threads) - cpu_at_start_);
-  s.set_particle_steps_per_s(
-      state_.shear_wall_s > 0 ? plan_.engine.grains.count * state_.shear_steps / state_.shear_wall_s
-                              : 0);
+  s.set_particle_steps_per_s(state_.shear_wall_s > 0 ? plan_.engine.grains.count *
+                                                           state_.shear_steps / state_.shear_wall_s
+                                                     : 0);
   for (const auto& name : engine_->effect_names()) s.add_effects(name);
   s.set_kappa(plan_.kappa);
   s.set_timestep_s(plan_.timestep_s);
@@ -286,8 +352,8 @@ RunResult Run::finish(const std::string& status) {
     s.set_energy_boundary_work_j(e.boundary_work_j);
     s.set_energy_dissipated_j(e.dissipated_j);
     s.set_energy_stored_change_j(change);
-    s.set_energy_balance_error(
-        std::abs(e.boundary_work_j - e.dissipated_j - change) / std::abs(e.boundary_work_j));
+    s.set_energy_balance_error(std::abs(e.boundary_work_j - e.dissipated_j - change) /
+                               std::abs(e.boundary_work_j));
   }
 
   auto column = [&](auto get) {
@@ -353,6 +419,22 @@ RunResult Run::finish(const std::string& status) {
                                         std::sqrt(sigma / plan_.engine.grains.density_kg_m3)
                                   : 0);
   if (plan_.capillary_force_n) s.set_reduced_pressure(sigma * d * d / *plan_.capillary_force_n);
+  if (quote_) {
+    bool met = true;
+    if (quote_->has_target_mu_eff_abs()) {
+      s.set_target_mu_eff_abs(quote_->target_mu_eff_abs());
+      met = met && s.mu_eff_err() <= quote_->target_mu_eff_abs();
+    }
+    if (quote_->has_target_solid_fraction_abs()) {
+      s.set_target_solid_fraction_abs(quote_->target_solid_fraction_abs());
+      met = met && s.solid_fraction_err() <= quote_->target_solid_fraction_abs();
+    }
+    s.set_accuracy_met(met && s.steady_state_found());
+    s.set_predicted_cpu_s(quote_->predicted_cpu_s());
+    s.set_predicted_mu_eff_err(quote_->predicted_mu_eff_err());
+    s.set_predicted_solid_fraction_err(quote_->predicted_solid_fraction_err());
+    s.set_planned_strain(plan_.strain);
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "meniscus/v1/accuracy.pb.h"
 #include "meniscus/v1/result.pb.h"
 #include "meniscus/v1/scene.pb.h"
 
@@ -57,6 +58,8 @@ struct RunOptions {
   std::optional<std::uint64_t> stop_after_steps;
   // Book the energy balance of the sheared run (a slower instantiation of the engine).
   bool energy_audit = false;
+  // The cost and error model that resolves accuracy-targeted scenes (absent: the shipped one).
+  std::optional<meniscus::v1::CostAndErrorModel> accuracy_model;
 };
 
 struct RunResult {
@@ -64,6 +67,9 @@ struct RunResult {
   std::vector<SeriesRow> series;
 };
 
+// An accuracy-targeted scene is first resolved into N, strain, f and kappa by the model; a run
+// whose standard errors miss the target when its strain is done extends its strain (up to the
+// model's max_strain_extension) before it reports; the summary says whether it met the target.
 // Throws meniscus::InputError for an invalid scene (the field is named) and
 // meniscus::NumericalError when the numerics fail (what diverged, at which step).
 RunResult run_scene(const meniscus::v1::Scene& scene, const RunOptions& options);

@@ -1,0 +1,135 @@
+#include "meniscus/accuracy/model.hpp"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "meniscus/common/error.hpp"
+#include "meniscus/scene/derive.hpp"
+
+namespace meniscus::accuracy {
+
+v1::CostAndErrorModel default_model() {
+  v1::CostAndErrorModel m;
+  m.set_source(
+      "Meniscus defaults of 2026-12-13 (docs/accuracy.md): cost from bench/bench_engine and "
+      "the quick scenes on the project's 2-core machine; error terms from the accuracy study "
+      "recorded there");
+  // bench/bench_engine, dense dry box, one thread: ~7.5e6 particle-steps/s; the runner's sampling
+  // and small cells cost a little more.
+  m.set_cpu_s_per_particle_step(1.6e-7);
+  m.set_capillary_cost_factor(1.45);
+  m.set_viscous_bridge_cost_factor(1.03);
+  m.set_rolling_resistance_cost_factor(1.5);
+  m.set_preparation_inertial_times(15);
+  m.set_transient_strain(1.0);
+  // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff).
+  v1::ErrorTerms* mu = m.mutable_mu_eff();
+  mu->set_statistics(0.55);
+  mu->set_finite_size(0.5);
+  mu->set_timestep(0.25);
+  mu->set_stiffness(10);
+  v1::ErrorTerms* phi = m.mutable_solid_fraction();
+  phi->set_statistics(0.03);
+  phi->set_finite_size(0.2);
+  phi->set_timestep(0.05);
+  phi->set_stiffness(2);
+  m.set_margin(0.8);
+  m.set_max_strain_extension(3);
+  return m;
+}
+
+v1::CostAndErrorModel model_from_json(const std::string& json, const std::string& origin) {
+  v1::CostAndErrorModel model;
+  google::protobuf::util::JsonParseOptions options;
+  options.ignore_unknown_fields = false;
+  const auto status = google::protobuf::util::JsonStringToMessage(json, &model, options);
+  if (!status.ok()) throw InputError(origin, std::string(status.message()));
+  if (!(model.cpu_s_per_particle_step() > 0))
+    throw InputError(origin, "cpu_s_per_particle_step must be > 0");
+  return model;
+}
+
+v1::CostAndErrorModel load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the model file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return model_from_json(bytes.str(), path);
+}
+
+std::string model_to_json(const v1::CostAndErrorModel& model) {
+  google::protobuf::util::JsonPrintOptions print;
+  print.always_print_primitive_fields = true;
+  print.preserve_proto_field_names = true;
+  print.add_whitespace = true;
+  std::string json;
+  (void)google::protobuf::util::MessageToJsonString(model, &json, print);
+  return json;
+}
+
+double averaging_window(double strain, const v1::CostAndErrorModel& model) {
+  return std::max(strain - model.transient_strain(), 0.5 * strain);
+}
+
+namespace {
+
+// The dry mu(I) of dense frictional spheres (Jop et al. 2006 form, mu_0 0.26, mu_2 0.6,
+// I_0 0.28: close to the engine's dry-quick and collisional hard-case numbers).
+double prior_dry(double inertial) {
+  if (!(inertial > 0)) return 0.3;
+  return 0.26 + (0.6 - 0.26) / (1 + 0.28 / inertial);
+}
+
+double quadrature(const v1::ErrorTerms& t, double statistics_scale, double n, double window,
+                  double f, double kappa) {
+  const double stat = t.statistics() * statistics_scale / std::sqrt(n * window);
+  const double size = t.finite_size() / n;
+  const double step = t.timestep() * f * f;
+  const double soft = t.stiffness() / kappa;
+  return std::sqrt(stat * stat + size * size + step * step + soft * soft);
+}
+
+double prior_from_plan(const scene::RunPlan& plan) {
+  double mu = prior_dry(plan.inertial_number);
+  // Cohesion adds ~C*/P* (Mohr-Coulomb, physics.md section 7), softened below P* = 1 as the
+  // engine's strong-cohesion hard cases show (mu_eff 2.1 at P* = 0.1, 3.1 at 0.05).
+  if (plan.reduced_pressure && *plan.reduced_pressure > 0)
+    mu += 0.3 / std::pow(*plan.reduced_pressure, 0.7);
+  return mu;
+}
+
+}  // namespace
+
+double prior_mu_eff(const v1::Scene& scene) {
+  return prior_from_plan(scene::plan_run(scene, 1));
+}
+
+Prediction predict_plan(const scene::RunPlan& plan, double n, double strain,
+                        const v1::CostAndErrorModel& model) {
+  Prediction p;
+  const double dt = plan.timestep_s;
+  p.kappa = plan.kappa;
+  p.shear_steps = std::ceil(strain / (plan.shear_rate_per_s * dt));
+  p.preparation_steps = std::ceil(model.preparation_inertial_times() * plan.inertial_time_s / dt);
+  double factor = 1;
+  if (plan.engine.effects.capillary) factor *= model.capillary_cost_factor();
+  if (plan.engine.effects.viscous_bridge) factor *= model.viscous_bridge_cost_factor();
+  if (plan.engine.effects.rolling_resistance) factor *= model.rolling_resistance_cost_factor();
+  p.cpu_s = model.cpu_s_per_particle_step() * factor * n * (p.shear_steps + p.preparation_steps);
+  const double window = averaging_window(strain, model);
+  const double f = plan.timestep_fraction;
+  p.mu_eff_err = quadrature(model.mu_eff(), prior_from_plan(plan), n, window, f, plan.kappa);
+  p.solid_fraction_err = quadrature(model.solid_fraction(), 1.0, n, window, f, plan.kappa);
+  return p;
+}
+
+Prediction predict(const v1::Scene& scene, const v1::CostAndErrorModel& model) {
+  const scene::RunPlan plan = scene::plan_run(scene, 1);
+  return predict_plan(plan, plan.engine.grains.count, plan.strain, model);
+}
+
+}  // namespace meniscus::accuracy
