@@ -18,22 +18,23 @@ v1::CostAndErrorModel default_model() {
       "Meniscus defaults of 2026-12-13 (docs/accuracy.md): cost from bench/bench_engine and "
       "the quick scenes on the project's 2-core machine; error terms from the accuracy study "
       "recorded there");
-  // bench/bench_engine, dense dry box, one thread: ~7.5e6 particle-steps/s; the runner's sampling
-  // and small cells cost a little more.
-  m.set_cpu_s_per_particle_step(1.6e-7);
-  m.set_capillary_cost_factor(1.45);
-  m.set_viscous_bridge_cost_factor(1.03);
-  m.set_rolling_resistance_cost_factor(1.5);
-  m.set_preparation_inertial_times(15);
+  // dry-quick.json through the runner, one thread: 14.4 CPU s for 500 grains x 1.93e5 steps
+  // (bench/bench_engine's dense box runs at 6-8e6 particle-steps/s). Effect factors from the
+  // benchmark's effect table and wet-quick.json; the preparation of both took ~12 t_i.
+  m.set_cpu_s_per_particle_step(1.5e-7);
+  m.set_capillary_cost_factor(1.3);
+  m.set_viscous_bridge_cost_factor(1.07);
+  m.set_rolling_resistance_cost_factor(1.4);
+  m.set_preparation_inertial_times(12);
   m.set_transient_strain(1.0);
   // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff).
   v1::ErrorTerms* mu = m.mutable_mu_eff();
-  mu->set_statistics(0.55);
+  mu->set_statistics(0.5);
   mu->set_finite_size(0.5);
   mu->set_timestep(0.25);
   mu->set_stiffness(10);
   v1::ErrorTerms* phi = m.mutable_solid_fraction();
-  phi->set_statistics(0.03);
+  phi->set_statistics(0.018);
   phi->set_finite_size(0.2);
   phi->set_timestep(0.05);
   phi->set_stiffness(2);
