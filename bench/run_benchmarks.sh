@@ -9,27 +9,61 @@ bin="$build/bench/bench_engine"
 [[ -x $bin ]] || { echo "no $bin: build first (bash deploy/build.sh)"; exit 1; }
 csv=docs/bench_engine.csv  # the raw numbers, kept beside the tables
 mkdir -p docs
-"$bin" --benchmark_format=csv > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
+# Three repetitions in random interleaving: a shared or virtual machine drifts, the median of
+# interleaved repetitions is what one can compare.
+"$bin" --benchmark_format=csv --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
+  > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
 
-table() {  # $1: name filter (regex)
+# rate NAME-REGEX: the median particle-steps/s of the benchmark whose name matches.
+rate() {
   awk -F, -v filter="$1" '
     NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
-    $1 ~ filter && $1 !~ /_(mean|median|stddev|cv)"?$/ {
-      name = $1; gsub(/"/, "", name); label = $(col["label"]); gsub(/"/, "", label)
-      printf "| %s | %s | %.3g | %.2f | %.2f |\n", name, label, $(col["particle_steps_per_s"]),
-             $(col["pairs_per_particle"]) + 0, $(col["contacts_per_particle"]) + 0
+    $1 ~ filter && $1 ~ /_median"?$/ { print $(col["particle_steps_per_s"]); exit }' "$csv"
+}
+
+table() {  # $1: name filter (regex); one row per benchmark: median and spread of 3 repetitions
+  awk -F, -v filter="$1" '
+    NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
+    $1 ~ filter && $1 ~ /_cv"?$/ {
+      name = $1; gsub(/"/, "", name); sub(/_cv$/, "", name); cv[name] = $(col["particle_steps_per_s"])
+    }
+    $1 ~ filter && $1 ~ /_median"?$/ {
+      name = $1; gsub(/"/, "", name); sub(/_median$/, "", name); label = $(col["label"]); gsub(/"/, "", label)
+      order[++n] = name; lab[name] = label; med[name] = $(col["particle_steps_per_s"])
+      pairs[name] = $(col["pairs_per_particle"]); contacts[name] = $(col["contacts_per_particle"])
+    }
+    END {
+      for (k = 1; k <= n; ++k) {
+        name = order[k]; short = name; sub(/\/min_time.*$/, "", short)
+        printf "| %s | %s | %.3g | %.1f %% | %.2f | %.2f |\n", short, lab[name], med[name],
+               100 * cv[name], pairs[name] + 0, contacts[name] + 0
+      }
     }' "$csv"
 }
+header="| benchmark | label | particle-steps/s (median of 3) | spread (cv) | pairs/particle | contacts x2/particle |
+| --- | --- | --- | --- | --- | --- |"
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 
 lammps_line="LAMMPS not installed here (apt-get install lammps), no side-by-side run."
 if command -v lmp >/dev/null; then
-  lammps_line=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
-  meniscus_4000=$(awk -F, 'NR==1 { for (i=1;i<=NF;++i) { h=$i; gsub(/"/,"",h); col[h]=i }; next }
-    $1 ~ /dry\/N:4000\/threads:1\// { print $(col["particle_steps_per_s"]) }' "$csv")
-  lammps_rate=$(echo "$lammps_line" | sed -E 's/.*: ([0-9.e+]+) particle-steps\/s/\1/')
-  ratio=$(awk -v a="$meniscus_4000" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')
-  lammps_line="$lammps_line; Meniscus / LAMMPS at N = 4000, one thread: **$ratio**"
+  lammps_rates=()
+  for _ in 1 2 3; do
+    lammps_rates+=("$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1 |
+      sed -E 's/.*: ([0-9.e+]+) particle-steps\/s/\1/')")
+  done
+  lammps_rate=$(printf '%s\n' "${lammps_rates[@]}" | sort -g | sed -n 2p)
+  meniscus_4000=$(rate 'dry/N:4000/threads:1/')
+  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, three runs: ${lammps_rates[*]} particle-steps/s, median $lammps_rate. Meniscus median $meniscus_4000. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (target 2)."
 fi
+
+speedups=""
+for n in 1000 4000 16000 64000; do
+  speedups+="N = $n: $(ratio "$(rate "dry/N:$n/threads:2/")" "$(rate "dry/N:$n/threads:1/")"); "
+done
+one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
+flat=$(printf '%s\n' $one_thread | sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.1f", 100 * (hi / lo - 1) }')
+dry=$(rate 'effects/effects:0/')
+selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')")
 
 {
   echo "# Benchmarks"
@@ -44,27 +78,38 @@ fi
   echo
   echo "## Size and threads"
   echo
-  echo "| benchmark | label | particle-steps/s | pairs/particle | contacts x2/particle |"
-  echo "| --- | --- | --- | --- | --- |"
+  echo "$header"
   table '^"?dry/'
+  echo
+  echo "- Two threads over one (target >= 1.8): $speedups"
+  echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %): the"
+  echo "  fastest and slowest size differ by $flat %."
   echo
   echo "## Side by side with LAMMPS"
   echo
   echo "$lammps_line"
+  echo "Reproduce: \`bash bench/run_lammps.sh 4000 0.615 5000\` (needs \`apt-get install lammps\`)."
   echo
-  echo "## Cost of the effects (N = 4000, one thread, same state)"
+  echo "## Cost of the effects (N = 4000, one thread, same prepared state)"
   echo
-  echo "| benchmark | label | particle-steps/s | pairs/particle | contacts x2/particle |"
-  echo "| --- | --- | --- | --- | --- |"
+  echo "$header"
   table '^"?effects/'
+  echo
+  echo "Relative to dry ($dry particle-steps/s): capillary $(ratio "$dry" "$(rate 'effects/effects:1/')")x the cost,"
+  echo "capillary + viscous_bridge $(ratio "$dry" "$(rate 'effects/effects:2/')")x, rolling_resistance $(ratio "$dry" "$(rate 'effects/effects:3/')")x."
+  echo "The capillary rows also carry the longer neighbour range (D0): more pairs per particle."
   echo
   echo "## A dry scene pays nothing for the effects"
   echo
-  echo "The dry state through the full build's selection table against the contact-law-alone"
-  echo "instantiation constructed directly (same binary, three repetitions each):"
+  echo "The dry state through the full build's selection table (make_engine, every effect compiled"
+  echo "in) against the contact-law-alone instantiation constructed directly, same binary, three"
+  echo "interleaved repetitions each:"
   echo
-  echo "| benchmark | label | particle-steps/s | pairs/particle | contacts x2/particle |"
-  echo "| --- | --- | --- | --- | --- |"
+  echo "$header"
   table '^"?selection/'
+  echo
+  echo "Full build / contact law alone: **$selection** (target: within 3 %, i.e. >= 0.97)."
+  echo
+  if [[ -f docs/benchmarks-ingest.md ]]; then cat docs/benchmarks-ingest.md; fi
 } > docs/benchmarks.md
 echo "wrote docs/benchmarks.md"

@@ -4,6 +4,9 @@
 // The numbers are printed for docs/validation.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -12,6 +15,13 @@
 #include "meniscus/scene/scene_io.hpp"
 
 namespace {
+
+// 2 threads by default; MENISCUS_VALIDATION_THREADS overrides it (results do not depend on it;
+// on a loaded machine one thread avoids the barrier stalls of an oversubscribed OpenMP team).
+int validation_threads() {
+  const char* env = std::getenv("MENISCUS_VALIDATION_THREADS");
+  return env ? std::max(1, std::atoi(env)) : 2;
+}
 
 using meniscus::v1::Summary;
 
@@ -30,7 +40,7 @@ std::string scene(const std::string& shear, bool wet, double strain, int count =
 
 Summary run(const std::string& json, const char* label) {
   meniscus::runner::RunOptions options;
-  options.threads = 2;
+  options.threads = validation_threads();
   const auto result =
       meniscus::runner::run_scene(meniscus::scene::parse_scene_json(json, label), options);
   const Summary& s = result.summary;
