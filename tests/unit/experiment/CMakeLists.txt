@@ -1,0 +1,3 @@
+meniscus_add_test(NAME experiment_tests LABEL unit
+  SOURCES sha256_test.cpp
+  LIBS meniscus::experiment)
