@@ -25,3 +25,5 @@ target_link_libraries(meniscus PRIVATE meniscus::experiment)
 # The twin's commands: report (and compare).
 target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
+# Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
+target_sources(meniscus PRIVATE cmd_study.cpp)

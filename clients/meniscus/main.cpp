@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   meniscus::cli::register_steady(app, context);
   meniscus::cli::register_report(app, context);
   meniscus::cli::register_compare(app, context);
+  meniscus::cli::register_study(app, context);
 
   try {
     app.parse(argc, argv);

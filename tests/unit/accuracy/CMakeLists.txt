@@ -1,0 +1,5 @@
+# Accuracy studies: --vary parsing, the configuration list, the reference, errors, the Pareto
+# front and the model fit (pure logic, no runs).
+meniscus_add_test(NAME accuracy_study_tests LABEL unit
+  SOURCES study_test.cpp
+  LIBS meniscus::accuracy meniscus::scene meniscus::common)
