@@ -1,10 +1,11 @@
 // `meniscus study accuracy --scene S [--vary FIELD=v1,v2,...]... [--reference FIELD=v]...
-//  [--out DIR] [--threads N]`: runs each configuration locally (one knob at a time around the
-// scene), measures its error against a reference and writes DIR/study.csv (also printed as a
-// table), DIR/<knob>.png/.svg and DIR/pareto.png/.svg (mu_eff error against CPU time, with the
-// CSV behind each), DIR/model.json (the cost and error model fitted from the rows) and each run's
-// files in DIR/runs/<label>/. A run already there with status ok and the same scene is reused, so
-// an interrupted study resumes.
+//  [--out DIR] [--threads N] [--via-daemon [--api EP]]`: runs each configuration (one knob at a
+// time around the scene) locally one after the other, or as meniscusd jobs submitted at once,
+// measures its error against a reference and writes DIR/study.csv (also printed as a table),
+// DIR/<knob>.png/.svg and DIR/pareto.png/.svg (mu_eff error against CPU time, with the CSV behind
+// each), DIR/model.json (the cost and error model fitted from the rows) and each run's files in
+// DIR/runs/<label>/. A run already there with status ok and the same scene is reused, so an
+// interrupted study resumes.
 #include <fmt/format.h>
 #include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
@@ -20,7 +21,9 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <thread>
 
+#include "client_common.hpp"
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/accuracy/study.hpp"
 #include "meniscus/common/error.hpp"
@@ -46,6 +49,7 @@ struct StudyArgs {
   std::string out = "study-out";
   int threads = 1;
   bool via_daemon = false;
+  ApiOptions api;  // with --via-daemon
 };
 
 // One configuration's measurement and what the study derives from it.
@@ -105,59 +109,142 @@ std::string configuration_text(const v1::Configuration& c) {
                                              : std::string("real stiffness"));
 }
 
-// Runs one configuration (or reuses its earlier run) and leaves its files in `dir`.
-v1::Summary run_configuration(const accuracy::StudyConfiguration& c, const fs::path& dir,
-                              int threads, const std::string& counter) {
-  if (auto earlier = reusable_summary(dir, c.scene)) {
-    std::cerr << fmt::format("study {} {}: reused {} (status ok, same scene)\n", counter, c.label,
-                             (dir / "summary.json").string());
-    return *earlier;
-  }
+// A configuration still to measure: where its files go and how it is named on stderr.
+struct Pending {
+  std::size_t row = 0;
+  fs::path dir;
+  std::string counter;  // "[2/5]"
+};
+
+// Leaves the scene beside the run, so that a later study can tell whether it may reuse it.
+void start_run(const accuracy::StudyConfiguration& c, const Pending& p, const std::string& how) {
   const auto predicted = accuracy::predict(c.scene, accuracy::default_model());
-  std::cerr << fmt::format("study {} {}: running {} (predicted ~{:.3g} s of CPU)\n", counter,
-                           c.label, configuration_text(c.configuration), predicted.cpu_s);
-  fs::create_directories(dir);
-  fs::remove(dir / "summary.json");  // a stale summary must not pass for this scene's
-  write_text(dir / "scene.json", scene::scene_to_json(c.scene) + "\n");
-  runner::RunOptions options;
-  options.threads = threads;
-  v1::Summary summary;
-  try {
-    const runner::RunResult result = runner::run_scene(c.scene, options);
-    summary = result.summary;
-    std::ofstream csv(dir / "timeseries.csv");
-    runner::write_series_csv(csv, result.series);
-  } catch (const NumericalError& e) {
-    summary.set_status(std::string("numerical failure: ") + e.what());
+  std::cerr << fmt::format("study {} {}: {} {} (predicted ~{:.3g} s of CPU)\n", p.counter, c.label,
+                           how, configuration_text(c.configuration), predicted.cpu_s);
+  fs::create_directories(p.dir);
+  fs::remove(p.dir / "summary.json");  // a stale summary must not pass for this scene's
+  write_text(p.dir / "scene.json", scene::scene_to_json(c.scene) + "\n");
+}
+
+void finish_run(const accuracy::StudyConfiguration& c, const Pending& p, const v1::Summary& summary,
+                const std::vector<runner::SeriesRow>& series) {
+  if (!series.empty()) {
+    std::ofstream csv(p.dir / "timeseries.csv");
+    runner::write_series_csv(csv, series);
   }
-  write_text(dir / "summary.json", runner::summary_to_json(summary) + "\n");
+  write_text(p.dir / "summary.json", runner::summary_to_json(summary) + "\n");
   if (summary.status() == "ok")
     std::cerr << fmt::format(
-        "study {} {}: done, {:.3g} s of CPU, mu_eff {:.4f} +- {:.4f}, "
-        "phi {:.4f} +- {:.4f}\n",
-        counter, c.label, summary.cpu_s(), summary.mu_eff(), summary.mu_eff_err(),
+        "study {} {}: done, {:.3g} s of CPU, mu_eff {:.4f} +- {:.4f}, phi {:.4f} +- {:.4f}\n",
+        p.counter, c.label, summary.cpu_s(), summary.mu_eff(), summary.mu_eff_err(),
         summary.solid_fraction(), summary.solid_fraction_err());
   else
-    std::cerr << fmt::format("study {} {}: {}\n", counter, c.label, summary.status());
-  return summary;
+    std::cerr << fmt::format("study {} {}: {}\n", p.counter, c.label, summary.status());
+}
+
+void run_locally(StudyRow& row, const Pending& p, int threads) {
+  start_run(row.configuration, p, "running");
+  runner::RunOptions options;
+  options.threads = threads;
+  std::vector<runner::SeriesRow> series;
+  try {
+    runner::RunResult result = runner::run_scene(row.configuration.scene, options);
+    row.summary = result.summary;
+    series = std::move(result.series);
+  } catch (const NumericalError& e) {
+    row.summary.set_status(std::string("numerical failure: ") + e.what());
+  }
+  finish_run(row.configuration, p, row.summary, series);
+}
+
+runner::SeriesRow series_row(const v1::SeriesPoint& point) {
+  runner::SeriesRow row;
+  row.strain = point.strain();
+  row.time_s = point.time_s();
+  row.mu_eff = point.mu_eff();
+  row.solid_fraction = point.solid_fraction();
+  row.coordination = point.coordination();
+  row.normal_stress_pa = point.normal_stress_pa();
+  row.shear_stress_pa = point.shear_stress_pa();
+  row.cell_height_m = point.cell_height_m();
+  row.kinetic_energy_j = point.kinetic_energy_j();
+  row.max_overlap_over_d = point.max_overlap_over_d();
+  return row;
+}
+
+bool is_final(const v1::Job& job) {
+  return job.state() == v1::JOB_STATE_DONE || job.state() == v1::JOB_STATE_FAILED ||
+         job.state() == v1::JOB_STATE_CANCELLED;
+}
+
+// Submits every pending configuration at once (the daemon's workers share them out), then polls
+// until each job ends and fetches its summary and series.
+void run_via_daemon(std::vector<StudyRow>& rows, const std::vector<Pending>& pending,
+                    const ApiOptions& api) {
+  bus::Client client = make_client(api);
+  std::vector<std::pair<Pending, std::uint64_t>> jobs;
+  for (const Pending& p : pending) {
+    const StudyRow& row = rows[p.row];
+    v1::SubmitJob request;
+    *request.mutable_scene() = row.configuration.scene;
+    request.set_name("study " + row.configuration.label);
+    request.add_tags("study-accuracy");
+    const std::uint64_t id = client.submit_job(request).job().id();
+    start_run(row.configuration, p, fmt::format("submitted as job {}:", id));
+    jobs.emplace_back(p, id);
+  }
+  while (!jobs.empty()) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    for (auto job = jobs.begin(); job != jobs.end();) {
+      const v1::Job state = client.get_job(job->second);
+      if (!is_final(state)) {
+        ++job;
+        continue;
+      }
+      StudyRow& row = rows[job->first.row];
+      std::vector<runner::SeriesRow> series;
+      if (state.state() == v1::JOB_STATE_DONE) {
+        const v1::GetResultReply result = client.get_result(job->second, true);
+        row.summary = result.summary();
+        for (const auto& point : result.series()) series.push_back(series_row(point));
+      } else {
+        row.summary.set_status(fmt::format("job {} {}: {}", job->second,
+                                           v1::JobState_Name(state.state()), state.message()));
+      }
+      finish_run(row.configuration, job->first, row.summary, series);
+      job = jobs.erase(job);
+    }
+  }
 }
 
 // ---- rows: errors against the reference and the Pareto front ----
 
 std::vector<StudyRow> measure_all(const accuracy::StudyPlan& plan, const fs::path& out,
-                                  int threads) {
+                                  const StudyArgs& args) {
   std::vector<StudyRow> rows;
+  std::vector<Pending> pending;
   const std::size_t total = plan.configurations.size();
   for (std::size_t k = 0; k < total; ++k) {
     StudyRow row;
     row.configuration = plan.configurations[k];
     row.is_reference = k == plan.reference;
-    row.summary = run_configuration(row.configuration, out / "runs" / row.configuration.label,
-                                    threads, fmt::format("[{}/{}]", k + 1, total));
-    row.ok = row.summary.status() == "ok";
     row.kappa = scene::plan_run(row.configuration.scene, 1).kappa;
+    const Pending p{k, out / "runs" / row.configuration.label,
+                    fmt::format("[{}/{}]", k + 1, total)};
+    if (auto earlier = reusable_summary(p.dir, row.configuration.scene)) {
+      std::cerr << fmt::format("study {} {}: reused {} (status ok, same scene)\n", p.counter,
+                               row.configuration.label, (p.dir / "summary.json").string());
+      row.summary = *earlier;
+    } else {
+      pending.push_back(p);
+    }
     rows.push_back(std::move(row));
   }
+  if (args.via_daemon)
+    run_via_daemon(rows, pending, args.api);
+  else
+    for (const Pending& p : pending) run_locally(rows[p.row], p, args.threads);
+  for (StudyRow& row : rows) row.ok = row.summary.status() == "ok";
   return rows;
 }
 
@@ -454,24 +541,13 @@ StudyInput read_input(const StudyArgs& args) {
 }
 
 int study(const StudyArgs& args) {
-  if (args.via_daemon) {
-    std::cerr << kName << ": --via-daemon is not implemented yet; run without it (the "
-              << "configurations then run locally, one after the other)\n";
-    return 2;
-  }
-  StudyInput input;
-  try {
-    input = read_input(args);
-  } catch (const InputError& e) {
-    std::cerr << kName << ": " << e.what() << "\n";
-    return 2;
-  }
+  const StudyInput input = read_input(args);
   const fs::path out = args.out;
   fs::create_directories(out / "runs");
   std::cerr << fmt::format("study: {} configurations; reference: {}\n",
                            input.plan.configurations.size(), input.plan.reference_explanation);
 
-  std::vector<StudyRow> rows = measure_all(input.plan, out, args.threads);
+  std::vector<StudyRow> rows = measure_all(input.plan, out, args);
   compare_with_reference(rows);
   mark_pareto(rows);
 
@@ -513,8 +589,13 @@ void register_study(CLI::App& app, Context& context) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_flag("--via-daemon", args->via_daemon,
-                "submit the configurations to meniscusd (not implemented yet)");
-  cmd->callback([args, &context] { context.exit_code = study(*args); });
+                "submit the configurations to meniscusd as jobs (all at once) instead of running "
+                "them here one after the other");
+  add_api_options(*cmd, args->api);
+  // Bad input exits 2 with one line; an unreachable daemon 1.
+  cmd->callback([args, &context] {
+    context.exit_code = run_client_command("study accuracy", [&] { return study(*args); });
+  });
 }
 
 }  // namespace meniscus::cli

@@ -147,10 +147,35 @@ TEST_F(StudyAccuracy, BadInputExitsTwoWithOneLine) {
   const auto missing = testing::run_cli({"study", "accuracy", "--scene", "/nonexistent.json"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("/nonexistent.json"), std::string::npos) << missing.err;
-  const auto daemon = study({"--via-daemon"});
-  EXPECT_EQ(daemon.exit_code, 2);
-  EXPECT_NE(daemon.err.find("--via-daemon"), std::string::npos) << daemon.err;
   EXPECT_FALSE(fs::exists(out_ / "study.csv"));
+}
+
+// The same configurations as meniscusd jobs: same rows, the runs' files fetched from the daemon.
+TEST_F(StudyAccuracy, ViaDaemonSubmitsEachConfiguration) {
+  testing::TempDir daemon_dir;
+  testing::Daemon daemon(daemon_dir.path());
+  daemon.start();
+  const auto result = study({"--via-daemon", "--api", daemon.api()});
+  ASSERT_EQ(result.exit_code, 0) << result.err << daemon.log();
+  EXPECT_NE(result.err.find("submitted as job"), std::string::npos) << result.err;
+  const auto rows = read_csv(out_ / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "ok");
+    EXPECT_GT(std::stod(row.at("cpu_s")), 0);
+    EXPECT_GT(fs::file_size(out_ / "runs" / row.at("label") / "timeseries.csv"), 100u);
+  }
+  EXPECT_EQ(rows[0].at("pareto"), "1");
+  EXPECT_GT(fs::file_size(out_ / "pareto.png"), 100u);
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
+TEST_F(StudyAccuracy, ViaDaemonWithoutDaemonFailsWithOneLine) {
+  const auto result =
+      study({"--via-daemon", "--api", "tcp://127.0.0.1:" + std::to_string(testing::free_port()),
+             "--timeout", "0.5"});
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("meniscus study accuracy: "), std::string::npos) << result.err;
 }
 
 }  // namespace
