@@ -4,5 +4,5 @@
 # MENISCUS_VALIDATION_THREADS=N sets the thread count (default 2; results do not depend on it).
 meniscus_add_test(NAME dem_validation LABEL validation
   SOURCES dry_rheology_validation.cpp
-  LIBS meniscus::runner meniscus::scene
+  LIBS meniscus::runner meniscus::scene meniscus::rheology
   TIMEOUT 7200)
