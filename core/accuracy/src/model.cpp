@@ -15,29 +15,34 @@ namespace meniscus::accuracy {
 v1::CostAndErrorModel default_model() {
   v1::CostAndErrorModel m;
   m.set_source(
-      "Meniscus defaults of 2026-12-13 (docs/accuracy.md): cost from bench/bench_engine and "
-      "the quick scenes on the project's 2-core machine; error terms from the accuracy study "
-      "recorded there");
-  // dry-quick.json through the runner, one thread: 14.4 CPU s for 500 grains x 1.93e5 steps
-  // (bench/bench_engine's dense box runs at 6-8e6 particle-steps/s). Effect factors from the
-  // benchmark's effect table and wet-quick.json; the preparation of both took ~12 t_i.
+      "Meniscus defaults of 2026-12-13 (docs/accuracy.md): the accuracy study of that day on the "
+      "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-4000, strain 3-10, "
+      "f 0.02-0.2, kappa 1e3 to real) and the quick scenes");
+  // CPU per particle-step: the studies' fits 1.49-1.62e-7 s (N = 500-2000; ~1.9e-7 at N = 4000,
+  // where the cell no longer fits in cache). Effect factors from bench/bench_engine's effect
+  // table and wet-quick.json; the preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(1.5e-7);
   m.set_capillary_cost_factor(1.3);
   m.set_viscous_bridge_cost_factor(1.07);
   m.set_rolling_resistance_cost_factor(1.4);
   m.set_preparation_inertial_times(12);
   m.set_transient_strain(1.0);
-  // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff).
+  // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff): 0.42-0.63 in
+  // the study's fits. Finite size: dry mu_eff at N = 500 lies 0.009 above N = 4000's (a fit of
+  // the differences against 1/N gives 3.7); timestep: no bias resolved between f = 0.02 and 0.2
+  // (the coefficient bounds it); stiffness: none resolved for mu_eff between kappa 1e3 and real.
   v1::ErrorTerms* mu = m.mutable_mu_eff();
-  mu->set_statistics(0.5);
-  mu->set_finite_size(0.5);
+  mu->set_statistics(0.55);
+  mu->set_finite_size(3.5);
   mu->set_timestep(0.25);
-  mu->set_stiffness(10);
+  mu->set_stiffness(5);
+  // phi: statistics 0.019-0.039; finite size: wet phi at N = 500 is 0.0028 below N = 2000's
+  // (1.4 from the fit against 1/N); stiffness: kappa = 1e3 packs 0.0054 denser than real grains.
   v1::ErrorTerms* phi = m.mutable_solid_fraction();
-  phi->set_statistics(0.018);
-  phi->set_finite_size(0.2);
+  phi->set_statistics(0.024);
+  phi->set_finite_size(1.4);
   phi->set_timestep(0.05);
-  phi->set_stiffness(2);
+  phi->set_stiffness(5);
   m.set_margin(0.8);
   m.set_max_strain_extension(3);
   return m;

@@ -69,6 +69,7 @@ TEST(AccuracyTargetedRun, AnOptimisticModelMakesTheRunExtendItsStrain) {
   // Statistics 20x too small: the model believes the shortest strain is enough.
   v1::CostAndErrorModel model = accuracy::default_model();
   model.mutable_mu_eff()->set_statistics(0.025);
+  model.mutable_mu_eff()->set_finite_size(0.1);  // and no finite-size bias to speak of
   const v1::Quote quote = accuracy::quote_scene(scene, model);
   EXPECT_DOUBLE_EQ(quote.strain(), 2.0);
   const v1::Summary s = run(scene, model).summary;
