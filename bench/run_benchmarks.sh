@@ -110,6 +110,8 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo
   echo "Full build / contact law alone: **$selection** (target: within 3 %, i.e. >= 0.97)."
   echo
+  cat bench/benchmarks-reading.md
+  echo
   if [[ -f docs/benchmarks-ingest.md ]]; then cat docs/benchmarks-ingest.md; fi
 } > docs/benchmarks.md
 echo "wrote docs/benchmarks.md"
