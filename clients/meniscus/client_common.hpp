@@ -7,6 +7,7 @@
 #include <string>
 
 #include "meniscus/bus/client.hpp"
+#include "meniscus/runner/runner.hpp"
 
 namespace meniscus::cli {
 
@@ -25,5 +26,8 @@ std::string events_endpoint(const ApiOptions& options);
 // Runs `body` and turns what it throws into one line on stderr ("meniscus NAME: ...") and an exit
 // code: 2 for bad input (a scene, an invalid argument), 1 for anything else.
 int run_client_command(const std::string& name, const std::function<int()>& body);
+
+// A stored result's series point as the runner's row (for timeseries.csv).
+runner::SeriesRow series_row(const v1::SeriesPoint& point);
 
 }  // namespace meniscus::cli

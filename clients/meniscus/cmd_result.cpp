@@ -20,21 +20,6 @@ struct ResultArgs {
   std::uint32_t max_points = 0;
 };
 
-runner::SeriesRow to_row(const v1::SeriesPoint& point) {
-  runner::SeriesRow row;
-  row.strain = point.strain();
-  row.time_s = point.time_s();
-  row.mu_eff = point.mu_eff();
-  row.solid_fraction = point.solid_fraction();
-  row.coordination = point.coordination();
-  row.normal_stress_pa = point.normal_stress_pa();
-  row.shear_stress_pa = point.shear_stress_pa();
-  row.cell_height_m = point.cell_height_m();
-  row.kinetic_energy_j = point.kinetic_energy_j();
-  row.max_overlap_over_d = point.max_overlap_over_d();
-  return row;
-}
-
 void print_table(const v1::Job& job, const v1::Summary& s) {
   std::cout << fmt::format("job {} ({}): {}\n", job.id(), job.name(), s.status());
   std::cout << fmt::format("  mu_eff            {:.5f} +- {:.5f}\n", s.mu_eff(), s.mu_eff_err());
@@ -60,7 +45,7 @@ int show(const ResultArgs& args) {
   } else if (args.csv) {
     std::vector<runner::SeriesRow> rows;
     rows.reserve(result.series_size());
-    for (const auto& point : result.series()) rows.push_back(to_row(point));
+    for (const auto& point : result.series()) rows.push_back(series_row(point));
     runner::write_series_csv(std::cout, rows);
   } else {
     print_table(result.job(), result.summary());
