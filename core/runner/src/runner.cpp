@@ -129,11 +129,10 @@ class Run {
     const double window = s.strain() - s.steady_from_strain();
     // No steady window yet (still drifting): half the planned strain more; never less than a
     // quarter of it, so a run near its target does not creep on in tiny steps.
-    const double wanted =
-        s.steady_state_found()
-            ? std::max(s.steady_from_strain() + 1.1 * window * ratio * ratio,
-                       s.strain() + 0.25 * plan_.strain)
-            : s.strain() + 0.5 * plan_.strain;
+    const double wanted = s.steady_state_found()
+                              ? std::max(s.steady_from_strain() + 1.1 * window * ratio * ratio,
+                                         s.strain() + 0.25 * plan_.strain)
+                              : s.strain() + 0.5 * plan_.strain;
     const double cap = plan_.strain * std::max(1.0, model_.max_strain_extension());
     const double strain = std::min(wanted, cap);
     const double strain_per_step = plan_.shear_rate_per_s * plan_.timestep_s;

@@ -33,9 +33,8 @@ std::string scene(const std::string& shear, bool wet, double strain, int count =
          R"(, "diameter_m": 0.0005, "polydispersity": 0.05, "density_kg_m3": 1050},
          "material": {"young_modulus_pa": 3.4e9, "poisson_ratio": 0.35, "friction": 0.09,
                       "restitution": 0.5, "stiffness_level": 1e4},)" +
-         (wet ? capillary : std::string()) + R"("shear": {)" + shear +
-         R"(}, "run": {"strain": )" + std::to_string(strain) +
-         R"(, "seed": 11, "sample_every_strain": 0.02}})";
+         (wet ? capillary : std::string()) + R"("shear": {)" + shear + R"(}, "run": {"strain": )" +
+         std::to_string(strain) + R"(, "seed": 11, "sample_every_strain": 0.02}})";
 }
 
 Summary run(const std::string& json, const char* label) {
@@ -45,11 +44,10 @@ Summary run(const std::string& json, const char* label) {
       meniscus::runner::run_scene(meniscus::scene::parse_scene_json(json, label), options);
   const Summary& s = result.summary;
   std::cout << label << ": mu_eff " << s.mu_eff() << " +- " << s.mu_eff_err() << ", phi "
-            << s.solid_fraction() << " +- " << s.solid_fraction_err() << ", Z "
-            << s.coordination() << ", bridges/grain " << s.bridges_per_particle()
-            << ", sigma_yy/sigma_n " << s.measured_normal_stress_pa() / s.normal_stress_pa()
-            << ", steady from strain " << s.steady_from_strain() << ", wall " << s.wall_s()
-            << " s\n";
+            << s.solid_fraction() << " +- " << s.solid_fraction_err() << ", Z " << s.coordination()
+            << ", bridges/grain " << s.bridges_per_particle() << ", sigma_yy/sigma_n "
+            << s.measured_normal_stress_pa() / s.normal_stress_pa() << ", steady from strain "
+            << s.steady_from_strain() << ", wall " << s.wall_s() << " s\n";
   EXPECT_EQ(s.status(), "ok");
   return s;
 }
@@ -65,8 +63,7 @@ TEST(WetValidation, FrictionRisesAndPackingLoosensAsReducedPressureFalls) {
   for (double p : reduced) {
     const std::string label = "P* = " + std::to_string(p);
     const Summary s = run(
-        (scene(R"("inertial_number": 0.05, "reduced_pressure": )" + std::to_string(p), true,
-                  5.0)),
+        (scene(R"("inertial_number": 0.05, "reduced_pressure": )" + std::to_string(p), true, 5.0)),
         label.c_str());
     if (!first) {
       const double mu_err = std::hypot(s.mu_eff_err(), previous.mu_eff_err());
@@ -85,12 +82,11 @@ TEST(WetValidation, LargeReducedPressureReproducesTheDryState) {
   const double f0 = M_PI * 0.0005 * 0.0206 * std::cos(3 * M_PI / 180);
   const double sigma = 1000 * f0 / (0.0005 * 0.0005);
   const Summary wet =
-      run((scene(R"("inertial_number": 0.05, "reduced_pressure": 1000)", true, 5.0)),
-          "P* = 1000");
-  const Summary dry = run((scene(R"("inertial_number": 0.05, "normal_stress_pa": )" +
-                                        std::to_string(sigma),
-                                    false, 5.0)),
-                          "dry, same sigma_n");
+      run((scene(R"("inertial_number": 0.05, "reduced_pressure": 1000)", true, 5.0)), "P* = 1000");
+  const Summary dry =
+      run((scene(R"("inertial_number": 0.05, "normal_stress_pa": )" + std::to_string(sigma), false,
+                 5.0)),
+          "dry, same sigma_n");
   EXPECT_NEAR(wet.mu_eff(), dry.mu_eff(), 3 * std::hypot(wet.mu_eff_err(), dry.mu_eff_err()));
   EXPECT_NEAR(wet.solid_fraction(), dry.solid_fraction(),
               3 * std::hypot(wet.solid_fraction_err(), dry.solid_fraction_err()));
@@ -99,12 +95,11 @@ TEST(WetValidation, LargeReducedPressureReproducesTheDryState) {
 // Quasistatic limit (I = 0.005): wet grains at P* = 1 pack looser than dry ones (paper: phi_0
 // falls from 0.615 to 0.605 as P* decreases).
 TEST(WetValidation, WetQuasistaticPackingIsLooserThanDry) {
-  const Summary wet =
-      run((scene(R"("inertial_number": 0.005, "reduced_pressure": 1)", true, 2.5)),
-          "quasistatic wet P* = 1");
-  const Summary dry = run(
-      (scene(R"("inertial_number": 0.005, "normal_stress_pa": 129.4)", false, 2.5)),
-      "quasistatic dry");
+  const Summary wet = run((scene(R"("inertial_number": 0.005, "reduced_pressure": 1)", true, 2.5)),
+                          "quasistatic wet P* = 1");
+  const Summary dry =
+      run((scene(R"("inertial_number": 0.005, "normal_stress_pa": 129.4)", false, 2.5)),
+          "quasistatic dry");
   EXPECT_LT(wet.solid_fraction() + std::hypot(wet.solid_fraction_err(), dry.solid_fraction_err()),
             dry.solid_fraction());
 }
