@@ -1,6 +1,12 @@
 if(NOT TARGET meniscus::runner)
   return()  # the runner library is not in this tree yet
 endif()
+# The acquisition client's outbox, a library of its own so that it is testable alone.
+add_library(meniscus_cli_outbox STATIC outbox.cpp)
+target_include_directories(meniscus_cli_outbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meniscus_cli_outbox PUBLIC meniscus::proto
+  PRIVATE meniscus::common meniscus::experiment meniscus_warnings)
+
 add_executable(meniscus
   main.cpp
   cmd_run.cpp
@@ -15,13 +21,12 @@ add_executable(meniscus
   cmd_inspect.cpp
   export_input.cpp
   cmd_acquire.cpp
-  outbox.cpp
   cmd_runs.cpp
   cmd_steady.cpp
 )
 target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::accuracy meniscus::scene CLI11::CLI11 spdlog::spdlog meniscus_warnings)
 target_link_libraries(meniscus PRIVATE meniscus::bus)
-target_link_libraries(meniscus PRIVATE meniscus::experiment)
+target_link_libraries(meniscus PRIVATE meniscus::experiment meniscus_cli_outbox)
 # The twin's commands: report (and compare).
 target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
