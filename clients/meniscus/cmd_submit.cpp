@@ -1,8 +1,6 @@
 // `meniscus submit SCENE.json [--watch] [--name N] [--priority P] [--tag T]...`: queue a scene on
 // meniscusd. Without --watch only the job id is printed on stdout, for scripts.
 // `--quote [--json]` prints the configuration and predicted cost instead, without a daemon.
-#include <google/protobuf/util/json_util.h>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -54,15 +52,7 @@ int quote(const SubmitArgs& args) {
       args.model.empty() ? accuracy::default_model() : accuracy::load_model(args.model);
   const v1::Quote q = accuracy::quote_scene(scene, model);
   if (args.json) {
-    google::protobuf::util::JsonPrintOptions print;
-    print.always_print_primitive_fields = true;
-    print.preserve_proto_field_names = true;
-    print.add_whitespace = true;
-    std::string json;
-    (void)google::protobuf::util::MessageToJsonString(q, &json, print);
-    // The real stiffness is an explicit null, not a missing key.
-    if (!q.has_stiffness_level()) json.insert(1, "\n \"stiffness_level\": null,");
-    std::cout << json;
+    std::cout << accuracy::quote_to_json(q);
     return 0;
   }
   std::cout << "configuration: N = " << q.particles() << ", strain " << q.strain()

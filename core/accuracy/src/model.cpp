@@ -67,13 +67,27 @@ v1::CostAndErrorModel load_model(const std::string& path) {
   return model_from_json(bytes.str(), path);
 }
 
-std::string model_to_json(const v1::CostAndErrorModel& model) {
+namespace {
+// Protobuf's JSON mapping with the field names of the .proto and every number shown.
+std::string to_json(const google::protobuf::Message& message) {
   google::protobuf::util::JsonPrintOptions print;
   print.always_print_primitive_fields = true;
   print.preserve_proto_field_names = true;
   print.add_whitespace = true;
   std::string json;
-  (void)google::protobuf::util::MessageToJsonString(model, &json, print);
+  (void)google::protobuf::util::MessageToJsonString(message, &json, print);
+  return json;
+}
+}  // namespace
+
+std::string model_to_json(const v1::CostAndErrorModel& model) {
+  return to_json(model);
+}
+
+std::string quote_to_json(const v1::Quote& quote) {
+  std::string json = to_json(quote);
+  // The real stiffness is an explicit null, not a missing key.
+  if (!quote.has_stiffness_level()) json.insert(1, "\n \"stiffness_level\": null,");
   return json;
 }
 

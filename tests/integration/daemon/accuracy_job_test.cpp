@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "daemon_harness.hpp"
 #include "meniscus/v1/accuracy.pb.h"
@@ -16,10 +15,7 @@ namespace {
 
 // dry-accuracy.json with a loose target: the quote picks a sub-second configuration.
 std::string write_scene(const TempDir& dir) {
-  std::ifstream in(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-accuracy.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
+  std::string scene = read_text(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-accuracy.json");
   const std::string from = "\"mu_eff_abs\": 0.01";
   scene.replace(scene.find(from), from.size(), "\"mu_eff_abs\": 0.03");
   const auto path = (dir.path() / "targeted.json").string();

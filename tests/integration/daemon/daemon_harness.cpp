@@ -216,4 +216,11 @@ CommandResult run_cli(const std::vector<std::string>& args) {
   return result;
 }
 
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace meniscus::testing

@@ -68,6 +68,9 @@ class Daemon {
 v1::Scene tiny_scene(std::optional<double> strain = std::nullopt);
 std::string tiny_scene_path();
 
+// The whole file as bytes; empty when it cannot be read (the test's expectation then fails).
+std::string read_text(const std::filesystem::path& path);
+
 // What run_scene gives locally for `scene` with one thread (as the daemon's workers run it).
 runner::RunResult run_locally(const v1::Scene& scene);
 

@@ -19,12 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 const char* kFigures[] = {"mu_eff_vs_inertial_number", "solid_fraction_vs_inertial_number",
                           "quasistatic_friction_vs_inverse_reduced_pressure",

@@ -19,6 +19,8 @@ v1::CostAndErrorModel default_model();
 v1::CostAndErrorModel load_model(const std::string& path);
 v1::CostAndErrorModel model_from_json(const std::string& json, const std::string& origin);
 std::string model_to_json(const v1::CostAndErrorModel& model);
+// A quote as JSON; `stiffness_level` is null for the real stiffness.
+std::string quote_to_json(const v1::Quote& quote);
 
 struct Prediction {
   double cpu_s = 0;
