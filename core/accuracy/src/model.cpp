@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
@@ -48,14 +49,64 @@ v1::CostAndErrorModel default_model() {
   return m;
 }
 
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A problem when `value` is not finite or not above (strictly: `positive`) zero.
+std::optional<ModelProblem> check_coefficient(const std::string& field, double value,
+                                              bool positive) {
+  if (std::isfinite(value) && (positive ? value > 0 : value >= 0)) return std::nullopt;
+  return ModelProblem{field, std::string("must be ") + (positive ? "> 0" : ">= 0") + " (it is " +
+                                 number_text(value) + ")"};
+}
+
+}  // namespace
+
+std::optional<ModelProblem> check_model(const v1::CostAndErrorModel& model) {
+  // A missing cost (0) would make an effect or the whole run free: every cost must be given.
+  const std::pair<const char*, double> costs[] = {
+      {"cpu_s_per_particle_step", model.cpu_s_per_particle_step()},
+      {"capillary_cost_factor", model.capillary_cost_factor()},
+      {"viscous_bridge_cost_factor", model.viscous_bridge_cost_factor()},
+      {"rolling_resistance_cost_factor", model.rolling_resistance_cost_factor()}};
+  for (const auto& [field, value] : costs)
+    if (auto problem = check_coefficient(field, value, true)) return problem;
+  const std::pair<const char*, double> lengths[] = {
+      {"preparation_inertial_times", model.preparation_inertial_times()},
+      {"transient_strain", model.transient_strain()}};
+  for (const auto& [field, value] : lengths)
+    if (auto problem = check_coefficient(field, value, false)) return problem;
+  for (const auto& [name, terms] : {std::pair{"mu_eff", &model.mu_eff()},
+                                    std::pair{"solid_fraction", &model.solid_fraction()}}) {
+    const std::string prefix = std::string(name) + ".";
+    const std::pair<const char*, double> coefficients[] = {{"statistics", terms->statistics()},
+                                                           {"finite_size", terms->finite_size()},
+                                                           {"timestep", terms->timestep()},
+                                                           {"stiffness", terms->stiffness()}};
+    for (const auto& [field, value] : coefficients)
+      if (auto problem = check_coefficient(prefix + field, value, false)) return problem;
+  }
+  if (!(model.margin() > 0 && model.margin() <= 1))
+    return ModelProblem{"margin", "must be in (0, 1] (it is " + number_text(model.margin()) + ")"};
+  if (!(model.max_strain_extension() >= 1 && std::isfinite(model.max_strain_extension())))
+    return ModelProblem{"max_strain_extension",
+                        "must be >= 1 (it is " + number_text(model.max_strain_extension()) + ")"};
+  return std::nullopt;
+}
+
 v1::CostAndErrorModel model_from_json(const std::string& json, const std::string& origin) {
   v1::CostAndErrorModel model;
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;
   const auto status = google::protobuf::util::JsonStringToMessage(json, &model, options);
   if (!status.ok()) throw InputError(origin, std::string(status.message()));
-  if (!(model.cpu_s_per_particle_step() > 0))
-    throw InputError(origin, "cpu_s_per_particle_step must be > 0");
+  if (const auto problem = check_model(model))
+    throw InputError(origin, problem->field + " " + problem->message);
   return model;
 }
 

@@ -133,6 +133,47 @@ TEST(AccuracyModel, JsonRoundTripAndBadFilesNamed) {
   EXPECT_THROW(load_model("/nonexistent/model.json"), InputError);
 }
 
+// The daemon refuses what these refuse; each problem names the file and the field.
+TEST(AccuracyModel, UnusableCoefficientsAreRefusedByName) {
+  EXPECT_FALSE(check_model(default_model()).has_value());
+  const auto refused = [](v1::CostAndErrorModel m) {
+    try {
+      model_from_json(model_to_json(m), "study-out/model.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  v1::CostAndErrorModel m = default_model();
+  m.set_margin(0);
+  EXPECT_EQ(refused(m), "study-out/model.json: margin must be in (0, 1] (it is 0)");
+  m = default_model();
+  m.set_capillary_cost_factor(0);  // a missing cost factor would make bridges free
+  EXPECT_EQ(refused(m), "study-out/model.json: capillary_cost_factor must be > 0 (it is 0)");
+  m = default_model();
+  m.mutable_solid_fraction()->set_finite_size(-1.4);
+  EXPECT_EQ(refused(m),
+            "study-out/model.json: solid_fraction.finite_size must be >= 0 (it is -1.4)");
+  m = default_model();
+  m.mutable_mu_eff()->set_statistics(std::nan(""));
+  EXPECT_NE(refused(m).find("mu_eff.statistics must be >= 0"), std::string::npos) << refused(m);
+  m = default_model();
+  m.set_max_strain_extension(0.5);
+  EXPECT_EQ(check_model(m)->field, "max_strain_extension");
+  m = default_model();
+  m.clear_mu_eff();  // absent terms are zeros: no error from that term, allowed
+  EXPECT_FALSE(check_model(m).has_value());
+}
+
+TEST(AccuracyModel, TheStudiesFitsAreUsable) {
+  for (const char* state : {"dry", "wet"})
+    for (const char* knob : {"particles", "strain", "timestep", "stiffness"}) {
+      const std::string path = std::string(MENISCUS_EXAMPLES_DIR) + "/../docs/accuracy/" + state +
+                               "/" + knob + "/model.json";
+      EXPECT_NO_THROW(load_model(path)) << path;
+    }
+}
+
 TEST(AccuracyModel, QuoteOfAPlainSceneIsItsPrediction) {
   const v1::Scene s = example("wet-quick.json");
   const auto m = default_model();

@@ -4,6 +4,7 @@
 // Cost: seconds per particle-step x N x (preparation + sheared steps), the steps from the scene
 // planner (dt ~ f sqrt(m / k), steps per strain ~ sqrt(kappa) / (I f), physics.md section 5).
 // Error: the terms in quadrature documented in accuracy.proto.
+#include <optional>
 #include <string>
 
 #include "meniscus/scene/derive.hpp"
@@ -15,7 +16,16 @@ namespace meniscus::accuracy {
 // The shipped coefficients (docs/accuracy.md says where they come from).
 v1::CostAndErrorModel default_model();
 
-// Reads a model from protobuf JSON (unknown fields refused); throws InputError naming the file.
+// The first coefficient a usable model cannot have (non-finite, negative, a zero cost, a margin
+// outside (0, 1]): its field path ("mu_eff.statistics") and what is wrong; nullopt when usable.
+struct ModelProblem {
+  std::string field;
+  std::string message;
+};
+std::optional<ModelProblem> check_model(const v1::CostAndErrorModel& model);
+
+// Reads a model from protobuf JSON (unknown fields refused, then check_model); throws InputError
+// naming the file and the field.
 v1::CostAndErrorModel load_model(const std::string& path);
 v1::CostAndErrorModel model_from_json(const std::string& json, const std::string& origin);
 std::string model_to_json(const v1::CostAndErrorModel& model);
