@@ -7,6 +7,7 @@ add_library(meniscus_storage STATIC
   src/twin_store.cpp
   src/writer.cpp
   src/run_store.cpp
+  src/accuracy_model_store.cpp
 )
 add_library(meniscus::storage ALIAS meniscus_storage)
 target_include_directories(meniscus_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

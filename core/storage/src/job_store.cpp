@@ -13,7 +13,7 @@ namespace {
 constexpr std::string_view kJobColumns =
     "job_id, name, priority, status, client, status_message, particles, progress_fraction, "
     "strain_done, target_strain, submitted_unix_ms, started_unix_ms, finished_unix_ms, attempts, "
-    "checkpoint_strain";
+    "checkpoint_strain, accuracy_model_id, accuracy_model";
 
 std::string select_jobs(std::string_view rest) {
   std::string sql = "SELECT ";
@@ -99,11 +99,11 @@ InsertedJob JobStore::insert_job(const NewJob& job) {
   Transaction transaction(db_);
   Statement insert = db_.prepare(
       "INSERT INTO jobs (request_id, client, name, priority, status, scene_json, particles, "
-      "target_strain, submitted_unix_ms) VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?) "
-      "ON CONFLICT (request_id) DO NOTHING");
+      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model) "
+      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?) ON CONFLICT (request_id) DO NOTHING");
   insert
       .bind_all(job.request_id, job.client, job.name, job.priority, job.scene_json, job.particles,
-                job.target_strain, now_unix_ms())
+                job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model)
       .run();
   if (db_.changes() == 0) {
     const auto existing = job_for_request(job.request_id);
@@ -145,6 +145,8 @@ v1::Job JobStore::read_job(const Statement& row) {
   job.set_finished_unix_ms(row.column_int(12));  // NULL reads as 0
   job.set_attempts(static_cast<std::uint32_t>(row.column_int(13)));
   job.set_checkpoint_strain(row.column_double(14));
+  job.set_accuracy_model_id(static_cast<std::uint64_t>(row.column_int(15)));  // NULL reads as 0
+  job.set_accuracy_model(row.column_text(16));
   for (auto& tag : tags_of(job.id())) job.add_tags(std::move(tag));
   return job;
 }

@@ -226,7 +226,6 @@ CREATE TABLE comparisons (
 CREATE INDEX comparisons_by_run ON comparisons (run_id);
 )sql";
 
-
 // Migration 2 (the twin): what a comparison needs beyond migration 1's columns: the experiment's
 // block, the simulation's values, where they came from, the z-scores, and the whole comparison
 // as protobuf JSON of meniscus.v1.Comparison (what compare/<run_id> published).
@@ -289,8 +288,29 @@ ALTER TABLE steady_states ADD COLUMN steady_json TEXT NOT NULL DEFAULT '';  -- m
 CREATE UNIQUE INDEX steady_states_by_run_block ON steady_states (run_id, block_index);
 )sql";
 
+// Migration 4 (accuracy): the cost and error models pushed to the daemon (an accuracy study's
+// fit, as protobuf JSON of meniscus.v1.CostAndErrorModel; the newest resolves accuracy-targeted
+// scenes) and, per job, the model that resolved its target when it was submitted.
+constexpr std::string_view kMigration4 = R"sql(
+CREATE TABLE accuracy_models (
+  model_id         INTEGER PRIMARY KEY,
+  request_id       TEXT UNIQUE,              -- of the PutAccuracyModel: a resend stores nothing
+  name             TEXT NOT NULL DEFAULT '',
+  origin           TEXT NOT NULL DEFAULT '', -- a study folder or a file
+  fitted_on        TEXT NOT NULL DEFAULT '', -- the scenes the study measured, one per line
+  client           TEXT NOT NULL DEFAULT '',
+  model_json       TEXT NOT NULL,
+  created_unix_ms  INTEGER NOT NULL
+);
+
+-- NULL with a non-empty accuracy_model: the shipped default resolved it.
+ALTER TABLE jobs ADD COLUMN accuracy_model_id INTEGER REFERENCES accuracy_models (model_id);
+ALTER TABLE jobs ADD COLUMN accuracy_model TEXT NOT NULL DEFAULT '';  -- as Job.accuracy_model
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 3> kMigrations = {kMigration1, kMigration2, kMigration3};
+constexpr std::array<std::string_view, 4> kMigrations = {kMigration1, kMigration2, kMigration3,
+                                                         kMigration4};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.
@@ -310,6 +330,12 @@ int schema_version(Database& db) {
 }
 
 int migrate(Database& db) {
+  return migrate_to(db, latest_schema_version());
+}
+
+int migrate_to(Database& db, int version) {
+  if (version < 0 || version > latest_schema_version())
+    throw StorageError(SQLITE_MISUSE, "no schema version " + std::to_string(version));
   const int before = schema_version(db);
   if (before > latest_schema_version()) {
     throw StorageError(SQLITE_ERROR, db.path() + ": schema version " + std::to_string(before) +
@@ -317,10 +343,10 @@ int migrate(Database& db) {
                                          std::to_string(latest_schema_version()) +
                                          "; use a newer meniscus");
   }
-  for (int version = before + 1; version <= latest_schema_version(); ++version) {
+  for (int next = before + 1; next <= version; ++next) {
     Transaction transaction(db);
-    db.execute_script(kMigrations[static_cast<std::size_t>(version - 1)]);
-    set_schema_version(db, version);
+    db.execute_script(kMigrations[static_cast<std::size_t>(next - 1)]);
+    set_schema_version(db, next);
     transaction.commit();
   }
   return before;

@@ -31,6 +31,10 @@ struct NewJob {
   std::string scene_json;
   std::uint32_t particles = 0;
   double target_strain = 0;
+  // The stored cost and error model that resolved an accuracy target (nullopt: the shipped
+  // default, or no target), and its label (Job.accuracy_model).
+  std::optional<std::uint64_t> accuracy_model_id;
+  std::string accuracy_model;
 };
 
 struct InsertedJob {

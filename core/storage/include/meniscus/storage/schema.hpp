@@ -15,6 +15,8 @@ int schema_version(Database& db);
 // a newer build (its version is above latest_schema_version()): never guess at a future schema.
 // Returns the version the file had before.
 int migrate(Database& db);
+// The same up to `version` only (tests build a file as an older build left it).
+int migrate_to(Database& db, int version);
 
 // Opens `path` for writing and brings its schema up to date.
 Database open_and_migrate(const std::string& path, const OpenOptions& options = {});
