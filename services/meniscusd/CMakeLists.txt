@@ -15,6 +15,7 @@ add_library(meniscusd_core STATIC
   run_ingest.cpp
   twin_comparator.cpp
   twin_queries.cpp
+  accuracy_models.cpp
 )
 target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meniscusd_core

@@ -57,7 +57,8 @@ RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writ
       writer_(writer),
       scheduler_(scheduler),
       runs_(runs),
-      reader_(storage::Database::open(config.db_path)) {}
+      reader_(storage::Database::open(config.db_path)),
+      models_(config.db_path, writer) {}
 
 v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view peer) {
   v1::Reply reply;
@@ -90,6 +91,7 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
         std::string client = request.client().empty() ? std::string(peer) : request.client();
         check_text(client, kMaxNameLength, "client");
         if (!handle_run_request(request, client, reply) &&
+            !models_.handle(request, client, reply) &&
             !(twin_ != nullptr && twin_->handle(request, reply))) {
           throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
@@ -142,12 +144,13 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   }
 
   scene::RunPlan plan;
+  // The model is fixed now, so that the worker (and a resume) runs the configuration checked here.
+  std::optional<ActiveModel> model;
+  if (submit.scene().has_accuracy()) model = models_.active();
   try {
     // An accuracy target is checked and priced like the worker will resolve it.
     const v1::Scene concrete =
-        submit.scene().has_accuracy()
-            ? accuracy::resolve_accuracy(submit.scene(), accuracy::default_model()).scene
-            : submit.scene();
+        model ? accuracy::resolve_accuracy(submit.scene(), model->model).scene : submit.scene();
     plan = scene::plan_run(concrete, config_.threads_per_job);
   } catch (const InputError& e) {
     throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
@@ -177,12 +180,17 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   job.scene_json = scene::scene_to_json(submit.scene());
   job.particles = particles;
   job.target_strain = plan.strain;
+  if (model) {
+    job.accuracy_model_id = model->id;
+    job.accuracy_model = model->label;
+  }
   const storage::InsertedJob inserted =
       writer_.run([&](storage::Database& db) { return storage::JobStore(db).insert_job(job); });
   if (!inserted.duplicate) {
     scheduler_.enqueue(inserted.job_id, job.priority);
-    spdlog::info("job {} submitted by {}: '{}' ({} grains, strain {}, priority {})",
-                 inserted.job_id, client, job.name, particles, plan.strain, job.priority);
+    spdlog::info("job {} submitted by {}: '{}' ({} grains, strain {}, priority {}{})",
+                 inserted.job_id, client, job.name, particles, plan.strain, job.priority,
+                 model ? ", accuracy target resolved with the " + model->label : "");
   }
   *reply.mutable_job() = require_job(inserted.job_id);
   reply.set_duplicate(inserted.duplicate);

@@ -4,11 +4,12 @@
 #include <string>
 #include <string_view>
 
+#include "accuracy_models.hpp"
 #include "daemon_config.hpp"
-#include "run_ingest.hpp"
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "meniscus/v1/bus.pb.h"
+#include "run_ingest.hpp"
 #include "scheduler.hpp"
 #include "twin_queries.hpp"
 
@@ -47,6 +48,7 @@ class RequestHandler {
   RunIngest* runs_;
   TwinQueries* twin_ = nullptr;
   storage::Database reader_;
+  AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
 };
 
 }  // namespace meniscus::daemon

@@ -8,6 +8,7 @@
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/scene_io.hpp"
+#include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
 
 namespace meniscus::daemon {
@@ -112,6 +113,13 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
 
   runner::RunOptions options;
   options.threads = config_.threads_per_job;
+  if (job->accuracy_model_id() != 0) {
+    // The model chosen at submission, also after a restart: a newer one could pick another
+    // configuration than the one checked against the limits and checkpointed.
+    auto stored = storage::AccuracyModelStore(reader).find(job->accuracy_model_id());
+    if (!stored) return fail_job(job_id, "its " + job->accuracy_model() + " is not stored");
+    options.accuracy_model = std::move(*stored->mutable_model());
+  }
   options.progress_interval_s = config_.progress_interval_s;
   options.checkpoint_interval_s = config_.checkpoint_interval_s;
   options.resume_from = reads.checkpoint(job_id);
