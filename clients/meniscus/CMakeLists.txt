@@ -32,3 +32,5 @@ target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 # Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
 target_sources(meniscus PRIVATE cmd_study.cpp)
+# Cost and error models in the daemon (`model push`, `model list`; study --store-model).
+target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)

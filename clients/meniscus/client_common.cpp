@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 
 #include "meniscus/common/error.hpp"
@@ -56,6 +57,16 @@ int run_client_command(const std::string& name, const std::function<int()>& body
     std::cerr << prefix << e.what() << "\n";
     return 1;
   }
+}
+
+std::string local_time(std::int64_t unix_ms) {
+  if (unix_ms <= 0) return "-";
+  const std::time_t seconds = unix_ms / 1000;
+  std::tm local{};
+  localtime_r(&seconds, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &local);
+  return text;
 }
 
 runner::SeriesRow series_row(const v1::SeriesPoint& point) {

@@ -1,7 +1,6 @@
 // `meniscus jobs [--state S]... [--tag T] [--limit N]`: the daemon's jobs as a table, newest first.
 #include <fmt/format.h>
 
-#include <ctime>
 #include <iostream>
 #include <memory>
 
@@ -17,16 +16,6 @@ struct JobsArgs {
   std::string tag;
   std::uint32_t limit = 50;
 };
-
-std::string local_time(std::int64_t unix_ms) {
-  if (unix_ms <= 0) return "-";
-  const std::time_t seconds = unix_ms / 1000;
-  std::tm local{};
-  localtime_r(&seconds, &local);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &local);
-  return text;
-}
 
 int list(const JobsArgs& args) {
   v1::ListJobs filter;

@@ -35,6 +35,8 @@ void print_table(const v1::Job& job, const v1::Summary& s) {
   std::cout << fmt::format(
       "  particles {}, steps {}, strain {:.3g} (steady from {:.3g}), {:.1f} s\n", s.particles(),
       s.steps(), s.strain(), s.steady_from_strain(), s.wall_s());
+  if (!job.accuracy_model().empty())
+    std::cout << fmt::format("  accuracy target resolved with the {}\n", job.accuracy_model());
 }
 
 int show(const ResultArgs& args) {

@@ -1,11 +1,13 @@
 // `meniscus study accuracy --scene S [--vary FIELD=v1,v2,...]... [--reference FIELD=v]...
-//  [--out DIR] [--threads N] [--via-daemon [--api EP]]`: runs each configuration (one knob at a
+//  [--out DIR] [--threads N] [--via-daemon] [--store-model [--model-name N]] [--api EP]`: runs each
+//  configuration (one knob at a
 // time around the scene) locally one after the other, or as meniscusd jobs submitted at once,
 // measures its error against a reference and writes DIR/study.csv (also printed as a table),
 // DIR/<knob>.png/.svg and DIR/pareto.png/.svg (mu_eff error against CPU time, with the CSV behind
 // each), DIR/model.json (the cost and error model fitted from the rows) and each run's files in
 // DIR/runs/<label>/. A run already there with status ok and the same scene is reused, so an
-// interrupted study resumes.
+// interrupted study resumes. --store-model pushes the fitted model into meniscusd (--api) once
+// every configuration has finished.
 #include <fmt/format.h>
 #include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
@@ -31,6 +33,7 @@
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
+#include "model_push.hpp"
 #include "subcommands.hpp"
 
 extern char** environ;
@@ -49,7 +52,9 @@ struct StudyArgs {
   std::string out = "study-out";
   int threads = 1;
   bool via_daemon = false;
-  ApiOptions api;  // with --via-daemon
+  bool store_model = false;
+  std::string model_name;  // with --store-model; default "study <out>"
+  ApiOptions api;          // with --via-daemon or --store-model
 };
 
 // One configuration's measurement and what the study derives from it.
@@ -528,6 +533,8 @@ StudyInput read_input(const StudyArgs& args) {
 int study(const StudyArgs& args) {
   const StudyInput input = read_input(args);
   const fs::path out = args.out;
+  // Fail before the runs, not after them, when the model could not be stored.
+  if (args.store_model && !args.via_daemon) make_client(args.api).ping();
   fs::create_directories(out / "runs");
   std::cerr << fmt::format("study: {} configurations; reference: {}\n",
                            input.plan.configurations.size(), input.plan.reference_explanation);
@@ -538,7 +545,8 @@ int study(const StudyArgs& args) {
 
   write_text(out / "study.csv", study_csv(rows));
   print_table(std::cout, rows);
-  write_text(out / "model.json", accuracy::model_to_json(fitted_model(rows, args.scene)) + "\n");
+  const v1::CostAndErrorModel model = fitted_model(rows, args.scene);
+  write_text(out / "model.json", accuracy::model_to_json(model) + "\n");
   try {
     for (accuracy::Knob knob : input.knobs) write_figure(out, knob_figure(rows, knob));
     write_figure(out, pareto_figure(rows));
@@ -549,6 +557,20 @@ int study(const StudyArgs& args) {
   std::cerr << fmt::format("study: wrote {} (study.csv, model.json, figures, runs/)\n",
                            out.string());
   const bool all_ok = std::all_of(rows.begin(), rows.end(), [](auto& r) { return r.ok; });
+  if (args.store_model) {
+    // A fit missing configurations would replace the daemon's model with partial coefficients.
+    if (!all_ok) {
+      std::cerr << kName
+                << ": not every configuration finished: model.json not stored in meniscusd\n";
+    } else {
+      bus::Client client = make_client(args.api);
+      ModelToPush push{model,
+                       args.model_name.empty() ? "study " + out.string() : args.model_name,
+                       fs::absolute(out).lexically_normal().string(),
+                       {args.scene}};
+      std::cerr << "study: " << pushed_text(push_model(client, push)) << "\n";
+    }
+  }
   return all_ok ? 0 : 3;
 }
 
@@ -576,6 +598,12 @@ void register_study(CLI::App& app, Context& context) {
   cmd->add_flag("--via-daemon", args->via_daemon,
                 "submit the configurations to meniscusd as jobs (all at once) instead of running "
                 "them here one after the other");
+  auto* store = cmd->add_flag("--store-model", args->store_model,
+                              "push the fitted model.json into meniscusd at the end (as `meniscus "
+                              "model push`): accuracy-targeted scenes are then resolved with it");
+  cmd->add_option("--model-name", args->model_name,
+                  "with --store-model: the name to list the model by (default: study <out>)")
+      ->needs(store);
   add_api_options(*cmd, args->api);
   // Bad input exits 2 with one line; an unreachable daemon 1.
   cmd->callback([args, &context] {

@@ -1,6 +1,7 @@
 // `meniscus submit SCENE.json [--watch] [--name N] [--priority P] [--tag T]...`: queue a scene on
 // meniscusd. Without --watch only the job id is printed on stdout, for scripts.
-// `--quote [--json]` prints the configuration and predicted cost instead, without a daemon.
+// `--quote [--json]` prints the configuration and predicted cost instead, without a daemon (the
+// shipped model or --model FILE); with --daemon-model meniscusd quotes with its active model.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -27,6 +28,7 @@ struct SubmitArgs {
   bool quote = false;
   bool json = false;
   std::string model;
+  bool daemon_model = false;
 };
 
 std::string duration_text(double seconds) {
@@ -46,11 +48,29 @@ std::string number_text(double v) {
   return s.str();
 }
 
+struct ModelQuote {
+  v1::Quote quote;
+  std::string model;  // which model priced it
+};
+
+ModelQuote quote_locally(const SubmitArgs& args, const v1::Scene& scene) {
+  if (args.model.empty()) return {accuracy::quote_scene(scene, accuracy::default_model()), ""};
+  return {accuracy::quote_scene(scene, accuracy::load_model(args.model)), args.model};
+}
+
+ModelQuote quote_on_daemon(const SubmitArgs& args, const v1::Scene& scene) {
+  v1::Request request;
+  *request.mutable_quote_scene()->mutable_scene() = scene;
+  bus::Client client = make_client(args.api);
+  const v1::Reply reply = client.call(std::move(request));
+  if (reply.has_error()) throw bus::RequestError(reply.error());
+  return {reply.quote_scene().quote(), "meniscusd's " + reply.quote_scene().accuracy_model()};
+}
+
 int quote(const SubmitArgs& args) {
   const v1::Scene scene = scene::load_scene_file(args.scene);
-  const v1::CostAndErrorModel model =
-      args.model.empty() ? accuracy::default_model() : accuracy::load_model(args.model);
-  const v1::Quote q = accuracy::quote_scene(scene, model);
+  const auto [q, model] =
+      args.daemon_model ? quote_on_daemon(args, scene) : quote_locally(args, scene);
   if (args.json) {
     std::cout << accuracy::quote_to_json(q);
     return 0;
@@ -69,6 +89,7 @@ int quote(const SubmitArgs& args) {
     if (q.has_target_solid_fraction_abs()) std::cout << " phi +- " << q.target_solid_fraction_abs();
     std::cout << " (cheapest of " << q.candidates() << " configurations)\n";
   }
+  std::cout << "model: " << (model.empty() ? "shipped default" : model) << "\n";
   return 0;
 }
 
@@ -98,12 +119,19 @@ void register_submit(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("submit", "queue a scene on meniscusd; prints the job id");
   cmd->add_option("scene", args->scene, "scene file (protobuf JSON)")->required();
   cmd->add_flag("--watch", args->watch, "follow the job until it ends");
-  cmd->add_flag("--quote", args->quote,
-                "print the configuration and its predicted CPU time and errors; submits nothing "
-                "and needs no daemon");
+  auto* quote_flag = cmd->add_flag(
+      "--quote", args->quote,
+      "print the configuration and its predicted CPU time and errors; submits nothing "
+      "and needs no daemon (unless --daemon-model)");
   cmd->add_flag("--json", args->json, "with --quote: the quote as JSON");
-  cmd->add_option("--model", args->model,
-                  "with --quote: a cost and error model (JSON) instead of the shipped one");
+  auto* model =
+      cmd->add_option("--model", args->model,
+                      "with --quote: a cost and error model (JSON) instead of the shipped one");
+  cmd->add_flag("--daemon-model", args->daemon_model,
+                "with --quote: ask meniscusd (--api) to quote with the model its submits use (the "
+                "newest pushed with `meniscus model push`, else the shipped one)")
+      ->excludes(model)
+      ->needs(quote_flag);
   cmd->add_option("--name", args->name, "job name (default: the scene's name)");
   cmd->add_option("--priority", args->priority, "higher runs first")->capture_default_str();
   cmd->add_option("--tag", args->tags, "a tag to find the job by (repeatable)");

@@ -12,6 +12,8 @@ meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 180
     cancel_test.cpp
     limits_test.cpp
     accuracy_job_test.cpp
-  LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene Threads::Threads)
+    accuracy_model_test.cpp
+  LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::accuracy
+       Threads::Threads)
 # The tests run the binaries: build them first.
 add_dependencies(daemon_integration_tests meniscusd meniscus)

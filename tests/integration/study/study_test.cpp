@@ -1,6 +1,7 @@
 // `meniscus study accuracy` on dry-quick with two grain counts and a short strain: the CSV rows,
 // the figures (PNG and SVG, non-empty), the Pareto column, model.json, and a second call that
 // reuses the finished runs instead of running them again.
+#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -145,12 +146,14 @@ TEST_F(StudyAccuracy, BadInputExitsTwoWithOneLine) {
   EXPECT_FALSE(fs::exists(out_ / "study.csv"));
 }
 
-// The same configurations as meniscusd jobs: same rows, the runs' files fetched from the daemon.
+// The same configurations as meniscusd jobs: same rows, the runs' files fetched from the daemon,
+// and the fitted model stored in the daemon (--store-model).
 TEST_F(StudyAccuracy, ViaDaemonSubmitsEachConfiguration) {
   testing::TempDir daemon_dir;
   testing::Daemon daemon(daemon_dir.path());
   daemon.start();
-  const auto result = study({"--via-daemon", "--api", daemon.api()});
+  const auto result =
+      study({"--via-daemon", "--store-model", "--model-name", "tiny study", "--api", daemon.api()});
   ASSERT_EQ(result.exit_code, 0) << result.err << daemon.log();
   EXPECT_NE(result.err.find("submitted as job"), std::string::npos) << result.err;
   const auto rows = read_csv(out_ / "study.csv");
@@ -162,6 +165,23 @@ TEST_F(StudyAccuracy, ViaDaemonSubmitsEachConfiguration) {
   }
   EXPECT_EQ(rows[0].at("pareto"), "1");
   EXPECT_GT(fs::file_size(out_ / "pareto.png"), 100u);
+
+  EXPECT_NE(result.err.find("model 1 (tiny study) stored in meniscusd"), std::string::npos)
+      << result.err;
+  const auto listed = testing::run_cli({"model", "list", "--json", "--api", daemon.api()});
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  v1::ListAccuracyModelsReply models;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(listed.out, &models).ok()) << listed.out;
+  ASSERT_EQ(models.models_size(), 1);
+  const v1::StoredAccuracyModel& stored = models.models(0);
+  EXPECT_EQ(stored.name(), "tiny study");
+  EXPECT_TRUE(stored.active());
+  ASSERT_EQ(stored.fitted_on_size(), 1);
+  EXPECT_EQ(stored.fitted_on(0), scene_path_.string());
+  EXPECT_EQ(stored.origin(), fs::absolute(out_).lexically_normal().string());
+  const v1::CostAndErrorModel written =
+      accuracy::model_from_json(read_text(out_ / "model.json"), "model.json");
+  EXPECT_EQ(stored.model().SerializeAsString(), written.SerializeAsString());
   EXPECT_EQ(daemon.terminate(), 0);
 }
 
