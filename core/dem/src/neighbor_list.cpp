@@ -31,10 +31,10 @@ CellGrid make_cell_grid(const ShearBox& box, double range) {
   for (int a = 0; a < 3; ++a) {
     *counts[a] = static_cast<int>(std::floor(box.length[a] / range));
     if (*counts[a] < 3) {
-      throw InputError("grains.count",
-                       "the cell (" + std::to_string(box.length[a]) + " m along axis " +
-                           std::to_string(a) + ") is shorter than 3 interaction ranges (" +
-                           std::to_string(range) + " m): use more grains");
+      throw InputError("grains.count", "the cell (" + std::to_string(box.length[a]) +
+                                           " m along axis " + std::to_string(a) +
+                                           ") is shorter than 3 interaction ranges (" +
+                                           std::to_string(range) + " m): use more grains");
     }
     grid.cell_size[a] = box.length[a] / *counts[a];
   }
@@ -98,10 +98,10 @@ void finish_transpose(PairList& list, std::size_t n) {
     list.incoming_pair[fill[list.neighbor[k]]++] = static_cast<std::uint32_t>(k);
 }
 
-}  // namespace
-
-PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
-                         const CellGrid& grid, double range) {
+// Cutoff(i, j) gives the squared centre distance below which pair (i, j) is listed.
+template <typename Cutoff2>
+PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& box,
+                          const CellGrid& grid, const Cutoff2& cutoff2) {
   const std::size_t n = positions.size();
   const int cell_count = grid.nx * grid.ny * grid.nz;
   // Counting sort of grains into cells.
@@ -118,7 +118,6 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box
     for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  const double range2 = range * range;
   std::vector<std::vector<std::uint32_t>> rows(n);
   for (int cy = 0; cy < grid.ny; ++cy) {
     for (int cz = 0; cz < grid.nz; ++cz) {
@@ -133,7 +132,7 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box
               const std::uint32_t j = members[b];
               if (j <= i) continue;
               const Vec3 d = box.minimum_image(positions[i] - positions[j]);
-              if (d.squaredNorm() < range2) rows[i].push_back(j);
+              if (d.squaredNorm() < cutoff2(i, j)) rows[i].push_back(j);
             }
           }
         }
@@ -153,20 +152,53 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box
   return list;
 }
 
-PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
-                                     double range) {
+template <typename Cutoff2>
+PairList build_by_all_pairs(const std::vector<Vec3>& positions, const ShearBox& box,
+                            const Cutoff2& cutoff2) {
   const std::size_t n = positions.size();
   PairList list;
   list.row_start.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const Vec3 d = box.minimum_image(positions[i] - positions[j]);
-      if (d.squaredNorm() < range * range) list.neighbor.push_back(static_cast<std::uint32_t>(j));
+      if (d.squaredNorm() < cutoff2(i, j)) list.neighbor.push_back(static_cast<std::uint32_t>(j));
     }
     list.row_start[i + 1] = static_cast<std::uint32_t>(list.neighbor.size());
   }
   finish_transpose(list, n);
   return list;
+}
+
+}  // namespace
+
+PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
+                         const CellGrid& grid, double range) {
+  const double range2 = range * range;
+  return build_with_cells(positions, box, grid,
+                          [range2](std::size_t, std::size_t) { return range2; });
+}
+
+PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<double>& radius,
+                         const ShearBox& box, const CellGrid& grid, double gap_range) {
+  return build_with_cells(positions, box, grid, [&](std::size_t i, std::size_t j) {
+    const double c = radius[i] + radius[j] + gap_range;
+    return c * c;
+  });
+}
+
+PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
+                                     double range) {
+  const double range2 = range * range;
+  return build_by_all_pairs(positions, box, [range2](std::size_t, std::size_t) { return range2; });
+}
+
+PairList build_pair_list_brute_force(const std::vector<Vec3>& positions,
+                                     const std::vector<double>& radius, const ShearBox& box,
+                                     double gap_range) {
+  return build_by_all_pairs(positions, box, [&](std::size_t i, std::size_t j) {
+    const double c = radius[i] + radius[j] + gap_range;
+    return c * c;
+  });
 }
 
 }  // namespace meniscus::dem

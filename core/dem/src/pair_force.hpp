@@ -35,10 +35,21 @@ struct PairGrains {
 };
 
 // Rotates a stored tangential vector onto the plane normal to n, keeping its magnitude.
+// The rescale is 1/sqrt(1 - x), x = (n.t)^2 / |t|^2 the fraction of |t|^2 that the projection
+// removes. A contact turns by a tiny angle per step (x ~ 1e-10), where the series
+// 1 + x/2 + 3x^2/8 is exact to below rounding (next term 5x^3/16 < 4e-19 for x < 1e-6) and saves
+// a square root and a division per contact on the pair loop's longest chain.
 inline void carry_onto_plane(Vec3& t, const Vec3& n) {
   const double before2 = t.squaredNorm();
   if (before2 == 0) return;
-  t -= n * n.dot(t);
+  const double along = n.dot(t);
+  t -= n * along;
+  const double removed2 = along * along;
+  if (removed2 < 1e-6 * before2) {
+    const double x = removed2 / before2;
+    t *= 1.0 + x * (0.5 + 0.375 * x);
+    return;
+  }
   const double after2 = t.squaredNorm();
   if (after2 > 0) t *= std::sqrt(before2 / after2);
 }
@@ -59,10 +70,9 @@ inline Vec3 relative_velocity(const V& v) {
 // the result false.
 template <EffectSet E, typename V>
 [[gnu::always_inline]] inline bool evaluate_pair(const PairConstants& k, const PairGrains& g,
-                                                 const Vec3& d, const V& v_rel_of,
-                                                 const Vec3& w_i, const Vec3& w_j,
-                                                 PairHistory<E>& history, PairOutput<E>& out,
-                                                 PairTally& tally) {
+                                                 const Vec3& d, const V& v_rel_of, const Vec3& w_i,
+                                                 const Vec3& w_j, PairHistory<E>& history,
+                                                 PairOutput<E>& out, PairTally& tally) {
   const double r2 = d.squaredNorm();
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
@@ -83,8 +93,11 @@ template <EffectSet E, typename V>
   const double dist = std::sqrt(r2);
   const Vec3 n = d * (1.0 / dist);  // from j to i
   const double gap = dist - contact;
-  const double r_star = g.radius_i * g.radius_j / contact;
-  const double m_star = g.mass_i * g.mass_j / (g.mass_i + g.mass_j);
+  // R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j) from one division.
+  const double mass_sum = g.mass_i + g.mass_j;
+  const double inverse = 1.0 / (contact * mass_sum);
+  const double r_star = g.radius_i * g.radius_j * mass_sum * inverse;
+  const double m_star = g.mass_i * g.mass_j * contact * inverse;
   const Vec3 v_rel = relative_velocity(v_rel_of);
   const double v_n = v_rel.dot(n);
 
@@ -115,9 +128,9 @@ template <EffectSet E, typename V>
       // Forming a bridge releases its binding energy (the hysteresis of the rheology).
       if (!history.bonded) {
         const double f0 = k.surface_tension_cos * 4.0 * kPi * r_star;
-        tally.dissipated_j -= capillary::bridge_energy(k.law, f0, r_star, k.bridge_volume, 0.0,
-                                                       k.rupture_distance) +
-                              f0 * gap;
+        tally.dissipated_j -=
+            capillary::bridge_energy(k.law, f0, r_star, k.bridge_volume, 0.0, k.rupture_distance) +
+            f0 * gap;
       }
     }
     history.bonded = 1;  // contact forms (or keeps) the bridge
@@ -160,7 +173,8 @@ template <EffectSet E, typename V>
   out.normal_cross_tangential = n.cross(f_t);
 
   if constexpr (E.rolling_resistance) {
-    // Elastic-plastic rolling spring (Ai et al. 2011, type C): k_r = k_t R*^2, |M_r| <= mu_r R* F_H.
+    // Elastic-plastic rolling spring (Ai et al. 2011, type C): k_r = k_t R*^2, |M_r| <= mu_r R*
+    // F_H.
     Vec3& m_r = history.rolling_torque;
     carry_onto_plane(m_r, n);
     const Vec3 w_rel = w_i - w_j;

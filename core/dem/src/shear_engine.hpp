@@ -137,10 +137,10 @@ class ShearEngine final : public Engine {
       for (std::size_t i = c * kChunk; i < end; ++i) {
         Vec3& u = grains_.velocity[i];
         const Vec3 accel =
-            grains_.force[i] * grains_.inverse_mass(i) - box_.gradient_times(u) - damping * u;
+            grains_.force[i] * inverse_mass_[i] - box_.gradient_times(u) - damping * u;
         u += h * accel;
         Vec3& w = grains_.angular_velocity[i];
-        w += h * (grains_.torque[i] * grains_.inverse_inertia(i) - damping * w);
+        w += h * (grains_.torque[i] * inverse_inertia_[i] - damping * w);
         if (prep) {
           // A start denser than jamming must not explode: cap the fluctuation step.
           const double step = u.norm() * dt_;
@@ -198,6 +198,17 @@ class ShearEngine final : public Engine {
     list_range_ = 2 * r_max + interaction_range(params_) + params_.integration.skin_m;
   }
 
+  // 1/m and 1/I per grain, in the current grain order: the kicks would divide twice per grain.
+  void cache_inverses() {
+    const std::size_t n = grains_.size();
+    inverse_mass_.resize(n);
+    inverse_inertia_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      inverse_mass_[i] = grains_.inverse_mass(i);
+      inverse_inertia_[i] = grains_.inverse_inertia(i);
+    }
+  }
+
   void rebuild();
   void compute_forces();
   template <bool kDirect>
@@ -228,8 +239,9 @@ class ShearEngine final : public Engine {
   std::vector<PairTally> tallies_;
   std::vector<Tensor3> kinetic_;    // per chunk, from the closing kick
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
-  std::vector<Vec3> lever_;         // sum of n x F_t per grain (single-thread loop)
-  std::vector<Vec3> rolling_;       // rolling torque per grain (single-thread loop)
+  std::vector<double> inverse_mass_, inverse_inertia_;  // cache_inverses()
+  std::vector<Vec3> lever_;    // sum of n x F_t per grain (single-thread loop)
+  std::vector<Vec3> rolling_;  // rolling torque per grain (single-thread loop)
   double max_displacement_ = 0;
   double affine_since_build_ = 0;  // accumulated |G| dt since the last build
 
@@ -259,8 +271,11 @@ void ShearEngine<E>::rebuild() {
   permute(grains_.radius);
   permute(grains_.mass);
   permute(grains_.id);
+  cache_inverses();
 
-  PairList next = build_pair_list(grains_.position, box_, grid, list_range_);
+  // Each pair at its own range (r_i + r_j + gap range): the cells are sized for the largest.
+  PairList next = build_pair_list(grains_.position, grains_.radius, box_, grid,
+                                  interaction_range(params_) + params_.integration.skin_m);
   std::vector<PairHistory<E>> carried(next.pairs());
   const std::size_t n = grains_.size();
   if (!list_.neighbor.empty()) {
@@ -589,6 +604,7 @@ void ShearEngine<E>::load(const std::string& bytes) {
   if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
     throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");
   derive_from_grains();
+  cache_inverses();
   overlap_too_large_ = false;
   displacement_.resize(grains_.size(), Vec3::Zero());
   lever_.assign(grains_.size(), Vec3::Zero());

@@ -2,6 +2,7 @@
 // accumulated strains up to 50, for several box shapes and densities (issue 2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -137,6 +138,49 @@ TEST(NeighborList, AgreesAfterTheBoxAdvancedToStrainFifty) {
     ASSERT_EQ(fast.row_start, brute.row_start) << "strain " << step * dt;
   }
   EXPECT_NEAR(box.shear_offset, std::fmod(50 * box.length.y(), box.length.x()), 1e-9);
+}
+
+// The engine lists each pair at its own range, r_i + r_j + gap: polydisperse grains (radii
+// 0.3-0.5 of the cell size's unit) against the all-images reference, across the boundary.
+TEST(NeighborList, PerPairRangeEqualsAllImagesReference) {
+  const double gap = 0.1, r_max = 0.5;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t checked = 0, dropped_by_radius = 0;
+  for (const double offset : {0.0, 0.37, 2.9, 5.05}) {
+    ShearBox box;
+    box.length = Vec3(7.3, 5.2, 4.1);
+    box.shear_offset = offset;
+    std::vector<Vec3> r(160);
+    std::vector<double> radius(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      r[i] = Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.length);
+      if (i % 4 == 0) r[i].y() = 0.6 * unit(rng);  // near the sliding boundary
+      box.wrap(r[i]);
+      radius[i] = 0.3 + 0.2 * unit(rng);
+    }
+    const PairList fast =
+        build_pair_list(r, radius, box, make_cell_grid(box, 2 * r_max + gap), gap);
+    const PairList brute = build_pair_list_brute_force(r, radius, box, gap);
+    ASSERT_EQ(fast.row_start, brute.row_start) << "offset " << offset;
+    ASSERT_EQ(fast.neighbor, brute.neighbor) << "offset " << offset;
+    ASSERT_EQ(fast.incoming_pair, brute.incoming_pair) << "offset " << offset;
+    // Independent check: a pair is listed iff one of its images is within r_i + r_j + gap.
+    const auto wide = all_images_reference(r, box, 2 * r_max + gap);
+    const auto rows = rows_of(fast);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      for (std::uint32_t j : wide[i]) {
+        const Vec3 d = box.minimum_image(r[i] - r[j]);
+        const bool within = d.norm() < radius[i] + radius[j] + gap;
+        const bool listed = std::find(rows[i].begin(), rows[i].end(), j) != rows[i].end();
+        EXPECT_EQ(listed, within) << "pair " << i << ", " << j << ", offset " << offset;
+        dropped_by_radius += within ? 0 : 1;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 500u);
+  EXPECT_GT(dropped_by_radius, 50u);  // the per-pair range must make a difference
 }
 
 TEST(NeighborList, MinimumImageAndWrapFollowLeesEdwards) {

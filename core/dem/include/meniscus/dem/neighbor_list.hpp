@@ -39,8 +39,17 @@ std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const 
 PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
                          const CellGrid& grid, double range);
 
-// Reference for tests: the same list by testing every pair.
+// Pairs whose surfaces are closer than `gap_range`: centre distance < r_i + r_j + gap_range, as
+// the engine lists them (a pair of small grains is not kept at the range of two large ones).
+// The grid's cells must be no smaller than 2 max(r) + gap_range.
+PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<double>& radius,
+                         const ShearBox& box, const CellGrid& grid, double gap_range);
+
+// References for tests: the same lists by testing every pair.
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
                                      double range);
+PairList build_pair_list_brute_force(const std::vector<Vec3>& positions,
+                                     const std::vector<double>& radius, const ShearBox& box,
+                                     double gap_range);
 
 }  // namespace meniscus::dem
