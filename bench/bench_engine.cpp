@@ -23,35 +23,27 @@ void run(benchmark::State& state, BoxSpec spec) {
   state.counters["contacts_per_particle"] = m.coordination;
 }
 
-// N = 1000 tiles^3 ... : 1000, 8000 and 64000 from a 1000-grain cell; 4000 and 16000 from 500
-// and 2000 grains tiled 2x2x2.
+// Every size tiles the same prepared 1000-grain cell (1x1x1, 2x2x1, 4x2x2, 4x4x4), so that the
+// cost per particle-step compares one state at four sizes.
 void dry(benchmark::State& state) {
   BoxSpec spec;
   const int n = static_cast<int>(state.range(0));
   spec.threads = static_cast<int>(state.range(1));
-  if (n == 1000) {
-    spec.base_grains = 1000;
-    spec.tiles = 1;
-  }
-  if (n == 4000) {
-    spec.base_grains = 500;
-    spec.tiles = 2;
-  }
-  if (n == 16000) {
-    spec.base_grains = 2000;
-    spec.tiles = 2;
-  }
-  if (n == 64000) {
-    spec.base_grains = 1000;
-    spec.tiles = 4;
+  spec.base_grains = 1000;
+  if (n == 4000) spec.tiles = {2, 2, 1};
+  if (n == 16000) spec.tiles = {4, 2, 2};
+  if (n == 64000) spec.tiles = {4, 4, 4};
+  if (spec.grains() != static_cast<std::uint32_t>(n)) {
+    state.SkipWithError("no tiling of the 1000-grain cell gives this N");
+    return;
   }
   run(state, spec);
 }
 
 void effects(benchmark::State& state) {
   BoxSpec spec;
-  spec.base_grains = 500;
-  spec.tiles = 2;  // N = 4000
+  spec.base_grains = 1000;
+  spec.tiles = {2, 2, 1};  // N = 4000, the state of dry/N:4000
   spec.threads = 1;
   switch (state.range(0)) {
     case 0:
@@ -77,8 +69,8 @@ void effects(benchmark::State& state) {
 // selection table (make_engine) against the contact-law-alone instantiation built directly.
 void selection(benchmark::State& state) {
   BoxSpec spec;
-  spec.base_grains = 500;
-  spec.tiles = 2;  // N = 4000
+  spec.base_grains = 1000;
+  spec.tiles = {2, 2, 1};  // N = 4000, the state of dry/N:4000
   auto prepared = meniscus::bench::make_sheared_box(spec);
   const auto params = meniscus::bench::benchmark_params(spec);
   std::unique_ptr<meniscus::dem::Engine> engine;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -16,10 +16,9 @@ namespace meniscus::bench {
 
 dem::EngineParams benchmark_params(const BoxSpec& spec) {
   dem::EngineParams p;
-  p.grains = {spec.base_grains * static_cast<std::uint32_t>(spec.tiles * spec.tiles * spec.tiles),
-              0.0005, 0.0, 1050};
+  p.grains = {spec.grains(), 0.0005, 0.0, 1050};
   p.grains.polydispersity = 0.2 / std::sqrt(12.0);  // uniform in [0.45, 0.55] mm
-  p.contact.young_modulus_pa = 1.14e8;               // kappa ~ 1e4 at ~130 Pa
+  p.contact.young_modulus_pa = 1.14e8;              // kappa ~ 1e4 at ~130 Pa
   p.contact.poisson_ratio = 0.35;
   p.contact.friction = 0.09;
   p.contact.damping_ratio = dem::hertz_damping_ratio(0.5);
@@ -46,7 +45,7 @@ namespace {
 // Compress the base cell to the target solid fraction and shear it a little.
 dem::Packing prepared_base(const BoxSpec& spec) {
   BoxSpec base = spec;
-  base.tiles = 1;
+  base.tiles = {1, 1, 1};
   dem::EngineParams p = benchmark_params(base);
   dem::Packing start = dem::random_packing(p.grains, 0.3, 7);
   auto engine = dem::make_engine(p, std::move(start.grains), start.box);
@@ -65,12 +64,12 @@ std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec);
 std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec) {
   const char* cache = std::getenv("MENISCUS_BENCH_CACHE");
   if (!cache) return make_sheared_box_uncached(spec);
-  const std::string path = std::string(cache) + "/box-" + std::to_string(spec.base_grains) + "x" +
-                           std::to_string(spec.tiles) + "-phi" +
-                           std::to_string(spec.solid_fraction) + "-fx" +
-                           std::to_string(spec.effects.capillary) +
-                           std::to_string(spec.effects.viscous_bridge) +
-                           std::to_string(spec.effects.rolling_resistance) + ".bin";
+  const std::string path =
+      std::string(cache) + "/box-" + std::to_string(spec.base_grains) + "x" +
+      std::to_string(spec.tiles[0]) + std::to_string(spec.tiles[1]) +
+      std::to_string(spec.tiles[2]) + "-phi" + std::to_string(spec.solid_fraction) + "-fx" +
+      std::to_string(spec.effects.capillary) + std::to_string(spec.effects.viscous_bridge) +
+      std::to_string(spec.effects.rolling_resistance) + ".bin";
   if (std::ifstream in(path, std::ios::binary); in) {
     std::ostringstream bytes;
     bytes << in.rdbuf();
@@ -89,14 +88,14 @@ std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec) {
   dem::Packing base = prepared_base(spec);
   base.box.shear_offset = 0;  // unsheared: the base cell tiles seamlessly
   base.box.strain_rate.setZero();
-  const int k = spec.tiles;
+  const auto [kx, ky, kz] = spec.tiles;
   const std::size_t n0 = base.grains.size();
   dem::Particles tiled;
-  tiled.resize(n0 * k * k * k);
+  tiled.resize(spec.grains());
   std::size_t at = 0;
-  for (int ix = 0; ix < k; ++ix)
-    for (int iy = 0; iy < k; ++iy)
-      for (int iz = 0; iz < k; ++iz)
+  for (int ix = 0; ix < kx; ++ix)
+    for (int iy = 0; iy < ky; ++iy)
+      for (int iz = 0; iz < kz; ++iz)
         for (std::size_t i = 0; i < n0; ++i, ++at) {
           const dem::Vec3 shift(ix * base.box.length.x(), iy * base.box.length.y(),
                                 iz * base.box.length.z());
@@ -107,7 +106,7 @@ std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec) {
           tiled.id[at] = static_cast<std::uint32_t>(at);
         }
   dem::ShearBox box = base.box;
-  box.length *= k;
+  box.length = box.length.cwiseProduct(dem::Vec3(kx, ky, kz));
   auto engine = dem::make_engine(benchmark_params(spec), std::move(tiled), box);
   engine->set_phase(dem::Phase::kShear);
   engine->set_shear_rate(50);

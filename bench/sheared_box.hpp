@@ -1,7 +1,10 @@
 #pragma once
 // The benchmark state: a dense dry sheared box at constant volume (phi = 0.615, 50 1/s, Hertz-
 // Mindlin, mu = 0.09, d 0.45-0.55 mm, dt = 1e-6 s, skin 0.1 d), the scene that bench/lammps runs
-// too. Large boxes are tiled from a prepared small one so that setting up N = 64000 costs seconds.
+// too. Large boxes are tiled from a prepared small one so that setting up N = 64000 costs seconds;
+// tiling one base cell for every size keeps the local state (contacts per grain) the same, so
+// that the cost per particle-step measures the engine, not the preparation.
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -11,8 +14,11 @@
 namespace meniscus::bench {
 
 struct BoxSpec {
-  std::uint32_t base_grains = 1000;  // grains of the prepared cell that is tiled
-  int tiles = 1;                     // copies per direction: N = base_grains * tiles^3
+  std::uint32_t base_grains = 1000;   // grains of the prepared cell that is tiled
+  std::array<int, 3> tiles{1, 1, 1};  // copies along x, y, z: N = base_grains * product
+  std::uint32_t grains() const {
+    return base_grains * static_cast<std::uint32_t>(tiles[0] * tiles[1] * tiles[2]);
+  }
   int threads = 1;
   double solid_fraction = 0.615;
   dem::EffectSet effects{};
