@@ -3,4 +3,4 @@ add_executable(bench_engine bench_engine.cpp sheared_box.cpp)
 target_link_libraries(bench_engine PRIVATE meniscus::dem benchmark::benchmark OpenMP::OpenMP_CXX meniscus_warnings)
 # The selection benchmark instantiates the engine template directly (a private header).
 target_include_directories(bench_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core/dem/src)
-target_compile_options(bench_engine PRIVATE -O3 -ffp-contract=off)
+target_compile_options(bench_engine PRIVATE -O3 -ffp-contract=off -fno-math-errno)

@@ -47,13 +47,15 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 lammps_line="LAMMPS not installed here (apt-get install lammps), no side-by-side run."
 if command -v lmp >/dev/null; then
   lammps_rates=()
+  lammps_contacts=()
   for _ in 1 2 3; do
-    lammps_rates+=("$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1 |
-      sed -E 's/.*: ([0-9.e+]+) particle-steps\/s/\1/')")
+    out=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
+    lammps_rates+=("$(sed -E 's/.*: ([0-9.e+]+) particle-steps\/s.*/\1/' <<< "$out")")
+    lammps_contacts+=("$(sed -E 's/.*contacts x2\/particle ([0-9.na]+).*/\1/' <<< "$out")")
   done
   lammps_rate=$(printf '%s\n' "${lammps_rates[@]}" | sort -g | sed -n 2p)
   meniscus_4000=$(rate 'dry/N:4000/threads:1/')
-  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, three runs: ${lammps_rates[*]} particle-steps/s, median $lammps_rate. Meniscus median $meniscus_4000. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (target 2)."
+  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, three runs: ${lammps_rates[*]} particle-steps/s, median $lammps_rate; contacts x2 per particle ${lammps_contacts[*]} (Meniscus: $(table '^"?dry/N:4000/threads:1/' | awk -F'|' '{gsub(/ /, "", $7); print $7}')). Both sheared to a strain of 1 before the timed steps. Meniscus median $meniscus_4000. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (target 2)."
 fi
 
 speedups=""

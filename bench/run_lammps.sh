@@ -12,7 +12,10 @@ cd "$work"
 OMP_NUM_THREADS=1 lmp -nocite -log none -var N "$n" -var PHI "$phi" -var STEPS "$steps" \
   -in "$here/lammps/sheared_box.in" > out.txt
 loop=$(grep "^Loop time" out.txt | tail -1 | awk '{print $4}')
-contacts=$(grep -A1 "^Neighbor list builds" out.txt | head -1 || true)
-awk -v n="$n" -v s="$steps" -v t="$loop" \
-  'BEGIN { printf "lammps N=%d phi=%s steps=%d loop %.3f s: %.3g particle-steps/s\n", n, "'"$phi"'", s, t, n*s/t }'
+# Mean contacts per grain over the timed run's thermo lines (the first repeats the warm-up's).
+contacts=$(awk '/^Step c_z/ { block++; line = 0; next } /^Loop time/ { inside = 0 }
+  block == 2 && $1 ~ /^[0-9]+$/ { if (line++ > 0) { sum += $2; count++ } }
+  END { if (count) printf "%.2f", sum / count; else printf "nan" }' out.txt)
+awk -v n="$n" -v s="$steps" -v t="$loop" -v z="$contacts" \
+  'BEGIN { printf "lammps N=%d phi=%s steps=%d loop %.3f s: %.3g particle-steps/s, contacts x2/particle %s\n", n, "'"$phi"'", s, t, n*s/t, z }'
 grep -E "^Ave neighs/atom|^Neighbor list builds" out.txt || true

@@ -52,6 +52,13 @@ dem::Packing prepared_base(const BoxSpec& spec) {
   engine->set_phase(dem::Phase::kPreparation);
   while (engine->measure().solid_fraction < spec.solid_fraction * (1 - 1e-9)) engine->advance(200);
   engine->advance(2000);
+  // Shear to a strain of L_x / L_y (one full turn of the image offset, so that the cell still
+  // tiles seamlessly): the state of steady flow, as bench/lammps/sheared_box.in times it.
+  engine->set_phase(dem::Phase::kShear);
+  engine->set_shear_rate(50);
+  const dem::ShearBox cell = engine->box();
+  const double turn = cell.length.x() / cell.length.y();
+  engine->advance(static_cast<std::uint64_t>(std::llround(turn / (50 * 1e-6))));
   return {engine->particles(), engine->box()};
 }
 
@@ -86,7 +93,7 @@ std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec) {
 
 std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec) {
   dem::Packing base = prepared_base(spec);
-  base.box.shear_offset = 0;  // unsheared: the base cell tiles seamlessly
+  base.box.shear_offset = 0;  // one full turn (round-off apart): the base cell tiles seamlessly
   base.box.strain_rate.setZero();
   const auto [kx, ky, kz] = spec.tiles;
   const std::size_t n0 = base.grains.size();

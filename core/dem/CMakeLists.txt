@@ -12,4 +12,6 @@ target_include_directories(meniscus_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(meniscus_dem PUBLIC meniscus::common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
 # No FMA contraction: the single-thread and multi-thread force paths must round identically,
 # so that results do not depend on --threads (the compiler would fuse differently in each).
-target_compile_options(meniscus_dem PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=off)
+# No errno from sqrt: the engine never reads errno, and without this flag every square root in
+# the pair loop carries a compare and a branch to the library call for negative arguments.
+target_compile_options(meniscus_dem PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=off -fno-math-errno)
