@@ -50,7 +50,7 @@ class ShearEngine final : public Engine {
     if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
     for (auto& r : grains_.position) box_.wrap(r);
     rebuild();
-    compute_forces();
+    compute_forces(false);
     overlap_too_large_ = false;  // a loose or dense start may overlap; only the shear is checked
     // The stress of the initial state, so that a measurement before the first step is in Pa.
     Tensor3 kinetic;
@@ -98,11 +98,9 @@ class ShearEngine final : public Engine {
     box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
     [[maybe_unused]] const ShearBox during = box_;  // the gradient G applied in this step
     [[maybe_unused]] const Tensor3 stress_before = step_stress_;
-    kick(false);
-    drift();
+    kick_and_drift();
     if (needs_rebuild()) rebuild();
-    compute_forces();
-    kick(true);
+    compute_forces(true);
     control();
     if constexpr (E.energy_audit) {
       if (phase_ == Phase::kShear) {
@@ -121,49 +119,59 @@ class ShearEngine final : public Engine {
     clock_.strain += box_.shear_rate * dt_;
   }
 
-  // Half a kick: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I. The closing half
-  // also sums the kinetic stress, per fixed chunk of grains.
-  void kick(bool closing) {
-    const double h = 0.5 * dt_;
+  struct KickTerms {
+    double half_step;  // dt / 2
+    double damping;    // preparation damping rate [1/s] (0 in the sheared phase)
+    bool preparation;
+  };
+  KickTerms kick_terms() const {
     const bool prep = phase_ == Phase::kPreparation;
-    const double damping = prep ? prep_damping_rate_ : 0.0;
-    const std::size_t n = grains_.size();
-    const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    if (closing) kinetic_.assign(chunks, Tensor3{});
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      Tensor3 kinetic;
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        Vec3& u = grains_.velocity[i];
-        const Vec3 accel =
-            grains_.force[i] * inverse_mass_[i] - box_.gradient_times(u) - damping * u;
-        u += h * accel;
-        Vec3& w = grains_.angular_velocity[i];
-        w += h * (grains_.torque[i] * inverse_inertia_[i] - damping * w);
-        if (prep) {
-          // A start denser than jamming must not explode: cap the fluctuation step.
-          const double step = u.norm() * dt_;
-          if (step > prep_max_step_) u *= prep_max_step_ / step;
-        }
-        if (closing) kinetic.add_outer(grains_.mass[i] * u, u);
-      }
-      if (closing) kinetic_[c] = kinetic;
+    return {0.5 * dt_, prep ? prep_damping_rate_ : 0.0, prep};
+  }
+
+  // Half a kick of grain i: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I.
+  void half_kick(std::size_t i, const KickTerms& k, const ShearBox& box) {
+    Vec3& u = grains_.velocity[i];
+    const Vec3 accel = grains_.force[i] * inverse_mass_[i] - box.gradient_times(u) - k.damping * u;
+    u += k.half_step * accel;
+    Vec3& w = grains_.angular_velocity[i];
+    w += k.half_step * (grains_.torque[i] * inverse_inertia_[i] - k.damping * w);
+    if (k.preparation) {
+      // A start denser than jamming must not explode: cap the fluctuation step.
+      const double step = u.norm() * dt_;
+      if (step > prep_max_step_) u *= prep_max_step_ / step;
     }
   }
 
-  void drift() {
+  // The closing half kick of one chunk of grains, after their forces are known; it also sums the
+  // chunk's kinetic stress.
+  void close_chunk(std::size_t c, const KickTerms& k) {
+    const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+    Tensor3 kinetic;
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      half_kick(i, k, box_);
+      const Vec3& u = grains_.velocity[i];
+      kinetic.add_outer(grains_.mass[i] * u, u);
+    }
+    kinetic_[c] = kinetic;
+  }
+
+  // The opening half kick and the drift in one pass over the grains (each grain's drift needs
+  // only its own kick): r += (u + G r) dt, then wrapped into the moved cell.
+  void kick_and_drift() {
     const std::size_t n = grains_.size();
+    const KickTerms k = kick_terms();
     double max_d2 = 0;
-    const ShearBox before = box_;
+    const ShearBox before = box_;  // the kick's gradient and the drift's affine field
     box_.advance(dt_);
     const ShearBox& after = box_;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    // By the chunks of the kick and the pair loop: each thread keeps touching its own grains.
+    // By the chunks of the pair loop: each thread keeps touching its own grains.
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
     for (std::size_t c = 0; c < chunks; ++c) {
       const std::size_t end = std::min(n, (c + 1) * kChunk);
       for (std::size_t i = c * kChunk; i < end; ++i) {
+        half_kick(i, k, before);
         Vec3& r = grains_.position[i];
         const Vec3 du = grains_.velocity[i] * dt_;
         r += du + before.affine_velocity(r) * dt_;
@@ -210,9 +218,11 @@ class ShearEngine final : public Engine {
   }
 
   void rebuild();
-  void compute_forces();
+  // Forces and torques of the current positions; with `closing`, each chunk's closing half kick
+  // follows in the same pass (the kick of a grain needs only its own force).
+  void compute_forces(bool closing);
   template <bool kDirect>
-  void pair_loop();
+  void pair_loop(bool closing);
   void control();
   void check_finite() const;
 
@@ -300,10 +310,12 @@ void ShearEngine<E>::rebuild() {
 
 template <EffectSet E>
 template <bool kDirect>
-void ShearEngine<E>::pair_loop() {
+void ShearEngine<E>::pair_loop(bool closing) {
   const std::size_t n = grains_.size();
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   tallies_.assign(chunks, PairTally{});
+  const KickTerms kick = kick_terms();
+  if (closing) kinetic_.resize(chunks);
   if constexpr (kDirect) {
     std::fill(grains_.force.begin(), grains_.force.end(), Vec3::Zero());
     std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
@@ -359,10 +371,14 @@ void ShearEngine<E>::pair_loop() {
     tallies_[c] = tally;
   }
   if constexpr (kDirect) {
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec3 roll = Vec3::Zero();
-      if constexpr (E.rolling_resistance) roll = rolling_[i];
-      grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t end = std::min(n, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3 roll = Vec3::Zero();
+        if constexpr (E.rolling_resistance) roll = rolling_[i];
+        grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+      }
+      if (closing) close_chunk(c, kick);
     }
   } else {
     // Gather: the pairs where the grain is second (they come from earlier rows), then its own
@@ -386,16 +402,17 @@ void ShearEngine<E>::pair_loop() {
         grains_.force[i] = f;
         grains_.torque[i] = -grains_.radius[i] * arm + roll;
       }
+      if (closing) close_chunk(c, kick);
     }
   }
 }
 
 template <EffectSet E>
-void ShearEngine<E>::compute_forces() {
+void ShearEngine<E>::compute_forces(bool closing) {
   if (threads_ == 1) {
-    pair_loop<true>();
+    pair_loop<true>(closing);
   } else {
-    pair_loop<false>();
+    pair_loop<false>(closing);
   }
   Tensor3 contact;
   step_dissipated_j_ = 0;
