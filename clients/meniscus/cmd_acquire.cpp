@@ -20,6 +20,7 @@
 #include "export_input.hpp"
 #include "meniscus/acquisition/annular_channels.hpp"
 #include "meniscus/acquisition/follower.hpp"
+#include "meniscus/bus/pipeline.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/experiment/annular_points.hpp"
 #include "meniscus/experiment/lab_files.hpp"
@@ -42,6 +43,7 @@ struct AcquireArgs {
   std::string operator_name;
   std::string outbox_path;
   std::size_t batch = 5000;
+  std::size_t in_flight = 3;  // batches sent before their Ack
   double idle_timeout_s = 10;
   double retry_for_s = 120;
   ApiOptions api;
@@ -117,14 +119,21 @@ class SampleMaker {
   std::size_t skipped_ = 0;
 };
 
-// Sends batches and waits for their Ack, resending through timeouts and daemon restarts.
+using Blocks = std::map<std::uint32_t, v1::RunBlock>;
+
+// Sends the outbox's unacknowledged samples in batches, up to --in-flight of them before their
+// Ack, so that the daemon commits one batch while the client prepares the next. Each Ack is
+// recorded in the outbox. After a timeout, an UNAVAILABLE or a gap in what the daemon holds
+// (a batch lost with a daemon that died), it drops what is in flight and resends every
+// unacknowledged sample: the storage ignores duplicates, so each sample is stored once.
 class Sender {
  public:
-  Sender(const AcquireArgs& args, Outbox& outbox) : args_(args), outbox_(outbox) {}
+  Sender(const AcquireArgs& args, Outbox& outbox)
+      : args_(args), outbox_(outbox), pipeline_(pipeline_options(args.api)) {}
 
+  // One request at a time (OpenRun, FinishRun), retried through timeouts and restarts.
   v1::Reply call(const v1::Request& request) {
-    const auto give_up =
-        Clock::now() + std::chrono::milliseconds(static_cast<long>(args_.retry_for_s * 1000));
+    const auto give_up = Clock::now() + retry_for();
     for (;;) {
       try {
         bus::Client client = make_client(args_.api);
@@ -143,42 +152,166 @@ class Sender {
       if (Clock::now() > give_up) {
         throw bus::BusError("the daemon did not take the samples within --retry-for");
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      std::this_thread::sleep_for(kRetryPause);
     }
   }
 
-  // Sends every unacknowledged sample (oldest first) until the daemon holds them all.
-  void drain(const std::map<std::uint32_t, v1::RunBlock>& blocks) {
+  // Sends what the window has room for and takes the replies already there; waits for replies
+  // only while a whole batch is left unsent (so the client stays at most a batch ahead).
+  void push(const Blocks& blocks) {
+    take_ready_replies();
+    send_ready(blocks);
+    while (unsent() >= args_.batch) {
+      await_reply(Clock::time_point::max());
+      send_ready(blocks);
+    }
+  }
+
+  // Sends and takes replies until `until` (a paced replay waiting for its next point).
+  void pump(const Blocks& blocks, Clock::time_point until) {
+    for (;;) {
+      send_ready(blocks);
+      if (Clock::now() >= until) return;
+      if (batches_.empty()) {
+        std::this_thread::sleep_until(until);
+        return;
+      }
+      await_reply(until);
+    }
+  }
+
+  // Returns once the daemon holds every sample of the outbox.
+  void drain(const Blocks& blocks) {
     while (!outbox_.unacknowledged().empty()) {
+      send_ready(blocks);
+      await_reply(Clock::time_point::max());
+    }
+  }
+
+ private:
+  static constexpr std::chrono::milliseconds kRetryPause{300};
+
+  struct InFlight {
+    std::uint64_t first_seq = 0;
+    std::uint64_t last_seq = 0;
+  };
+
+  static bus::ClientOptions pipeline_options(const ApiOptions& api) {
+    bus::ClientOptions options;
+    options.endpoint = api.api;
+    return options;
+  }
+  Clock::duration retry_for() const {
+    return std::chrono::milliseconds(static_cast<long>(args_.retry_for_s * 1000));
+  }
+  Clock::duration timeout() const {
+    return std::chrono::milliseconds(static_cast<long>(args_.api.timeout_s * 1000));
+  }
+  // Samples written to the outbox and not sent since the last (re)start; seqs are contiguous.
+  std::uint64_t unsent() const { return outbox_.highest_written_seq() - sent_up_to(); }
+  std::uint64_t sent_up_to() const { return std::max(sent_up_to_, outbox_.acked_seq()); }
+
+  void send_ready(const Blocks& blocks) {
+    const auto& pending = outbox_.unacknowledged();
+    while (batches_.size() < std::max<std::size_t>(1, args_.in_flight)) {
+      auto next = pending.upper_bound(sent_up_to());
+      if (next == pending.end()) return;
       v1::Request request;
-      request.set_request_id(bus::new_request_id());
       v1::AppendSamples* append = request.mutable_append_samples();
       append->set_run_id(outbox_.run_id());
       std::set<std::uint32_t> block_indices;
-      for (const auto& [seq, sample] : outbox_.unacknowledged()) {
-        if (static_cast<std::size_t>(append->samples_size()) >= args_.batch) break;
-        *append->add_samples() = sample;
-        block_indices.insert(sample.block());
+      for (;
+           next != pending.end() && static_cast<std::size_t>(append->samples_size()) < args_.batch;
+           ++next) {
+        *append->add_samples() = next->second;
+        block_indices.insert(next->second.block());
       }
       for (const std::uint32_t index : block_indices) {
         if (auto found = blocks.find(index); found != blocks.end()) {
           *append->add_blocks() = found->second;
         }
       }
-      const v1::Reply reply = call(request);
-      if (!reply.has_ack()) throw bus::BusError("the daemon answered AppendSamples without an Ack");
-      if (reply.ack().acked_seq() < append->samples(0).seq()) {
-        // Nothing of ours moved the ack: an earlier sample is missing on the daemon's side.
-        throw bus::BusError(fmt::format("the daemon acknowledges only 1..{}; sample {} was lost",
-                                        reply.ack().acked_seq(), reply.ack().acked_seq() + 1));
+      const InFlight sent{append->samples(0).seq(),
+                          append->samples(append->samples_size() - 1).seq()};
+      const auto now = Clock::now();
+      if (batches_.empty()) {
+        last_reply_ = now;  // the stall clock starts with the first request in flight
+        if (!recovering_) waiting_since_ = now;
       }
-      outbox_.record_ack(reply.ack().acked_seq());
+      batches_[pipeline_.send(std::move(request))] = sent;
+      sent_up_to_ = sent.last_seq;
     }
   }
 
- private:
+  void take_ready_replies() {
+    while (!batches_.empty()) {
+      auto reply = pipeline_.receive(std::chrono::milliseconds(0));
+      if (!reply) return;
+      take(*reply);
+    }
+  }
+
+  // Waits for one reply until `until`; restarts when nothing came back for --timeout.
+  void await_reply(Clock::time_point until) {
+    if (batches_.empty()) return;
+    const auto stalled_at = last_reply_ + timeout();
+    const auto now = Clock::now();
+    const auto wait = std::chrono::ceil<std::chrono::milliseconds>(
+        std::max(Clock::duration::zero(), std::min(until, stalled_at) - now));
+    if (auto reply = pipeline_.receive(wait)) {
+      take(*reply);
+    } else if (Clock::now() >= stalled_at) {
+      restart(fmt::format("no Ack from {} within {} s", args_.api.api, args_.api.timeout_s));
+    }
+  }
+
+  void take(const v1::Reply& reply) {
+    last_reply_ = Clock::now();
+    const auto batch = batches_.extract(reply.request_id());
+    if (batch.empty()) return;  // Pipeline only hands out replies in flight; kept for safety
+    if (reply.has_error()) {
+      if (reply.error().code() != v1::Error::UNAVAILABLE) throw bus::RequestError(reply.error());
+      restart("the daemon is shutting down");
+      return;
+    }
+    if (!reply.has_ack()) throw bus::BusError("the daemon answered AppendSamples without an Ack");
+    const std::uint64_t acked = reply.ack().acked_seq();
+    if (acked < outbox_.acked_seq()) {
+      throw bus::BusError(fmt::format(
+          "the daemon acknowledges only 1..{} after it acknowledged 1..{}: samples were lost",
+          acked, outbox_.acked_seq()));
+    }
+    if (acked > outbox_.acked_seq()) {
+      outbox_.record_ack(acked);
+      waiting_since_ = last_reply_;
+      recovering_ = false;
+    }
+    if (acked < batch.mapped().last_seq) {
+      // Batches go and are committed in order, so an earlier one was lost on the way.
+      restart(fmt::format("the daemon holds samples 1..{} only", acked));
+    }
+  }
+
+  void restart(const std::string& why) {
+    if (Clock::now() - waiting_since_ > retry_for()) {
+      throw bus::BusError("the daemon did not take the samples within --retry-for (" + why + ")");
+    }
+    spdlog::warn("acquire: {}; retrying from sample {}", why, outbox_.acked_seq() + 1);
+    pipeline_.reset();
+    batches_.clear();
+    sent_up_to_ = outbox_.acked_seq();
+    recovering_ = true;
+    std::this_thread::sleep_for(kRetryPause);
+  }
+
   const AcquireArgs& args_;
   Outbox& outbox_;
+  bus::Pipeline pipeline_;
+  std::map<std::string, InFlight> batches_;  // by request_id
+  std::uint64_t sent_up_to_ = 0;
+  Clock::time_point last_reply_{};
+  Clock::time_point waiting_since_ = Clock::now();  // for the sample after the acked ones
+  bool recovering_ = false;
 };
 
 std::string operator_or_user(const std::string& given) {
@@ -264,17 +397,21 @@ int run_acquire(const AcquireArgs& args) {
 
   SampleMaker maker(args.file);
   Pacer pacer(args.speed);
-  std::map<std::uint32_t, v1::RunBlock> blocks = outbox.blocks();
+  Blocks blocks = outbox.blocks();
   v1::AppendSamples staged;
-  auto flush = [&] {
-    if (staged.samples_size() > 0) {
-      for (const auto& [index, block] : blocks) {
-        (void)index;
-        *staged.add_blocks() = block;
-      }
-      outbox.record_batch(staged);
-      staged.Clear();
+  // The staged samples go to the outbox (on disk before they are on the wire), then out.
+  auto stage_out = [&] {
+    if (staged.samples_size() == 0) return;
+    for (const auto& [index, block] : blocks) {
+      (void)index;
+      *staged.add_blocks() = block;
     }
+    outbox.record_batch(staged);
+    staged.Clear();
+    sender.push(blocks);
+  };
+  auto flush = [&] {
+    stage_out();
     sender.drain(blocks);
   };
   // A sample already in the outbox (a restarted client) is not written twice.
@@ -282,14 +419,16 @@ int run_acquire(const AcquireArgs& args) {
                   const acquisition::Point& point) {
     auto made = maker.make(block, block_index, point);
     if (!made) return;
-    blocks[made->block()] = maker.block(made->block());
+    blocks.try_emplace(made->block(), maker.block(made->block()));  // copied once per block
     if (made->seq() <= outbox.highest_written_seq()) return;
     if (const auto wait = pacer.wait_for(made->time_s()); wait > Clock::duration::zero()) {
-      flush();
-      std::this_thread::sleep_for(wait);
+      stage_out();
+      sender.pump(blocks, Clock::now() + wait);  // Acks are taken while the replay waits
     }
     *staged.add_samples() = *std::move(made);
-    if (static_cast<std::size_t>(staged.samples_size()) >= args.batch || args.speed > 0) flush();
+    if (static_cast<std::size_t>(staged.samples_size()) >= args.batch || args.speed > 0) {
+      stage_out();
+    }
   };
 
   experiment::Sha256 hash;
@@ -320,9 +459,9 @@ int run_acquire(const AcquireArgs& args) {
           hand_out(follower.feed(piece));
           continue;
         }
-        flush();
+        stage_out();
         if (Clock::now() - last_growth > std::chrono::duration<double>(args.idle_timeout_s)) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        sender.pump(blocks, Clock::now() + std::chrono::milliseconds(100));
       }
       hand_out(follower.finish());
       flush();
@@ -377,6 +516,10 @@ void register_acquire(CLI::App& app, Context& context) {
   cmd->add_option("--batch", args->batch, "samples per request")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  cmd->add_option("--in-flight", args->in_flight,
+                  "requests sent before their Ack arrives (1: wait for each)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
   cmd->add_option("--retry-for", args->retry_for_s,
                   "seconds to keep retrying while the daemon is unreachable")
       ->capture_default_str();

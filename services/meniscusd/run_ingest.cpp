@@ -113,12 +113,10 @@ v1::Ack RunIngest::append(const v1::AppendSamples& append) {
   std::vector<v1::RunBlock> blocks(append.blocks().begin(), append.blocks().end());
   std::vector<storage::IngestedSample> samples;
   samples.reserve(static_cast<std::size_t>(append.samples_size()));
-  std::uint32_t highest_block = 0;
   for (const auto& raw : append.samples()) {
     if (raw.seq() == 0) {
       throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "sequence numbers start at 1", "seq");
     }
-    highest_block = std::max(highest_block, raw.block());
     samples.push_back({raw, derive(run.cell, run.sample, raw)});
   }
   const auto outcome = writer_.run([&](storage::Database& db) {
@@ -140,8 +138,9 @@ v1::Ack RunIngest::append(const v1::AppendSamples& append) {
     event.mutable_run_sample()->set_points(outcome.acked_seq);
     events_->publish(run_topic(append.run_id(), "sample"), std::move(event));
   }
-  // A sample of block k means the blocks before it are complete (the file is in order).
-  if (highest_block > 0) analyse_blocks(append.run_id(), highest_block);
+  // Sample acked_seq in block k means the blocks before it are complete (the file is in order;
+  // a batch that overtook a lost one does not count until the gap is filled).
+  if (outcome.acked_block > 0) analyse_blocks(append.run_id(), outcome.acked_block);
   return ack;
 }
 
@@ -152,19 +151,19 @@ std::vector<v1::BlockSteadyState> RunIngest::analyse_blocks(
   std::vector<v1::BlockSteadyState> stored;
   for (const std::uint32_t block :
        storage::RunStore(reader_).unanalysed_blocks(run_id, below_block)) {
-    const storage::BlockSeries series = storage::RunStore(reader_).block_series(run_id, block);
+    storage::BlockSeries series = storage::RunStore(reader_).block_series(run_id, block);
     experiment::DerivedSeries derived;
-    derived.time_s = series.time_s;
-    derived.strain = series.strain;
-    derived.mu_eff = series.mu_eff;
-    derived.solid_fraction = series.solid_fraction;
-    derived.inertial_number = series.inertial_number;
-    derived.reduced_pressure = series.reduced_pressure;
-    derived.shear_rate_per_s = series.shear_rate_per_s;
-    derived.normal_stress_pa = series.normal_stress_pa;
-    derived.shear_stress_pa = series.shear_stress_pa;
-    derived.gap_m = series.gap_m;
-    derived.torque_nm = series.torque_nm;
+    derived.time_s = std::move(series.time_s);
+    derived.strain = std::move(series.strain);
+    derived.mu_eff = std::move(series.mu_eff);
+    derived.solid_fraction = std::move(series.solid_fraction);
+    derived.inertial_number = std::move(series.inertial_number);
+    derived.reduced_pressure = std::move(series.reduced_pressure);
+    derived.shear_rate_per_s = std::move(series.shear_rate_per_s);
+    derived.normal_stress_pa = std::move(series.normal_stress_pa);
+    derived.shear_stress_pa = std::move(series.shear_stress_pa);
+    derived.gap_m = std::move(series.gap_m);
+    derived.torque_nm = std::move(series.torque_nm);
     const auto result = experiment::analyse_block(derived, dry);
     v1::BlockSteadyState steady;
     steady.set_run_id(run_id);

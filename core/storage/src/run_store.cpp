@@ -41,7 +41,9 @@ std::string join_original(const v1::RunSample& sample) {
   std::string out;
   for (int i = 0; i < sample.original_size(); ++i) {
     if (i > 0) out += '\t';
-    if (std::isfinite(sample.original(i))) out += fmt::format("{}", sample.original(i));
+    if (std::isfinite(sample.original(i))) {
+      fmt::format_to(std::back_inserter(out), "{}", sample.original(i));
+    }
   }
   return out;
 }
@@ -93,6 +95,26 @@ v1::ExperimentRun read_run(Statement& row) {
   }
   run.set_steady_states(static_cast<std::uint32_t>(row.column_int(16)));
   return run;
+}
+
+// The first seq in 1..acked_seq whose sample belongs to `block` or a later one (acked_seq + 1 when
+// none does). Blocks never go back in seq order (the file is in order) and 1..acked_seq are all
+// stored, so a binary search on the (run_id, seq) index finds it: there is no index on blocks.
+std::int64_t first_seq_from_block(Database& db, std::uint64_t run_id, std::int64_t acked_seq,
+                                  std::uint32_t block) {
+  Statement at = db.prepare("SELECT block_index FROM raw_samples WHERE run_id = ? AND seq = ?");
+  std::int64_t low = 1, high = acked_seq + 1;
+  while (low < high) {
+    const std::int64_t mid = low + (high - low) / 2;
+    at.reset();
+    at.bind_all(run_id, mid);
+    if (at.step() && at.column_int(0) >= static_cast<std::int64_t>(block)) {
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  return low;
 }
 
 }  // namespace
@@ -195,7 +217,9 @@ AppendOutcome RunStore::append(std::uint64_t run_id, const std::vector<v1::RunBl
   if (!acked.step()) throw StorageError(SQLITE_NOTFOUND, "no run " + std::to_string(run_id));
   std::int64_t contiguous = acked.column_int(0);
   Statement next = db_.prepare(
-      "SELECT seq FROM raw_samples WHERE run_id = ? AND seq > ? ORDER BY seq LIMIT 100000");
+      "SELECT seq, block_index FROM raw_samples WHERE run_id = ? AND seq > ? ORDER BY seq "
+      "LIMIT 100000");
+  std::optional<std::int64_t> contiguous_block;
   for (bool advanced = true; advanced;) {
     advanced = false;
     next.reset();
@@ -203,9 +227,17 @@ AppendOutcome RunStore::append(std::uint64_t run_id, const std::vector<v1::RunBl
     while (next.step()) {
       if (next.column_int(0) != contiguous + 1) break;
       ++contiguous;
+      contiguous_block = next.column_int(1);
       advanced = true;
     }
   }
+  if (!contiguous_block && contiguous > 0) {
+    Statement block =
+        db_.prepare("SELECT block_index FROM raw_samples WHERE run_id = ? AND seq = ?");
+    block.bind_all(run_id, contiguous);
+    if (block.step()) contiguous_block = block.column_int(0);
+  }
+  outcome.acked_block = static_cast<std::uint32_t>(contiguous_block.value_or(0));
   db_.prepare(
          "UPDATE experiment_runs SET acked_seq = ?, stored_samples = stored_samples + ? "
          "WHERE run_id = ?")
@@ -286,25 +318,42 @@ BlockSeries RunStore::block_series(std::uint64_t run_id, std::uint32_t block) {
   Statement name = db_.prepare("SELECT name FROM run_blocks WHERE run_id = ? AND block_index = ?");
   name.bind_all(run_id, block);
   if (name.step()) series.name = name.column_text(0);
-  Statement row = db_.prepare(
-      "SELECT d.time_s, d.strain, d.mu_eff, d.solid_fraction, d.inertial_number, "
-      "COALESCE(d.reduced_pressure, 0), d.shear_rate_per_s, d.normal_stress_pa, "
-      "d.shear_stress_pa, r.gap_m, r.torque_nm FROM derived_samples d "
-      "JOIN raw_samples r ON r.run_id = d.run_id AND r.seq = d.seq "
-      "WHERE d.run_id = ? AND d.block_index = ? AND r.marked_invalid = 0 ORDER BY d.seq");
-  row.bind_all(run_id, block);
-  while (row.step()) {
-    series.time_s.push_back(row.column_double(0));
-    series.strain.push_back(row.column_double(1));
-    series.mu_eff.push_back(row.column_double(2));
-    series.solid_fraction.push_back(row.column_double(3));
-    series.inertial_number.push_back(row.column_double(4));
-    series.reduced_pressure.push_back(row.column_double(5));
-    series.shear_rate_per_s.push_back(row.column_double(6));
-    series.normal_stress_pa.push_back(row.column_double(7));
-    series.shear_stress_pa.push_back(row.column_double(8));
-    series.gap_m.push_back(row.column_double(9));
-    series.torque_nm.push_back(row.column_double(10));
+  Statement acked = db_.prepare("SELECT acked_seq FROM experiment_runs WHERE run_id = ?");
+  acked.bind_all(run_id);
+  const std::int64_t acked_seq = acked.step() ? acked.column_int(0) : 0;
+  // Only the block's own seq range is read: scanning the whole run for each block made the
+  // analysis quadratic in the run's length.
+  const std::int64_t from = first_seq_from_block(db_, run_id, acked_seq, block);
+  const std::int64_t to = first_seq_from_block(db_, run_id, acked_seq, block + 1) - 1;
+  // Two range scans of the (run_id, seq) indexes merged here by seq: a JOIN seeks raw_samples
+  // once per row and costs three times as much.
+  Statement raw = db_.prepare(
+      "SELECT seq, gap_m, torque_nm, marked_invalid FROM raw_samples "
+      "WHERE run_id = ? AND seq BETWEEN ? AND ? AND block_index = ? ORDER BY seq");
+  raw.bind_all(run_id, from, to, block);
+  Statement derived = db_.prepare(
+      "SELECT seq, time_s, strain, mu_eff, solid_fraction, inertial_number, "
+      "COALESCE(reduced_pressure, 0), shear_rate_per_s, normal_stress_pa, shear_stress_pa "
+      "FROM derived_samples WHERE run_id = ? AND seq BETWEEN ? AND ? AND block_index = ? "
+      "ORDER BY seq");
+  derived.bind_all(run_id, from, to, block);
+  bool raw_row = raw.step();
+  while (derived.step()) {
+    const std::int64_t seq = derived.column_int(0);
+    while (raw_row && raw.column_int(0) < seq) raw_row = raw.step();
+    if (!raw_row || raw.column_int(0) != seq) continue;
+    if (raw.column_int(3) != 0) continue;  // flagged by the instrument
+    series.time_s.push_back(derived.column_double(1));
+    series.strain.push_back(derived.column_double(2));
+    series.mu_eff.push_back(derived.column_double(3));
+    series.solid_fraction.push_back(derived.column_double(4));
+    series.inertial_number.push_back(derived.column_double(5));
+    series.reduced_pressure.push_back(derived.column_double(6));
+    series.shear_rate_per_s.push_back(derived.column_double(7));
+    series.normal_stress_pa.push_back(derived.column_double(8));
+    series.shear_stress_pa.push_back(derived.column_double(9));
+    series.gap_m.push_back(raw.column_double(1));
+    series.torque_nm.push_back(raw.column_double(2));
   }
   return series;
 }

@@ -3,57 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <functional>
-#include <thread>
-#include <zmq_addon.hpp>
+#include "scripted_router.hpp"
 
 namespace meniscus::bus {
 namespace {
-
-// A ROUTER on a free loopback port answering each request with `answer` (or not at all when it
-// returns nothing), on a thread of its own.
-class ScriptedRouter {
- public:
-  using Answer = std::function<std::optional<v1::Reply>(const v1::Request&, int count)>;
-
-  explicit ScriptedRouter(Answer answer) : answer_(std::move(answer)) {
-    socket_.set(zmq::sockopt::linger, 0);
-    socket_.bind("tcp://127.0.0.1:*");
-    endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
-    thread_ = std::thread([this] { serve(); });
-  }
-  ~ScriptedRouter() {
-    stop_ = true;
-    thread_.join();
-  }
-  const std::string& endpoint() const { return endpoint_; }
-  int requests() const { return count_; }
-
- private:
-  void serve() {
-    while (!stop_) {
-      std::array<zmq::pollitem_t, 1> items{{{socket_.handle(), 0, ZMQ_POLLIN, 0}}};
-      zmq::poll(items.data(), 1, std::chrono::milliseconds(20));
-      if ((items[0].revents & ZMQ_POLLIN) == 0) continue;
-      Frames frames;
-      (void)zmq::recv_multipart(socket_, std::back_inserter(frames));
-      RoutedRequest routed = decode_routed_request(frames);
-      if (!routed.request) continue;
-      if (auto reply = answer_(*routed.request, ++count_)) {
-        zmq::send_multipart(socket_, encode_routed_reply(std::move(routed.return_path), *reply));
-      }
-    }
-  }
-
-  Answer answer_;
-  zmq::context_t context_{1};
-  zmq::socket_t socket_{context_, zmq::socket_type::router};
-  std::string endpoint_;
-  std::atomic<bool> stop_{false};
-  std::atomic<int> count_{0};
-  std::thread thread_;
-};
 
 ClientOptions options_for(const std::string& endpoint, int timeout_ms = 2000, int attempts = 3) {
   ClientOptions options;

@@ -33,6 +33,9 @@ struct AppendOutcome {
   std::uint64_t acked_seq = 0;
   std::uint64_t stored = 0;
   std::uint64_t duplicates = 0;
+  // The block of sample acked_seq (0 when none is stored): every block before it is complete,
+  // even when batches arrive out of order (the file is in order, its seqs without a gap).
+  std::uint32_t acked_block = 0;
 };
 
 // The derived series of one block (instrument-flagged points left out), for its steady state.
@@ -63,6 +66,7 @@ class RunStore {
   // Blocks whose steady state has not been looked for, below `below_block` (all when nullopt).
   std::vector<std::uint32_t> unanalysed_blocks(std::uint64_t run_id,
                                                std::optional<std::uint32_t> below_block);
+  // Reads the samples 1..acked_seq of the block (blocks are in seq order, as in the file).
   BlockSeries block_series(std::uint64_t run_id, std::uint32_t block);
   // Stores the outcome for the block (a steady state or why there is none); returns the steady
   // state's row id (0 when none). Storing a block twice replaces it.
