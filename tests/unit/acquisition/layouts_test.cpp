@@ -49,56 +49,11 @@ void expect_same_si_values(const acquisition::Export& other) {
   }
 }
 
-// The original's value written with 17 significant digits after scaling it.
-std::string scaled(const std::string& cell, double factor, char decimal = '.') {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", std::stod(cell) * factor);
-  std::string out = text;
-  if (decimal == ',') out = replace_all(out, ".", ",");
-  return out;
-}
-
-// Column positions in the original rows: "", Point No., Time, Torque, Normal Force, Gap,
-// Rotational Speed, Deflection Angle, Status.
-namespace cell {
-constexpr std::size_t time = 2, torque = 3, force = 4, gap = 5, speed = 6, angle = 7;
-}  // namespace cell
-
-std::string rspace_text(char separator, char decimal, bool same_action_names) {
-  const AnnularLog log = read_annular_log();
-  const auto number = [&](const std::string& cell) {
-    return decimal == ',' ? replace_all(cell, ".", ",") : cell;
-  };
-  std::string out;
-  const std::vector<std::string> header = {
-      "Action Name", "Time (sequence)(s)", "Time (action)(s)",      "Gap(mm)",
-      "Torque(N m)", "Normal force(N)",    "Rotational speed(rpm)", "Angular displacement(rad)"};
-  out += join(header, separator) + "\r\n";
-  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
-    const auto& rows = log.intervals[k].rows;
-    const double start = std::stod(rows.front()[cell::time]);
-    for (const auto& cells : rows) {
-      const std::string action =
-          same_action_names ? "Shear rate table" : "Step " + std::to_string(k + 1);
-      std::vector<std::string> row = {
-          action,
-          number(cells[cell::time]),
-          scaled(std::to_string(std::stod(cells[cell::time]) - start), 1.0, decimal),
-          number(cells[cell::gap]),
-          scaled(cells[cell::torque], 1e-3, decimal),
-          number(cells[cell::force]),
-          number(cells[cell::speed]),
-          number(cells[cell::angle])};
-      out += join(row, separator) + "\r\n";
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST(Layouts, RSpaceSemicolonDecimalComma) {
-  const auto parsed = acquisition::parse_export(rspace_text(';', ',', false), "rspace.csv");
+  const auto parsed =
+      acquisition::parse_export(write_rspace(read_annular_log(), ';', ',', false), "rspace.csv");
   EXPECT_EQ(parsed.format, acquisition::Format::rspace);
   EXPECT_EQ(parsed.field_separator, ';');
   EXPECT_EQ(parsed.number_style.decimal, ',');
@@ -107,31 +62,23 @@ TEST(Layouts, RSpaceSemicolonDecimalComma) {
 }
 
 TEST(Layouts, RSpaceCommaDecimalPointWithBom) {
-  const auto parsed =
-      acquisition::parse_export("\xEF\xBB\xBF" + rspace_text(',', '.', false), "rspace.csv");
+  const auto parsed = acquisition::parse_export(
+      "\xEF\xBB\xBF" + write_rspace(read_annular_log(), ',', '.', false), "rspace.csv");
   EXPECT_EQ(parsed.encoding, acquisition::Encoding::utf8_bom);
   EXPECT_EQ(parsed.number_style.decimal, '.');
   expect_same_si_values(parsed);
 }
 
 TEST(Layouts, RSpaceStepsToldApartByTheActionClockRestarting) {
-  const auto parsed = acquisition::parse_export(rspace_text(';', ',', true), "rspace.csv");
+  const auto parsed =
+      acquisition::parse_export(write_rspace(read_annular_log(), ';', ',', true), "rspace.csv");
   expect_same_si_values(parsed);
   EXPECT_EQ(parsed.blocks[0].name, "Shear rate table");
   EXPECT_EQ(parsed.blocks[1].name, "Shear rate table (2)");
 }
 
 TEST(Layouts, FrenchRheoCompass) {
-  RheoCompassLanguage fr;
-  fr.project = "Projet:";
-  fr.result = "Résultat:";
-  fr.interval_points = "Intervalle et points de données:";
-  fr.interval_data = "Interval données:";
-  fr.columns = {"N° de point",        "Temps",    "Couple",
-                "Force Normale",      "Entrefer", "Vitesse de rotation",
-                "Angle de déflexion", "Etat"};
-  fr.invalid = "(invalide)";
-  fr.decimal = ',';
+  const RheoCompassLanguage fr = french_rheocompass();
   const auto parsed = acquisition::parse_export(
       utf8_to_utf16le(write_rheocompass(read_annular_log(), fr)), "annulaire.csv");
   EXPECT_EQ(parsed.language, "fr");
@@ -176,11 +123,7 @@ TEST(Layouts, PortugueseRheoCompass) {
 }
 
 TEST(Layouts, TorqueInMicroNewtonMetres) {
-  AnnularLog log = read_annular_log();
-  log.units[cell::torque] = "[\xC2\xB5N\xC2\xB7m]";
-  for (auto& interval : log.intervals) {
-    for (auto& cells : interval.rows) cells[cell::torque] = scaled(cells[cell::torque], 1e3);
-  }
+  const AnnularLog log = with_torque_in_micro_newton_metres(read_annular_log());
   const auto parsed = acquisition::parse_export(
       utf8_to_utf16le(write_rheocompass(log, RheoCompassLanguage{})), "annular-uNm.csv");
   EXPECT_EQ(parsed.blocks[0].columns[*parsed.blocks[0].find(Channel::torque)].unit,

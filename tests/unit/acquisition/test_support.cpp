@@ -2,6 +2,7 @@
 
 #include <iconv.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -207,6 +208,67 @@ std::string write_rheocompass(const AnnularLog& log, const RheoCompassLanguage& 
       out += join(cells, '\t') + crlf;
     }
     out += crlf;
+  }
+  return out;
+}
+
+RheoCompassLanguage french_rheocompass() {
+  RheoCompassLanguage fr;
+  fr.project = "Projet:";
+  fr.result = "Résultat:";
+  fr.interval_points = "Intervalle et points de données:";
+  fr.interval_data = "Interval données:";
+  fr.columns = {"N° de point",        "Temps",    "Couple",
+                "Force Normale",      "Entrefer", "Vitesse de rotation",
+                "Angle de déflexion", "Etat"};
+  fr.invalid = "(invalide)";
+  fr.decimal = ',';
+  return fr;
+}
+
+std::string scaled(const std::string& cell, double factor, char decimal) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", std::stod(cell) * factor);
+  std::string out = text;
+  if (decimal == ',') out = replace_all(out, ".", ",");
+  return out;
+}
+
+AnnularLog with_torque_in_micro_newton_metres(AnnularLog log) {
+  log.units[cell::torque] = "[\xC2\xB5N\xC2\xB7m]";
+  for (auto& interval : log.intervals) {
+    for (auto& cells : interval.rows) cells[cell::torque] = scaled(cells[cell::torque], 1e3);
+  }
+  return log;
+}
+
+std::string write_rspace(const AnnularLog& log, char separator, char decimal,
+                         bool same_action_names) {
+  const auto number = [&](const std::string& value) {
+    return decimal == ',' ? replace_all(value, ".", ",") : value;
+  };
+  std::string out;
+  const std::vector<std::string> header = {
+      "Action Name", "Time (sequence)(s)", "Time (action)(s)",      "Gap(mm)",
+      "Torque(N m)", "Normal force(N)",    "Rotational speed(rpm)", "Angular displacement(rad)"};
+  out += join(header, separator) + "\r\n";
+  for (std::size_t k = 0; k < log.intervals.size(); ++k) {
+    const auto& rows = log.intervals[k].rows;
+    const double start = std::stod(rows.front()[cell::time]);
+    for (const auto& cells : rows) {
+      const std::string action =
+          same_action_names ? "Shear rate table" : "Step " + std::to_string(k + 1);
+      std::vector<std::string> row = {
+          action,
+          number(cells[cell::time]),
+          scaled(std::to_string(std::stod(cells[cell::time]) - start), 1.0, decimal),
+          number(cells[cell::gap]),
+          scaled(cells[cell::torque], 1e-3, decimal),
+          number(cells[cell::force]),
+          number(cells[cell::speed]),
+          number(cells[cell::angle])};
+      out += join(row, separator) + "\r\n";
+    }
   }
   return out;
 }

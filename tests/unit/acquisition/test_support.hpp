@@ -60,4 +60,24 @@ struct RheoCompassLanguage {
 };
 std::string write_rheocompass(const AnnularLog& log, const RheoCompassLanguage& language);
 
+// The French RheoCompass labels (sections, columns, "(invalide)") with a decimal comma.
+RheoCompassLanguage french_rheocompass();
+
+// Column positions in the annular log's rows: "", Point No., Time, Torque, Normal Force, Gap,
+// Rotational Speed, Deflection Angle, Status.
+namespace cell {
+constexpr std::size_t time = 2, torque = 3, force = 4, gap = 5, speed = 6, angle = 7;
+}  // namespace cell
+
+// A cell's value times `factor`, written with 17 significant digits.
+std::string scaled(const std::string& cell, double factor, char decimal = '.');
+
+// The log with its torque written in µN·m instead of mN·m.
+AnnularLog with_torque_in_micro_newton_metres(AnnularLog log);
+
+// The log as an rSpace table (one header row, units in parentheses, torque in N m), steps told
+// apart by their Action Name or, with `same_action_names`, only by the action clock restarting.
+std::string write_rspace(const AnnularLog& log, char separator, char decimal,
+                         bool same_action_names);
+
 }  // namespace acquisition_test
