@@ -122,6 +122,8 @@ v1::Ack RunIngest::append(const v1::AppendSamples& append) {
   const auto outcome = writer_.run([&](storage::Database& db) {
     return storage::RunStore(db).append(append.run_id(), blocks, samples);
   });
+  for (const auto& block : blocks) run.blocks.name_block(block.index(), block.name());
+  for (const auto& sample : samples) run.blocks.add(sample);
   v1::Ack ack;
   ack.set_run_id(append.run_id());
   ack.set_acked_seq(outcome.acked_seq);
@@ -140,18 +142,23 @@ v1::Ack RunIngest::append(const v1::AppendSamples& append) {
   }
   // Sample acked_seq in block k means the blocks before it are complete (the file is in order;
   // a batch that overtook a lost one does not count until the gap is filled).
-  if (outcome.acked_block > 0) analyse_blocks(append.run_id(), outcome.acked_block);
+  if (outcome.acked_block > 0) {
+    analyse_blocks(append.run_id(), outcome.acked_block);
+    run.blocks.drop_before(outcome.acked_block);
+  }
   return ack;
 }
 
 std::vector<v1::BlockSteadyState> RunIngest::analyse_blocks(
     std::uint64_t run_id, std::optional<std::uint32_t> below_block) {
-  const RunContext& run = context(run_id);
+  RunContext& run = context(run_id);
   const bool dry = run.sample.surface_tension_n_m <= 0;
   std::vector<v1::BlockSteadyState> stored;
   for (const std::uint32_t block :
        storage::RunStore(reader_).unanalysed_blocks(run_id, below_block)) {
-    storage::BlockSeries series = storage::RunStore(reader_).block_series(run_id, block);
+    storage::RunStore store(reader_);
+    auto cached = run.blocks.take(block, store.block_seq_range(run_id, block));
+    storage::BlockSeries series = cached ? *std::move(cached) : store.block_series(run_id, block);
     experiment::DerivedSeries derived;
     derived.time_s = std::move(series.time_s);
     derived.strain = std::move(series.strain);
@@ -230,7 +237,10 @@ v1::FinishRunReply RunIngest::finish_run(const v1::FinishRun& finish) {
     });
     spdlog::info("run {} finished: {} samples", run.id(), finish.total_samples());
   }
-  if (auto found = runs_.find(run.id()); found != runs_.end()) found->second.acquiring = false;
+  if (auto found = runs_.find(run.id()); found != runs_.end()) {
+    found->second.acquiring = false;
+    found->second.blocks.clear();
+  }
   *reply.mutable_run() = require_run(run.id());
   for (auto& block : storage::RunStore(reader_).block_steady_states(run.id())) {
     *reply.add_steady_states() = std::move(block);

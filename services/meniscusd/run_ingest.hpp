@@ -8,6 +8,7 @@
 #include <map>
 #include <vector>
 
+#include "block_series_cache.hpp"
 #include "event_publisher.hpp"
 #include "meniscus/rheology/rheometer_reading.hpp"
 #include "meniscus/storage/database.hpp"
@@ -51,6 +52,7 @@ class RunIngest {
     rheology::GranularSample sample;
     bool acquiring = true;
     std::chrono::steady_clock::time_point last_sample_event{};
+    BlockSeriesCache blocks;  // committed, not yet analysed
   };
   RunContext& context(std::uint64_t run_id);
   v1::ExperimentRun require_run(std::uint64_t run_id);

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -216,10 +217,18 @@ AppendOutcome RunStore::append(std::uint64_t run_id, const std::vector<v1::RunBl
   acked.bind_all(run_id);
   if (!acked.step()) throw StorageError(SQLITE_NOTFOUND, "no run " + std::to_string(run_id));
   std::int64_t contiguous = acked.column_int(0);
+  // The batch's own samples are stored now (new or not): they extend the prefix without being
+  // read back. Samples stored earlier beyond a gap (a batch that overtook a lost one) are found
+  // by the scan, which is over at once otherwise.
+  std::vector<std::int64_t> seqs;
+  seqs.reserve(samples.size());
+  for (const auto& sample : samples) seqs.push_back(static_cast<std::int64_t>(sample.raw.seq()));
+  std::sort(seqs.begin(), seqs.end());
+  for (const std::int64_t seq : seqs) {
+    if (seq == contiguous + 1) ++contiguous;
+  }
   Statement next = db_.prepare(
-      "SELECT seq, block_index FROM raw_samples WHERE run_id = ? AND seq > ? ORDER BY seq "
-      "LIMIT 100000");
-  std::optional<std::int64_t> contiguous_block;
+      "SELECT seq FROM raw_samples WHERE run_id = ? AND seq > ? ORDER BY seq LIMIT 100000");
   for (bool advanced = true; advanced;) {
     advanced = false;
     next.reset();
@@ -227,11 +236,11 @@ AppendOutcome RunStore::append(std::uint64_t run_id, const std::vector<v1::RunBl
     while (next.step()) {
       if (next.column_int(0) != contiguous + 1) break;
       ++contiguous;
-      contiguous_block = next.column_int(1);
       advanced = true;
     }
   }
-  if (!contiguous_block && contiguous > 0) {
+  std::optional<std::int64_t> contiguous_block;
+  if (contiguous > 0) {
     Statement block =
         db_.prepare("SELECT block_index FROM raw_samples WHERE run_id = ? AND seq = ?");
     block.bind_all(run_id, contiguous);
@@ -312,19 +321,25 @@ std::vector<std::uint32_t> RunStore::unanalysed_blocks(std::uint64_t run_id,
   return blocks;
 }
 
+RunStore::SeqRange RunStore::block_seq_range(std::uint64_t run_id, std::uint32_t block) {
+  Statement acked = db_.prepare("SELECT acked_seq FROM experiment_runs WHERE run_id = ?");
+  acked.bind_all(run_id);
+  const std::int64_t acked_seq = acked.step() ? acked.column_int(0) : 0;
+  return {first_seq_from_block(db_, run_id, acked_seq, block),
+          first_seq_from_block(db_, run_id, acked_seq, block + 1) - 1};
+}
+
 BlockSeries RunStore::block_series(std::uint64_t run_id, std::uint32_t block) {
   BlockSeries series;
   series.block = block;
   Statement name = db_.prepare("SELECT name FROM run_blocks WHERE run_id = ? AND block_index = ?");
   name.bind_all(run_id, block);
   if (name.step()) series.name = name.column_text(0);
-  Statement acked = db_.prepare("SELECT acked_seq FROM experiment_runs WHERE run_id = ?");
-  acked.bind_all(run_id);
-  const std::int64_t acked_seq = acked.step() ? acked.column_int(0) : 0;
   // Only the block's own seq range is read: scanning the whole run for each block made the
   // analysis quadratic in the run's length.
-  const std::int64_t from = first_seq_from_block(db_, run_id, acked_seq, block);
-  const std::int64_t to = first_seq_from_block(db_, run_id, acked_seq, block + 1) - 1;
+  const SeqRange range = block_seq_range(run_id, block);
+  const std::int64_t from = range.first;
+  const std::int64_t to = range.last;
   // Two range scans of the (run_id, seq) indexes merged here by seq: a JOIN seeks raw_samples
   // once per row and costs three times as much.
   Statement raw = db_.prepare(

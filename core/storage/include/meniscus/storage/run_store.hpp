@@ -66,7 +66,14 @@ class RunStore {
   // Blocks whose steady state has not been looked for, below `below_block` (all when nullopt).
   std::vector<std::uint32_t> unanalysed_blocks(std::uint64_t run_id,
                                                std::optional<std::uint32_t> below_block);
-  // Reads the samples 1..acked_seq of the block (blocks are in seq order, as in the file).
+  // The first and last seq of the block among the acknowledged samples 1..acked_seq (blocks are
+  // in seq order, as in the file); first > last when it has none.
+  struct SeqRange {
+    std::int64_t first = 1;
+    std::int64_t last = 0;
+  };
+  SeqRange block_seq_range(std::uint64_t run_id, std::uint32_t block);
+  // Reads the block's acknowledged samples.
   BlockSeries block_series(std::uint64_t run_id, std::uint32_t block);
   // Stores the outcome for the block (a steady state or why there is none); returns the steady
   // state's row id (0 when none). Storing a block twice replaces it.
