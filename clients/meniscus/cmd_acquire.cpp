@@ -1,8 +1,9 @@
 // `meniscus acquire FILE --cell CELL.json --sample SAMPLE.json [--format F] [--follow]
-// [--speed X] [--operator NAME]`: streams a rheometer export into meniscusd as an experiment run
-// and prints the run id. Every sample carries a per-run sequence number; the daemon commits, then
-// acknowledges; unacknowledged samples wait in the outbox and are resent after a timeout or a
-// reconnect (and by a restarted client), so the run ends up with every point exactly once.
+// [--speed X] [--operator NAME] [--batch N] [--in-flight N]`: streams a rheometer export into
+// meniscusd as an experiment run and prints the run id. Every sample carries a per-run sequence
+// number; the daemon commits, then acknowledges; unacknowledged samples wait in the outbox and are
+// resent after a timeout or a reconnect (and by a restarted client), so the run ends up with every
+// point exactly once. Batches are pipelined: up to --in-flight are sent before their Ack.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -191,11 +192,6 @@ class Sender {
  private:
   static constexpr std::chrono::milliseconds kRetryPause{300};
 
-  struct InFlight {
-    std::uint64_t first_seq = 0;
-    std::uint64_t last_seq = 0;
-  };
-
   static bus::ClientOptions pipeline_options(const ApiOptions& api) {
     bus::ClientOptions options;
     options.endpoint = api.api;
@@ -231,15 +227,14 @@ class Sender {
           *append->add_blocks() = found->second;
         }
       }
-      const InFlight sent{append->samples(0).seq(),
-                          append->samples(append->samples_size() - 1).seq()};
+      const std::uint64_t last_seq = append->samples(append->samples_size() - 1).seq();
       const auto now = Clock::now();
       if (batches_.empty()) {
         last_reply_ = now;  // the stall clock starts with the first request in flight
         if (!recovering_) waiting_since_ = now;
       }
-      batches_[pipeline_.send(std::move(request))] = sent;
-      sent_up_to_ = sent.last_seq;
+      batches_[pipeline_.send(std::move(request))] = last_seq;
+      sent_up_to_ = last_seq;
     }
   }
 
@@ -286,7 +281,7 @@ class Sender {
       waiting_since_ = last_reply_;
       recovering_ = false;
     }
-    if (acked < batch.mapped().last_seq) {
+    if (acked < batch.mapped()) {
       // Batches go and are committed in order, so an earlier one was lost on the way.
       restart(fmt::format("the daemon holds samples 1..{} only", acked));
     }
@@ -307,7 +302,7 @@ class Sender {
   const AcquireArgs& args_;
   Outbox& outbox_;
   bus::Pipeline pipeline_;
-  std::map<std::string, InFlight> batches_;  // by request_id
+  std::map<std::string, std::uint64_t> batches_;  // in flight: request_id -> its last seq
   std::uint64_t sent_up_to_ = 0;
   Clock::time_point last_reply_{};
   Clock::time_point waiting_since_ = Clock::now();  // for the sample after the acked ones
@@ -406,8 +401,8 @@ int run_acquire(const AcquireArgs& args) {
       (void)index;
       *staged.add_blocks() = block;
     }
-    outbox.record_batch(staged);
-    staged.Clear();
+    outbox.record_batch(std::move(staged));
+    staged.Clear();  // moved from: empty, but valid
     sender.push(blocks);
   };
   auto flush = [&] {

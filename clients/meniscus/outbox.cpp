@@ -29,7 +29,7 @@ Outbox::Outbox(std::filesystem::path path) : path_(std::move(path)) {
   if (!out_) throw InputError(path_.string(), "cannot write the acquisition outbox");
 }
 
-void Outbox::fold(const v1::OutboxRecord& record) {
+void Outbox::fold(v1::OutboxRecord& record) {
   if (!record.open_request_id().empty()) open_request_id_ = record.open_request_id();
   if (record.run_id() != 0) run_id_ = record.run_id();
   if (record.acked_seq() > acked_seq_) {
@@ -37,13 +37,13 @@ void Outbox::fold(const v1::OutboxRecord& record) {
     pending_.erase(pending_.begin(), pending_.upper_bound(acked_seq_));
   }
   for (const auto& block : record.batch().blocks()) blocks_[block.index()] = block;
-  for (const auto& sample : record.batch().samples()) {
+  for (auto& sample : *record.mutable_batch()->mutable_samples()) {
     highest_written_ = std::max(highest_written_, sample.seq());
-    if (sample.seq() > acked_seq_) pending_[sample.seq()] = sample;
+    if (sample.seq() > acked_seq_) pending_[sample.seq()] = std::move(sample);
   }
 }
 
-void Outbox::append(const v1::OutboxRecord& record) {
+void Outbox::append(v1::OutboxRecord record) {
   const std::string bytes = record.SerializeAsString();
   const auto size = static_cast<std::uint32_t>(bytes.size());
   const char size_bytes[4] = {static_cast<char>(size & 0xff), static_cast<char>((size >> 8) & 0xff),
@@ -61,26 +61,26 @@ void Outbox::record_open(const std::string& request_id, const std::string& file)
   v1::OutboxRecord record;
   record.set_open_request_id(request_id);
   record.set_file(file);
-  append(record);
+  append(std::move(record));
 }
 
 void Outbox::record_run(std::uint64_t run_id) {
   v1::OutboxRecord record;
   record.set_run_id(run_id);
-  append(record);
+  append(std::move(record));
 }
 
-void Outbox::record_batch(const v1::AppendSamples& batch) {
+void Outbox::record_batch(v1::AppendSamples batch) {
   v1::OutboxRecord record;
-  *record.mutable_batch() = batch;
-  append(record);
+  *record.mutable_batch() = std::move(batch);
+  append(std::move(record));
 }
 
 void Outbox::record_ack(std::uint64_t acked_seq) {
   if (acked_seq <= acked_seq_) return;
   v1::OutboxRecord record;
   record.set_acked_seq(acked_seq);
-  append(record);
+  append(std::move(record));
 }
 
 void Outbox::remove() {

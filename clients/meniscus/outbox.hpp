@@ -28,7 +28,7 @@ class Outbox {
 
   void record_open(const std::string& request_id, const std::string& file);
   void record_run(std::uint64_t run_id);
-  void record_batch(const v1::AppendSamples& batch);
+  void record_batch(v1::AppendSamples batch);
   void record_ack(std::uint64_t acked_seq);
   // The run is finished: the outbox has nothing left to keep.
   void remove();
@@ -37,8 +37,9 @@ class Outbox {
   static std::filesystem::path default_path(const std::string& export_path);
 
  private:
-  void append(const v1::OutboxRecord& record);
-  void fold(const v1::OutboxRecord& record);
+  void append(v1::OutboxRecord record);
+  // Takes the record's samples (moved, not copied: a batch is thousands of them).
+  void fold(v1::OutboxRecord& record);
 
   std::filesystem::path path_;
   std::ofstream out_;
