@@ -100,16 +100,16 @@ TEST(DryRheologyValidation, PressureControlHoldsTheMeanNormalStress) {
 
 // Peyneau & Roux, PRE 78, 011307 (2008): frictionless spheres in quasistatic shear have
 // mu_0 ~ 0.10 and phi ~ 0.639 as I -> 0. The bounds, mu_eff in [0.09, 0.13] and phi in
-// [0.625, 0.645], are for that limit; the shipped scene runs at I = 0.003, where with kappa = 1e4
-// mu(I) has not reached it (I sqrt(kappa) = 0.3: mu_eff there is ~0.14 on this engine, as
-// mu_0 + c I^alpha with c ~ 0.5 and alpha ~ 0.5 predicts). So the limit is measured as the
-// paper defines it: the same scene at I = 0.003, 0.01 and 0.03, fitted with
-// mu = mu_0 + c I^alpha and phi = phi_0 - c_phi I^beta (core/rheology, physics.md section 7),
-// and mu_0, phi_0 checked against the bounds. The shipped scene's own phi must already be in
-// its bounds (phi converges faster).
+// [0.625, 0.645], are for that limit. The shipped scene runs at I = 0.003, where mu(I) has not
+// reached it (mu_eff there is ~0.14 on this engine: mu rises like c I^alpha, alpha ~ 0.4, from
+// its limit, as in the paper). So the scene is run at I = 0.001, 0.003, 0.01 and 0.03: the
+// slowest run must already lie within the bounds on both mu_eff and phi, and the limit fitted
+// with mu = mu_0 + c I^alpha and phi = phi_0 - c_phi I^beta (core/rheology, physics.md
+// section 7) must too. The shipped scene's own phi must be in its bounds (phi converges faster).
+// Long: the I = 0.001 run alone is ~2e7 steps of 1000 grains.
 TEST(DryRheologyValidation, FrictionlessQuasistaticMatchesPeyneauRoux) {
   std::vector<rheology::DataPoint> friction, packing;
-  for (const double inertial : {0.003, 0.01, 0.03}) {
+  for (const double inertial : {0.001, 0.003, 0.01, 0.03}) {
     v1::Scene scene = example("frictionless-quasistatic.json");
     scene.mutable_shear()->set_inertial_number(inertial);
     const v1::Summary s = run(scene, "frictionless, I = " + std::to_string(inertial));
@@ -117,9 +117,13 @@ TEST(DryRheologyValidation, FrictionlessQuasistaticMatchesPeyneauRoux) {
     expect_pressure_held(s, "frictionless");
     friction.push_back({inertial, s.mu_eff(), s.mu_eff_err()});
     packing.push_back({inertial, s.solid_fraction(), s.solid_fraction_err()});
-    if (inertial == 0.003) {
-      EXPECT_GE(s.solid_fraction(), 0.625);
-      EXPECT_LE(s.solid_fraction(), 0.645);
+    if (inertial <= 0.003) {
+      EXPECT_GE(s.solid_fraction(), 0.625) << "I = " << inertial;
+      EXPECT_LE(s.solid_fraction(), 0.645) << "I = " << inertial;
+    }
+    if (inertial == 0.001) {
+      EXPECT_GE(s.mu_eff(), 0.09) << "I = " << inertial;
+      EXPECT_LE(s.mu_eff(), 0.13) << "I = " << inertial;
     }
   }
   const auto mu = rheology::fit_power_law_friction(friction);
