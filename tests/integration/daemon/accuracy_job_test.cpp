@@ -23,15 +23,6 @@ std::string write_scene(const TempDir& dir) {
   return path;
 }
 
-template <typename Message>
-Message parse(const std::string& json) {
-  Message message;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &message, options).ok()) << json;
-  return message;
-}
-
 TEST(AccuracyJobs, QuoteNeedsNoDaemonAndNamesTheChosenKnobs) {
   TempDir dir;
   const CommandResult quoted =

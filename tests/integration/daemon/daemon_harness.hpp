@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <google/protobuf/util/json_util.h>
+#include <gtest/gtest.h>
+
 #include "meniscus/bus/client.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/v1/scene.pb.h"
@@ -70,6 +73,16 @@ std::string tiny_scene_path();
 
 // The whole file as bytes; empty when it cannot be read (the test's expectation then fails).
 std::string read_text(const std::filesystem::path& path);
+
+// A CLI's --json output read back into its message; a parse failure fails the test.
+template <typename Message>
+Message parse(const std::string& json) {
+  Message message;
+  google::protobuf::util::JsonParseOptions options;
+  options.ignore_unknown_fields = false;
+  EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &message, options).ok()) << json;
+  return message;
+}
 
 // What run_scene gives locally for `scene` with one thread (as the daemon's workers run it).
 runner::RunResult run_locally(const v1::Scene& scene);
