@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -348,10 +349,15 @@ int run_acquire(const AcquireArgs& args) {
 
   // Without --follow the whole file is read and checked first: a bad file stores nothing.
   std::string bytes;
+  std::string file_sha256;
   std::optional<acquisition::Export> document;
   if (!args.follow) {
     bytes = experiment::read_file_bytes(args.file);
+    // The digest is taken while the file is parsed: both only read the bytes.
+    auto digest =
+        std::async(std::launch::async, [&bytes] { return experiment::sha256_hex(bytes); });
     document = acquisition::parse_export(bytes, args.file, parse);
+    file_sha256 = digest.get();
     for (const auto& issue : document->issues) {
       std::cerr << "meniscus acquire: " << issue.to_string(args.file) << "\n";
     }
@@ -377,7 +383,7 @@ int run_acquire(const AcquireArgs& args) {
     *open->mutable_sample() = sample;
     open->set_file(std::filesystem::path(args.file).filename().string());
     if (document) {
-      open->set_file_sha256(experiment::sha256_hex(bytes));
+      open->set_file_sha256(file_sha256);
       open->set_format(std::string(acquisition::to_string(document->format)));
       open->set_encoding(std::string(acquisition::to_string(document->encoding)));
     } else {

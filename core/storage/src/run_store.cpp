@@ -3,6 +3,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,7 @@ std::string join_original(const v1::RunSample& sample) {
   for (int i = 0; i < sample.original_size(); ++i) {
     if (i > 0) out += '\t';
     if (std::isfinite(sample.original(i))) {
-      fmt::format_to(std::back_inserter(out), "{}", sample.original(i));
+      fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), sample.original(i));
     }
   }
   return out;
