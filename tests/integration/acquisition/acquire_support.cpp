@@ -58,6 +58,16 @@ void expect_matches_truth(const v1::SteadyState& steady, const google::protobuf:
                        steady.reduced_pressure(), truth);
 }
 
+void expect_blocks_match_truth(const v1::GetRunSteadyReply& steady) {
+  const auto truth = truth_steps();
+  ASSERT_EQ(steady.blocks_size(), static_cast<int>(truth.size()));
+  for (int b = 0; b < steady.blocks_size(); ++b) {
+    SCOPED_TRACE(b);
+    ASSERT_TRUE(steady.blocks(b).has_steady()) << steady.blocks(b).note();
+    expect_matches_truth(steady.blocks(b).steady(), truth[b]);
+  }
+}
+
 CommandResult acquire(const Daemon& daemon, const std::filesystem::path& file,
                       const std::vector<std::string>& extra) {
   std::vector<std::string> args = {

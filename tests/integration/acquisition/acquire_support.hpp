@@ -27,6 +27,8 @@ std::vector<google::protobuf::Struct> truth_steps();
 void expect_matches_truth(double mu, double phi, double inertial, double pstar,
                           const google::protobuf::Struct& truth);
 void expect_matches_truth(const v1::SteadyState& steady, const google::protobuf::Struct& truth);
+// A run of the example log: one block per truth step, each with its steady state matching.
+void expect_blocks_match_truth(const v1::GetRunSteadyReply& steady);
 
 // `meniscus acquire FILE --cell --sample --api --outbox` (outbox beside the file) plus `extra`.
 CommandResult acquire(const Daemon& daemon, const std::filesystem::path& file,

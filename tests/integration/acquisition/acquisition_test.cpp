@@ -166,13 +166,7 @@ TEST(AcquisitionIntegration, KilledDaemonDuringAPipelinedAcquisitionLosesAndDupl
   // Every block analysed once complete, whatever the kill cut: the truth's steady states.
   bus::Client client(daemon.client_options());
   const auto steady = run_steady(client, std::stoull(result.out));
-  const auto truth = truth_steps();
-  ASSERT_EQ(steady.blocks_size(), static_cast<int>(truth.size()));
-  for (int b = 0; b < steady.blocks_size(); ++b) {
-    SCOPED_TRACE(b);
-    ASSERT_TRUE(steady.blocks(b).has_steady()) << steady.blocks(b).note();
-    expect_matches_truth(steady.blocks(b).steady(), truth[b]);
-  }
+  expect_blocks_match_truth(steady);
 }
 
 }  // namespace

@@ -150,13 +150,7 @@ TEST(AcquisitionBadInputs, NaNAndEmptyCellsAreNamedAndTheirPointsSkipped) {
   EXPECT_EQ(
       count(daemon.db_path(), "SELECT COUNT(*) FROM raw_samples WHERE source_line IN (15, 16)"), 0);
   EXPECT_EQ(count(daemon.db_path(), "SELECT COUNT(*) FROM derived_samples"), 1001);
-  const auto truth = truth_steps();
-  ASSERT_EQ(steady.blocks_size(), static_cast<int>(truth.size()));
-  for (int b = 0; b < steady.blocks_size(); ++b) {
-    SCOPED_TRACE(b);
-    ASSERT_TRUE(steady.blocks(b).has_steady()) << steady.blocks(b).note();
-    expect_matches_truth(steady.blocks(b).steady(), truth[b]);
-  }
+  expect_blocks_match_truth(steady);
   expect_daemon_answers(daemon);
 }
 
