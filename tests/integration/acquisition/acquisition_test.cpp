@@ -117,24 +117,34 @@ void expect_every_point_once(const Daemon& daemon) {
       count(daemon.db_path(), "SELECT COUNT(*) FROM experiment_runs WHERE status = 'finished'"), 1);
 }
 
+// Runs acquire (with `extra` options) on the example log, kills the daemon once samples arrive,
+// keeps it down for 2 s and restarts it; returns acquire's result once it has finished.
+CommandResult acquire_through_a_kill(Daemon& daemon, const TempDir& dir,
+                                     const std::vector<std::string>& extra) {
+  CommandResult result;
+  std::vector<std::string> args = {
+      "acquire", kLog,    "--cell",     kCell,      "--sample",
+      kSample,   "--api", daemon.api(), "--outbox", (dir.path() / "outbox").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::thread acquire([&] { result = run_cli(args); });
+  const std::int64_t stored = kill_once_samples_arrive(daemon);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  daemon.start();
+  acquire.join();
+  EXPECT_GE(stored, 20) << "no samples arrived within 30 s";
+  EXPECT_LT(stored, 1003) << "the acquisition ended before the kill";
+  return result;
+}
+
 TEST(AcquisitionIntegration, KilledDaemonLosesAndDuplicatesNothing) {
   TempDir dir;
   Daemon daemon(dir.path());
   daemon.start();
   // About 500 s of log at 250x: two seconds of acquisition, small batches so that many are in
   // flight when the daemon dies.
-  CommandResult result;
-  std::thread acquire([&] {
-    result = run_cli({"acquire", kLog, "--cell", kCell, "--sample", kSample, "--api", daemon.api(),
-                      "--outbox", (dir.path() / "outbox").string(), "--speed", "250", "--timeout",
-                      "0.5", "--retry-for", "60"});
-  });
-  const std::int64_t stored = kill_once_samples_arrive(daemon);
-  ASSERT_GE(stored, 20) << "no samples arrived within 30 s";
-  ASSERT_LT(stored, 1003) << "the acquisition ended before the kill";
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  daemon.start();
-  acquire.join();
+  const CommandResult result = acquire_through_a_kill(
+      daemon, dir, {"--speed", "250", "--timeout", "0.5", "--retry-for", "60"});
+  ASSERT_FALSE(::testing::Test::HasFailure());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("retrying"), std::string::npos)
       << "the kill missed the acquisition; stderr: " << result.err;
@@ -147,18 +157,9 @@ TEST(AcquisitionIntegration, KilledDaemonDuringAPipelinedAcquisitionLosesAndDupl
   daemon.start();
   // As fast as the daemon acknowledges, three-sample batches, three in flight: batches are lost
   // in the daemon's socket and in its uncommitted transaction when it dies.
-  CommandResult result;
-  std::thread acquire([&] {
-    result = run_cli({"acquire", kLog, "--cell", kCell, "--sample", kSample, "--api", daemon.api(),
-                      "--outbox", (dir.path() / "outbox").string(), "--batch", "3", "--in-flight",
-                      "3", "--timeout", "0.5", "--retry-for", "60"});
-  });
-  const std::int64_t stored = kill_once_samples_arrive(daemon);
-  ASSERT_GE(stored, 20) << "no samples arrived within 30 s";
-  ASSERT_LT(stored, 1003) << "the acquisition ended before the kill";
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  daemon.start();
-  acquire.join();
+  const CommandResult result = acquire_through_a_kill(
+      daemon, dir, {"--batch", "3", "--in-flight", "3", "--timeout", "0.5", "--retry-for", "60"});
+  ASSERT_FALSE(::testing::Test::HasFailure());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("retrying from sample"), std::string::npos)
       << "the kill missed the acquisition; stderr: " << result.err;
