@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -18,6 +19,7 @@
 #include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/neighbor_list.hpp"
 #include "pair_force.hpp"
+#include "work_split.hpp"
 
 namespace meniscus::dem {
 
@@ -92,7 +94,7 @@ class ShearEngine final : public Engine {
   void load(const std::string& bytes) override;
 
  private:
-  static constexpr std::size_t kChunk = 128;  // rows per reduction chunk (fixed: determinism)
+  static constexpr std::size_t kChunk = 32;  // rows per reduction chunk (fixed: determinism)
 
   void step() {
     box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
@@ -166,10 +168,10 @@ class ShearEngine final : public Engine {
     box_.advance(dt_);
     const ShearBox& after = box_;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    // By the chunks of the pair loop: each thread keeps touching its own grains.
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
-    for (std::size_t c = 0; c < chunks; ++c) {
+    chunk_max_d2_.resize(chunks);
+    auto drift_chunk = [&](std::size_t c) {
       const std::size_t end = std::min(n, (c + 1) * kChunk);
+      double chunk_max = 0;
       for (std::size_t i = c * kChunk; i < end; ++i) {
         half_kick(i, k, before);
         Vec3& r = grains_.position[i];
@@ -177,9 +179,17 @@ class ShearEngine final : public Engine {
         r += du + before.affine_velocity(r) * dt_;
         after.wrap(r);
         displacement_[i] += du;
-        max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
+        chunk_max = std::max(chunk_max, displacement_[i].squaredNorm());
       }
+      chunk_max_d2_[c] = chunk_max;
+    };
+    // By the grains' split of the gather: each thread keeps touching the grains it closed.
+    if (threads_ == 1) {
+      for (std::size_t c = 0; c < chunks; ++c) drift_chunk(c);
+    } else {
+      run_parts(grain_split_, false, drift_chunk);
     }
+    for (double d2 : chunk_max_d2_) max_d2 = std::max(max_d2, d2);
     max_displacement_ = std::sqrt(max_d2);
     affine_since_build_ +=
         (std::abs(box_.shear_rate) + box_.strain_rate.cwiseAbs().maxCoeff()) * dt_;
@@ -217,7 +227,37 @@ class ShearEngine final : public Engine {
     }
   }
 
+  // fn(chunk) for every chunk of `split`, each part on its own thread; with `timed`, the parts'
+  // times move the split's bounds (the results do not depend on them).
+  template <class ChunkFn>
+  void run_parts(WorkSplit& split, bool timed, ChunkFn&& fn) {
+#pragma omp parallel num_threads(threads_)
+    {
+      const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+      for (std::size_t p = static_cast<std::size_t>(omp_get_thread_num()); p < split.parts();
+           p += team) {
+        const auto start = std::chrono::steady_clock::now();
+        for (std::size_t c = split.begin(p); c < split.end(p); ++c) fn(c);
+        if (timed)
+          split.record(
+              p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
+    }
+    if (timed) split.rebalance();
+  }
+
   void rebuild();
+  // The per-pair outputs and the threads' shares of the pairs follow the list.
+  // The splits start from equal pairs and equal grains, then follow the measured times.
+  void after_list_changed() {
+    if (threads_ == 1) return;
+    output_.assign(list_.pairs(), PairOutput<E>{});
+    if (pair_split_.parts() == 0) {
+      pair_split_ = WorkSplit(split_chunks_by_pairs(list_, kChunk, threads_));
+      grain_split_ =
+          WorkSplit(equal_chunk_bounds((grains_.size() + kChunk - 1) / kChunk, threads_));
+    }
+  }
   // Forces and torques of the current positions; with `closing`, each chunk's closing half kick
   // follows in the same pass (the kick of a grain needs only its own force).
   void compute_forces(bool closing);
@@ -246,6 +286,9 @@ class ShearEngine final : public Engine {
   PairList list_;
   std::vector<PairHistory<E>> history_;
   std::vector<PairOutput<E>> output_;
+  WorkSplit pair_split_;   // each thread's chunks in the pair loop (threads > 1)
+  WorkSplit grain_split_;  // each thread's chunks in the gather and the drift (threads > 1)
+  std::vector<double> chunk_max_d2_;  // per chunk: largest squared displacement since the build
   std::vector<PairTally> tallies_;
   std::vector<Tensor3> kinetic_;    // per chunk, from the closing kick
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
@@ -302,7 +345,7 @@ void ShearEngine<E>::rebuild() {
   }
   list_ = std::move(next);
   history_ = std::move(carried);
-  if (threads_ > 1) output_.assign(list_.pairs(), PairOutput<E>{});
+  after_list_changed();
   std::fill(displacement_.begin(), displacement_.end(), Vec3::Zero());
   max_displacement_ = 0;
   affine_since_build_ = 0;
@@ -321,8 +364,7 @@ void ShearEngine<E>::pair_loop(bool closing) {
     std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
     if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
   }
-#pragma omp parallel for schedule(static) num_threads(kDirect ? 1 : threads_)
-  for (std::size_t c = 0; c < chunks; ++c) {
+  auto evaluate_chunk = [&](std::size_t c) {
     PairTally tally;
     PairOutput<E> local;
     const std::size_t end = std::min(n, (c + 1) * kChunk);
@@ -369,6 +411,11 @@ void ShearEngine<E>::pair_loop(bool closing) {
       }
     }
     tallies_[c] = tally;
+  };
+  if constexpr (kDirect) {
+    for (std::size_t c = 0; c < chunks; ++c) evaluate_chunk(c);
+  } else {
+    run_parts(pair_split_, true, evaluate_chunk);
   }
   if constexpr (kDirect) {
     for (std::size_t c = 0; c < chunks; ++c) {
@@ -383,8 +430,7 @@ void ShearEngine<E>::pair_loop(bool closing) {
   } else {
     // Gather: the pairs where the grain is second (they come from earlier rows), then its own
     // row; the order in which the direct loop meets them, so both give the same bits.
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::size_t c = 0; c < chunks; ++c) {
+    run_parts(grain_split_, true, [&](std::size_t c) {
       const std::size_t end = std::min(n, (c + 1) * kChunk);
       for (std::size_t i = c * kChunk; i < end; ++i) {
         Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
@@ -403,7 +449,7 @@ void ShearEngine<E>::pair_loop(bool closing) {
         grains_.torque[i] = -grains_.radius[i] * arm + roll;
       }
       if (closing) close_chunk(c, kick);
-    }
+    });
   }
 }
 
@@ -626,7 +672,7 @@ void ShearEngine<E>::load(const std::string& bytes) {
   displacement_.resize(grains_.size(), Vec3::Zero());
   lever_.assign(grains_.size(), Vec3::Zero());
   if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
-  if (threads_ > 1) output_.assign(list_.pairs(), PairOutput<E>{});
+  after_list_changed();
 }
 
 }  // namespace meniscus::dem

@@ -11,6 +11,7 @@ meniscus_add_test(NAME dem_tests LABEL unit
     scene_validation_test.cpp
     capillary_test.cpp
     measurement_test.cpp
+    work_split_test.cpp
   LIBS meniscus::dem meniscus::scene meniscus::runner
   TIMEOUT 300)
 # White-box tests of the pair law include the engine's private headers.

@@ -1,0 +1,74 @@
+#pragma once
+// How a parallel phase of the step is shared between threads: consecutive ranges of chunks, one
+// per thread, whose bounds follow the measured times. Equal counts of grains or pairs are not equal
+// work: the threads that read what another core has just written (positions near their range's
+// edges, pair outputs across the periodic boundary) wait on those cache lines. The results do not
+// depend on the bounds (every chunk's sums are made in a fixed order), only the speed does.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace meniscus::dem {
+
+class WorkSplit {
+ public:
+  WorkSplit() = default;
+  // `bounds`: part t owns chunks [bounds[t], bounds[t + 1]); bounds.front() == 0, back() == chunks.
+  explicit WorkSplit(std::vector<std::size_t> bounds)
+      : bounds_(std::move(bounds)), seconds_(parts(), 0.0) {}
+
+  std::size_t parts() const { return bounds_.empty() ? 0 : bounds_.size() - 1; }
+  std::size_t begin(std::size_t part) const { return bounds_[part]; }
+  std::size_t end(std::size_t part) const { return bounds_[part + 1]; }
+  const std::vector<std::size_t>& bounds() const { return bounds_; }
+
+  // Each part's time for its chunks this step (written by its own thread).
+  void record(std::size_t part, double seconds) { seconds_[part] = seconds; }
+
+  // After the phase: smooth the times (the VM's hiccups last a step or two) and move each bound
+  // by one chunk towards the slower neighbour's side when the imbalance exceeds one chunk's time.
+  void rebalance() {
+    if (parts() < 2) return;
+    if (smoothed_.empty()) smoothed_ = seconds_;
+    for (std::size_t t = 0; t < parts(); ++t)
+      smoothed_[t] += kSmoothing * (seconds_[t] - smoothed_[t]);
+    for (std::size_t t = 1; t < parts(); ++t) {
+      const std::size_t left = end(t - 1) - begin(t - 1), right = end(t) - begin(t);
+      if (left == 0 || right == 0) continue;
+      const double per_chunk = 0.5 * (smoothed_[t - 1] / static_cast<double>(left) +
+                                      smoothed_[t] / static_cast<double>(right));
+      const double excess = smoothed_[t - 1] - smoothed_[t];
+      if (excess > per_chunk && left > 1) {
+        --bounds_[t];
+        shift(t - 1, t, per_chunk);
+      } else if (-excess > per_chunk && right > 1) {
+        ++bounds_[t];
+        shift(t, t - 1, per_chunk);
+      }
+    }
+  }
+
+ private:
+  static constexpr double kSmoothing = 0.05;  // ~20 steps of memory
+
+  // The moved chunk's time goes with it, so the next step does not move the bound again before
+  // the new times come in.
+  void shift(std::size_t from, std::size_t to, double seconds) {
+    smoothed_[from] -= seconds;
+    smoothed_[to] += seconds;
+  }
+
+  std::vector<std::size_t> bounds_;
+  std::vector<double> seconds_;
+  std::vector<double> smoothed_;
+};
+
+// Bounds giving each of `parts` an equal number of chunks (the start of an adaptive split).
+inline std::vector<std::size_t> equal_chunk_bounds(std::size_t chunks, int parts) {
+  const std::size_t count = static_cast<std::size_t>(std::max(parts, 1));
+  std::vector<std::size_t> bounds(count + 1);
+  for (std::size_t t = 0; t <= count; ++t) bounds[t] = chunks * t / count;
+  return bounds;
+}
+
+}  // namespace meniscus::dem
