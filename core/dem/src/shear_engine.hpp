@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cell_controller.hpp"
+#include "contact_batch.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/dem/binary_io.hpp"
 #include "meniscus/dem/engine.hpp"
@@ -263,6 +264,13 @@ class ShearEngine final : public Engine {
   void compute_forces(bool closing);
   template <bool kDirect>
   void pair_loop(bool closing);
+  // The plain dry law evaluates its contacts in batches (contact_batch.hpp); the effects keep
+  // the one-pair evaluator.
+  static constexpr bool kBatched = E == EffectSet{};
+  template <bool kDirect>
+  void batched_chunk(std::size_t c);
+  template <bool kDirect>
+  void flush_batch(ContactBatch& batch, PairTally& tally);
   void control();
   void check_finite() const;
 
@@ -365,6 +373,10 @@ void ShearEngine<E>::pair_loop(bool closing) {
     if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
   }
   auto evaluate_chunk = [&](std::size_t c) {
+    if constexpr (kBatched) {
+      batched_chunk<kDirect>(c);
+      return;
+    }
     PairTally tally;
     PairOutput<E> local;
     const std::size_t end = std::min(n, (c + 1) * kChunk);
@@ -451,6 +463,88 @@ void ShearEngine<E>::pair_loop(bool closing) {
       if (closing) close_chunk(c, kick);
     });
   }
+}
+
+// The pairs of one chunk: the apart ones settled at once, the touching ones gathered into batches
+// whose results are applied in pair order (the order of the one-pair loop: the same sums).
+template <EffectSet E>
+template <bool kDirect>
+void ShearEngine<E>::batched_chunk(std::size_t c) {
+  PairTally tally;
+  ContactBatch batch;
+  const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+  for (std::size_t i = c * kChunk; i < end; ++i) {
+    const Vec3 r_i = grains_.position[i];
+    const double radius_i = grains_.radius[i];
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+      const double radius_j = grains_.radius[j];
+      const double contact = radius_i + radius_j;
+      if (!(d.squaredNorm() < contact * contact)) {
+        PairHistory<E>& h = history_[k];
+        if (h.tangential_stiffness != 0) h = PairHistory<E>{};
+        if constexpr (!kDirect) output_[k] = PairOutput<E>{};
+        continue;
+      }
+      const std::size_t m = batch.size++;
+      batch.pair[m] = k;
+      batch.row[m] = static_cast<std::uint32_t>(i);
+      batch.col[m] = j;
+      batch.dx[m] = d.x();
+      batch.dy[m] = d.y();
+      batch.dz[m] = d.z();
+      batch.radius_i[m] = radius_i;
+      batch.radius_j[m] = radius_j;
+      batch.mass_i[m] = grains_.mass[i];
+      batch.mass_j[m] = grains_.mass[j];
+      const Vec3 v = grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+      batch.vx[m] = v.x();
+      batch.vy[m] = v.y();
+      batch.vz[m] = v.z();
+      const Vec3 w =
+          radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j];
+      batch.wx[m] = w.x();
+      batch.wy[m] = w.y();
+      batch.wz[m] = w.z();
+      const PairHistory<E>& h = history_[k];
+      batch.ftx[m] = h.tangential_force.x();
+      batch.fty[m] = h.tangential_force.y();
+      batch.ftz[m] = h.tangential_force.z();
+      batch.stiffness[m] = h.tangential_stiffness;
+      if (batch.full()) flush_batch<kDirect>(batch, tally);
+    }
+  }
+  flush_batch<kDirect>(batch, tally);
+  tallies_[c] = tally;
+}
+
+template <EffectSet E>
+template <bool kDirect>
+void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally) {
+  batch.evaluate(constants_);
+  for (std::size_t m = 0; m < batch.size; ++m) {
+    const std::uint32_t k = batch.pair[m], i = batch.row[m], j = batch.col[m];
+    PairHistory<E>& h = history_[k];
+    h.tangential_force = Vec3(batch.ftx[m], batch.fty[m], batch.ftz[m]);
+    h.tangential_stiffness = batch.stiffness[m];
+    const Vec3 force(batch.fx[m], batch.fy[m], batch.fz[m]);
+    const Vec3 lever(batch.lx[m], batch.ly[m], batch.lz[m]);
+    tally.contact_stress.add_outer(force, Vec3(batch.dx[m], batch.dy[m], batch.dz[m]));
+    const double overlap = batch.overlap[m];
+    if (overlap > tally.max_overlap) tally.max_overlap = overlap;
+    if (overlap > batch.radius_i[m] || overlap > batch.radius_j[m]) tally.overlap_too_large = true;
+    if constexpr (kDirect) {
+      grains_.force[i] += force;
+      grains_.force[j] -= force;
+      lever_[i] += lever;
+      lever_[j] += lever;
+    } else {
+      output_[k].force = force;
+      output_[k].normal_cross_tangential = lever;
+    }
+  }
+  batch.size = 0;
 }
 
 template <EffectSet E>
