@@ -18,14 +18,18 @@ v1::CostAndErrorModel default_model() {
   m.set_source(
       "Meniscus defaults of 2026-12-13 (docs/accuracy.md): the accuracy study of that day on the "
       "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-4000, strain 3-10, "
-      "f 0.02-0.2, kappa 1e3 to real) and the quick scenes");
-  // CPU per particle-step: the studies' fits 1.49-1.62e-7 s (N = 500-2000; ~1.9e-7 at N = 4000,
-  // where the cell no longer fits in cache). Effect factors from bench/bench_engine's effect
-  // table and wet-quick.json; the preparations took ~12 t_i.
-  m.set_cpu_s_per_particle_step(1.5e-7);
-  m.set_capillary_cost_factor(1.3);
+      "f 0.02-0.2, kappa 1e3 to real) and the quick scenes; dry CPU cost rescaled for the "
+      "vectorised dry contact law of that evening");
+  // CPU per particle-step: the studies' fits gave 1.49-1.62e-7 s (N = 500-2000; ~1.9e-7 at
+  // N = 4000, where the cell no longer fits in cache) with the engine of that afternoon. Since
+  // the evening the dry law runs vectorised (contact_batch.hpp), 1.7x faster in bench_engine at
+  // the same state, and dry-quick.json measured 0.54x the old quote: 0.85e-7. The effects keep
+  // the one-pair evaluator, so their factors grew by the same 1.5 / 0.85 (the wet quotes are
+  // unchanged: 0.85e-7 x 2.3 = 1.5e-7 x 1.3). Preparations took ~12 t_i.
+  m.set_cpu_s_per_particle_step(0.85e-7);
+  m.set_capillary_cost_factor(2.3);
   m.set_viscous_bridge_cost_factor(1.07);
-  m.set_rolling_resistance_cost_factor(1.4);
+  m.set_rolling_resistance_cost_factor(2.5);
   m.set_preparation_inertial_times(12);
   m.set_transient_strain(1.0);
   // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff): 0.42-0.63 in
