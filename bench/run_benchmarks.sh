@@ -8,6 +8,8 @@ build=${1:-build}
 bin="$build/bench/bench_engine"
 [[ -x $bin ]] || { echo "no $bin: build first (bash deploy/build.sh)"; exit 1; }
 csv=docs/bench_engine.csv  # the raw numbers, kept beside the tables
+# The warmed-up boxes are kept for the run (bench/sheared_box.cpp): the LAMMPS rounds reuse them.
+export MENISCUS_BENCH_CACHE=${MENISCUS_BENCH_CACHE:-$(mktemp -d)}
 mkdir -p docs
 # Three repetitions in random interleaving: a shared or virtual machine drifts, the median of
 # interleaved repetitions is what one can compare.
@@ -46,16 +48,23 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 
 lammps_line="LAMMPS not installed here (apt-get install lammps), no side-by-side run."
 if command -v lmp >/dev/null; then
-  lammps_rates=()
-  lammps_contacts=()
-  for _ in 1 2 3; do
+  # Alternate LAMMPS and Meniscus (N = 4000, one thread) five times: the VM drifts by 10-25 %
+  # over minutes, so each pair of runs shares its moment and the ratio of their medians compares
+  # the codes, not the moments.
+  lammps_rates=(); lammps_contacts=(); meniscus_rates=()
+  for _ in 1 2 3 4 5; do
     out=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
     lammps_rates+=("$(sed -E 's/.*: ([0-9.e+]+) particle-steps\/s.*/\1/' <<< "$out")")
     lammps_contacts+=("$(sed -E 's/.*contacts x2\/particle ([0-9.na]+).*/\1/' <<< "$out")")
+    meniscus_rates+=("$("$bin" --benchmark_filter='^dry/N:4000/threads:1/' --benchmark_format=csv 2>/dev/null |
+      awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
+               { printf "%.4g", $(col["particle_steps_per_s"]) }')")
   done
-  lammps_rate=$(printf '%s\n' "${lammps_rates[@]}" | sort -g | sed -n 2p)
-  meniscus_4000=$(rate 'dry/N:4000/threads:1/')
-  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, three runs: ${lammps_rates[*]} particle-steps/s, median $lammps_rate; contacts x2 per particle ${lammps_contacts[*]} (Meniscus: $(table '^"?dry/N:4000/threads:1/' | awk -F'|' '{gsub(/ /, "", $7); print $7}')). Both sheared to a strain of 1 before the timed steps. Meniscus median $meniscus_4000. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (target 2)."
+  median() { printf '%s\n' "$@" | sort -g | sed -n 3p; }
+  lammps_rate=$(median "${lammps_rates[@]}")
+  meniscus_4000=$(median "${meniscus_rates[@]}")
+  paired=$(for k in 0 1 2 3 4; do ratio "${meniscus_rates[$k]}" "${lammps_rates[$k]}"; echo; done | tr '\n' ' ')
+  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, five runs alternating with five of Meniscus (bench_engine dry/N:4000/threads:1): LAMMPS ${lammps_rates[*]} particle-steps/s (median $lammps_rate; contacts x2 per particle ${lammps_contacts[*]}), Meniscus ${meniscus_rates[*]} (median $meniscus_4000; contacts x2 per particle $(table '^"?dry/N:4000/threads:1/' | awk -F'|' '{gsub(/ /, "", $7); print $7}')). Ratios of each pair: $paired. Both sheared to a strain of 1 before the timed steps. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (ratio of the medians; target 2)."
 fi
 
 speedups=""
@@ -63,7 +72,11 @@ for n in 1000 4000 16000 64000; do
   speedups+="N = $n: $(ratio "$(rate "dry/N:$n/threads:2/")" "$(rate "dry/N:$n/threads:1/")"); "
 done
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
-flat=$(printf '%s\n' $one_thread | sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.1f", 100 * (hi / lo - 1) }')
+# Flatness: each size's cost per particle-step against the mean cost of the four sizes.
+flat=$(printf '%s\n' $one_thread | awk '{ cost[NR] = 1 / $1; sum += cost[NR] }
+  END { mean = sum / NR; for (k = 1; k <= NR; ++k) { dev = 100 * (cost[k] / mean - 1); if (dev < 0) dev = -dev; if (dev > worst) worst = dev }
+        printf "%.1f", worst }')
+spread=$(printf '%s\n' $one_thread | sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.1f", 100 * (hi / lo - 1) }')
 dry=$(rate 'effects/effects:0/')
 selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')")
 
@@ -85,7 +98,7 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo
   echo "- Two threads over one (target >= 1.8): $speedups"
   echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %): the"
-  echo "  fastest and slowest size differ by $flat %."
+  echo "  farthest size lies $flat % from the four sizes' mean cost (fastest and slowest differ by $spread %)."
   echo
   echo "## Side by side with LAMMPS"
   echo
