@@ -2,8 +2,9 @@
 // The engine, instantiated once per supported effect combination (engine_table.cpp).
 // Integrator: velocity Verlet on the fluctuations u with the g-SLLOD term (du/dt = F/m - G u, so
 // that the full velocity u + G r obeys Newton), forces evaluated with the half-step velocity.
-// Forces: pair loop over the half Verlet list writing one slot per pair (no write conflicts),
-// then a gather per grain in list order: the same sums in the same order for any thread count.
+// Forces: pair loop over the half Verlet list; on one thread Newton's third law at once, on
+// several one slot per pair (no write conflicts) then a gather per grain in list order: the same
+// sums in the same order for any thread count. The plain dry law goes through ContactBatch.
 #include <omp.h>
 
 #include <algorithm>
