@@ -17,7 +17,7 @@ v1::CostAndErrorModel default_model() {
   v1::CostAndErrorModel m;
   m.set_source(
       "Meniscus defaults of 2026-12-13 (docs/accuracy.md): the accuracy study of that day on the "
-      "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-4000, strain 3-10, "
+      "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-8000, strain 3-10, "
       "f 0.02-0.2, kappa 1e3 to real) and the quick scenes; dry CPU cost rescaled for the "
       "vectorised dry contact law of that evening");
   // CPU per particle-step: the studies' fits gave 1.49-1.62e-7 s (N = 500-2000; ~1.9e-7 at
