@@ -16,11 +16,12 @@ mkdir -p docs
 "$bin" --benchmark_format=csv --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
   > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
 
-# rate NAME-REGEX: the median particle-steps/s of the benchmark whose name matches.
+# rate NAME-REGEX [CSV] [ROW-REGEX]: the particle-steps/s of the benchmark whose name matches,
+# from the row matching ROW-REGEX (default: the median of the repetitions) of CSV (default: $csv).
 rate() {
-  awk -F, -v filter="$1" '
+  awk -F, -v filter="$1" -v row="${3:-_median\"?$}" '
     NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
-    $1 ~ filter && $1 ~ /_median"?$/ { print $(col["particle_steps_per_s"]); exit }' "$csv"
+    $1 ~ filter && $1 ~ row { print $(col["particle_steps_per_s"]); exit }' "${2:-$csv}"
 }
 
 table() {  # $1: name filter (regex); one row per benchmark: median and spread of 3 repetitions
@@ -56,10 +57,10 @@ if command -v lmp >/dev/null; then
     out=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
     lammps_rates+=("$(sed -E 's/.*: ([0-9.e+]+) particle-steps\/s.*/\1/' <<< "$out")")
     lammps_contacts+=("$(sed -E 's/.*contacts x2\/particle ([0-9.na]+).*/\1/' <<< "$out")")
-    meniscus_rates+=("$("$bin" --benchmark_filter='^dry/N:4000/threads:1/' --benchmark_format=csv 2>/dev/null |
-      awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
-               { printf "%.4g", $(col["particle_steps_per_s"]) }')")
+    "$bin" --benchmark_filter='^dry/N:4000/threads:1/' --benchmark_format=csv > "$csv.one" 2>/dev/null
+    meniscus_rates+=("$(printf '%.4g' "$(rate 'dry/N:4000/threads:1/' "$csv.one" '.')")")
   done
+  rm -f "$csv.one"
   median() { printf '%s\n' "$@" | sort -g | sed -n 3p; }
   lammps_rate=$(median "${lammps_rates[@]}")
   meniscus_4000=$(median "${meniscus_rates[@]}")

@@ -29,6 +29,34 @@ struct ContactBatch {
 
   bool full() const { return size == kCapacity; }
 
+  // Appends touching pair k = (i, j): d = r_i - r_j, v = u_i - u_j + G d, w = r_i w_i + r_j w_j,
+  // and its Mindlin spring (force and previous stiffness).
+  void add(std::uint32_t k, std::uint32_t i, std::uint32_t j, const Vec3& d, double r_i, double r_j,
+           double m_i, double m_j, const Vec3& v, const Vec3& w, const Vec3& spring,
+           double spring_stiffness) {
+    const std::size_t m = size++;
+    pair[m] = k;
+    row[m] = i;
+    col[m] = j;
+    dx[m] = d.x();
+    dy[m] = d.y();
+    dz[m] = d.z();
+    radius_i[m] = r_i;
+    radius_j[m] = r_j;
+    mass_i[m] = m_i;
+    mass_j[m] = m_j;
+    vx[m] = v.x();
+    vy[m] = v.y();
+    vz[m] = v.z();
+    wx[m] = w.x();
+    wy[m] = w.y();
+    wz[m] = w.z();
+    ftx[m] = spring.x();
+    fty[m] = spring.y();
+    ftz[m] = spring.z();
+    stiffness[m] = spring_stiffness;
+  }
+
   void evaluate(const PairConstants& k) {
     const double two_e = 2.0 * k.effective_modulus;
     const std::size_t count = size;

@@ -17,29 +17,6 @@ std::int64_t PairList::find(std::uint32_t i, std::uint32_t j) const {
   return it - neighbor.begin();
 }
 
-std::vector<std::size_t> split_chunks_by_pairs(const PairList& list, std::size_t chunk_rows,
-                                               int parts) {
-  const std::size_t n = list.grains();
-  const std::size_t chunks = (n + chunk_rows - 1) / chunk_rows;
-  const std::size_t count = static_cast<std::size_t>(std::max(parts, 1));
-  std::vector<std::size_t> bounds(count + 1, chunks);
-  bounds[0] = 0;
-  const double total = static_cast<double>(list.pairs());
-  std::size_t c = 0;
-  for (std::size_t t = 1; t < count; ++t) {
-    // The first chunk boundary at or past t/parts of the pairs, moved back by one chunk when
-    // that lands nearer the ideal share.
-    const double target = total * static_cast<double>(t) / static_cast<double>(count);
-    auto pairs_before = [&](std::size_t chunk) {
-      return static_cast<double>(list.row_start[std::min(n, chunk * chunk_rows)]);
-    };
-    while (c < chunks && pairs_before(c) < target) ++c;
-    if (c > bounds[t - 1] && target - pairs_before(c - 1) < pairs_before(c) - target) --c;
-    bounds[t] = std::max(c, bounds[t - 1]);
-  }
-  return bounds;
-}
-
 int CellGrid::index_of(const Vec3& r) const {
   auto clampi = [](int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); };
   const int cx = clampi(static_cast<int>(r.x() / cell_size.x()), nx);

@@ -186,9 +186,7 @@ template <EffectSet E, typename V>
     out.rolling_torque = m_r;
   }
 
-  tally.contact_stress.add_outer(out.force, d);
-  if (overlap > tally.max_overlap) tally.max_overlap = overlap;
-  if (overlap > g.radius_i || overlap > g.radius_j) tally.overlap_too_large = true;
+  tally.add_contact(out.force, d, overlap, g.radius_i, g.radius_j);
   return true;
 }
 

@@ -23,7 +23,7 @@ constexpr auto zero_vector_or_nothing() {
 
 template <EffectSet E>
 struct PairHistory {
-  Vec3 tangential_force{0, 0, 0};  // elastic Mindlin force on the row grain [N]
+  Vec3 tangential_force{0, 0, 0};   // elastic Mindlin force on the row grain [N]
   double tangential_stiffness = 0;  // k_t at the previous step [N/m]
   [[no_unique_address]] std::conditional_t<E.rolling_resistance, Vec3, Nothing> rolling_torque =
       zero_vector_or_nothing<E.rolling_resistance>();
@@ -53,6 +53,15 @@ struct PairTally {
   double max_overlap = 0;  // [m]
   bool overlap_too_large = false;
   double dissipated_j = 0;  // this step's dissipation (energy audit only) [J]
+
+  // A contact's share: its force on the row grain at separation d, and its overlap (an overlap
+  // beyond either radius means the time step is too large for the state).
+  void add_contact(const Vec3& force, const Vec3& d, double overlap, double radius_i,
+                   double radius_j) {
+    contact_stress.add_outer(force, d);
+    if (overlap > max_overlap) max_overlap = overlap;
+    if (overlap > radius_i || overlap > radius_j) overlap_too_large = true;
+  }
 };
 
 }  // namespace meniscus::dem

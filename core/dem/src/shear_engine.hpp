@@ -255,7 +255,7 @@ class ShearEngine final : public Engine {
     if (threads_ == 1) return;
     output_.assign(list_.pairs(), PairOutput<E>{});
     if (pair_split_.parts() == 0) {
-      pair_split_ = WorkSplit(split_chunks_by_pairs(list_, kChunk, threads_));
+      pair_split_ = WorkSplit(split_chunks_by_pairs(list_.row_start, kChunk, threads_));
       grain_split_ =
           WorkSplit(equal_chunk_bounds((grains_.size() + kChunk - 1) / kChunk, threads_));
     }
@@ -265,9 +265,11 @@ class ShearEngine final : public Engine {
   void compute_forces(bool closing);
   template <bool kDirect>
   void pair_loop(bool closing);
-  // The plain dry law evaluates its contacts in batches (contact_batch.hpp); the effects keep
-  // the one-pair evaluator.
+  // The pairs of one chunk: the plain dry law evaluates its contacts in batches
+  // (contact_batch.hpp), the effects keep the one-pair evaluator.
   static constexpr bool kBatched = E == EffectSet{};
+  template <bool kDirect>
+  void scalar_chunk(std::size_t c);
   template <bool kDirect>
   void batched_chunk(std::size_t c);
   template <bool kDirect>
@@ -376,54 +378,9 @@ void ShearEngine<E>::pair_loop(bool closing) {
   auto evaluate_chunk = [&](std::size_t c) {
     if constexpr (kBatched) {
       batched_chunk<kDirect>(c);
-      return;
+    } else {
+      scalar_chunk<kDirect>(c);
     }
-    PairTally tally;
-    PairOutput<E> local;
-    const std::size_t end = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i) {
-      const Vec3 r_i = grains_.position[i];
-      const Vec3 u_i = grains_.velocity[i];
-      const Vec3 w_i = grains_.angular_velocity[i];
-      const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
-      // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
-      [[maybe_unused]] Vec3 force_i, lever_i, rolling_i;
-      if constexpr (kDirect) {
-        force_i = grains_.force[i];
-        lever_i = lever_[i];
-        if constexpr (E.rolling_resistance) rolling_i = rolling_[i];
-      }
-      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        const std::uint32_t j = list_.neighbor[k];
-        const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
-        // Computed only for interacting pairs. The explicit Vec3 return type matters: with a
-        // deduced one the lambda would return an Eigen expression over a dead temporary.
-        const auto v_rel = [&]() -> Vec3 {
-          return u_i - grains_.velocity[j] + box_.affine_velocity(d);
-        };
-        PairOutput<E>& out = kDirect ? local : output_[k];
-        const bool interacting =
-            evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
-                             v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
-        if (kDirect && interacting) {
-          // One thread: Newton's third law applied at once, in the same order as the gather.
-          force_i += out.force;
-          grains_.force[j] -= out.force;
-          lever_i += out.normal_cross_tangential;
-          lever_[j] += out.normal_cross_tangential;
-          if constexpr (E.rolling_resistance) {
-            rolling_i += out.rolling_torque;
-            rolling_[j] -= out.rolling_torque;
-          }
-        }
-      }
-      if constexpr (kDirect) {
-        grains_.force[i] = force_i;
-        lever_[i] = lever_i;
-        if constexpr (E.rolling_resistance) rolling_[i] = rolling_i;
-      }
-    }
-    tallies_[c] = tally;
   };
   if constexpr (kDirect) {
     for (std::size_t c = 0; c < chunks; ++c) evaluate_chunk(c);
@@ -466,6 +423,58 @@ void ShearEngine<E>::pair_loop(bool closing) {
   }
 }
 
+// The pairs of one chunk through the one-pair evaluator (the effects).
+template <EffectSet E>
+template <bool kDirect>
+void ShearEngine<E>::scalar_chunk(std::size_t c) {
+  PairTally tally;
+  PairOutput<E> local;
+  const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+  for (std::size_t i = c * kChunk; i < end; ++i) {
+    const Vec3 r_i = grains_.position[i];
+    const Vec3 u_i = grains_.velocity[i];
+    const Vec3 w_i = grains_.angular_velocity[i];
+    const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
+    // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
+    [[maybe_unused]] Vec3 force_i, lever_i, rolling_i;
+    if constexpr (kDirect) {
+      force_i = grains_.force[i];
+      lever_i = lever_[i];
+      if constexpr (E.rolling_resistance) rolling_i = rolling_[i];
+    }
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+      // Computed only for interacting pairs. The explicit Vec3 return type matters: with a
+      // deduced one the lambda would return an Eigen expression over a dead temporary.
+      const auto v_rel = [&]() -> Vec3 {
+        return u_i - grains_.velocity[j] + box_.affine_velocity(d);
+      };
+      PairOutput<E>& out = kDirect ? local : output_[k];
+      const bool interacting =
+          evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
+                           v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
+      if (kDirect && interacting) {
+        // One thread: Newton's third law applied at once, in the same order as the gather.
+        force_i += out.force;
+        grains_.force[j] -= out.force;
+        lever_i += out.normal_cross_tangential;
+        lever_[j] += out.normal_cross_tangential;
+        if constexpr (E.rolling_resistance) {
+          rolling_i += out.rolling_torque;
+          rolling_[j] -= out.rolling_torque;
+        }
+      }
+    }
+    if constexpr (kDirect) {
+      grains_.force[i] = force_i;
+      lever_[i] = lever_i;
+      if constexpr (E.rolling_resistance) rolling_[i] = rolling_i;
+    }
+  }
+  tallies_[c] = tally;
+}
+
 // The pairs of one chunk: the apart ones settled at once, the touching ones gathered into batches
 // whose results are applied in pair order (the order of the one-pair loop: the same sums).
 template <EffectSet E>
@@ -488,31 +497,12 @@ void ShearEngine<E>::batched_chunk(std::size_t c) {
         if constexpr (!kDirect) output_[k] = PairOutput<E>{};
         continue;
       }
-      const std::size_t m = batch.size++;
-      batch.pair[m] = k;
-      batch.row[m] = static_cast<std::uint32_t>(i);
-      batch.col[m] = j;
-      batch.dx[m] = d.x();
-      batch.dy[m] = d.y();
-      batch.dz[m] = d.z();
-      batch.radius_i[m] = radius_i;
-      batch.radius_j[m] = radius_j;
-      batch.mass_i[m] = grains_.mass[i];
-      batch.mass_j[m] = grains_.mass[j];
-      const Vec3 v = grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
-      batch.vx[m] = v.x();
-      batch.vy[m] = v.y();
-      batch.vz[m] = v.z();
-      const Vec3 w =
-          radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j];
-      batch.wx[m] = w.x();
-      batch.wy[m] = w.y();
-      batch.wz[m] = w.z();
       const PairHistory<E>& h = history_[k];
-      batch.ftx[m] = h.tangential_force.x();
-      batch.fty[m] = h.tangential_force.y();
-      batch.ftz[m] = h.tangential_force.z();
-      batch.stiffness[m] = h.tangential_stiffness;
+      batch.add(k, static_cast<std::uint32_t>(i), j, d, radius_i, radius_j, grains_.mass[i],
+                grains_.mass[j],
+                grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d),
+                radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
+                h.tangential_force, h.tangential_stiffness);
       if (batch.full()) flush_batch<kDirect>(batch, tally);
     }
   }
@@ -531,10 +521,8 @@ void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally) {
     h.tangential_stiffness = batch.stiffness[m];
     const Vec3 force(batch.fx[m], batch.fy[m], batch.fz[m]);
     const Vec3 lever(batch.lx[m], batch.ly[m], batch.lz[m]);
-    tally.contact_stress.add_outer(force, Vec3(batch.dx[m], batch.dy[m], batch.dz[m]));
-    const double overlap = batch.overlap[m];
-    if (overlap > tally.max_overlap) tally.max_overlap = overlap;
-    if (overlap > batch.radius_i[m] || overlap > batch.radius_j[m]) tally.overlap_too_large = true;
+    tally.add_contact(force, Vec3(batch.dx[m], batch.dy[m], batch.dz[m]), batch.overlap[m],
+                      batch.radius_i[m], batch.radius_j[m]);
     if constexpr (kDirect) {
       grains_.force[i] += force;
       grains_.force[j] -= force;

@@ -6,6 +6,7 @@
 // depend on the bounds (every chunk's sums are made in a fixed order), only the speed does.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace meniscus::dem {
@@ -68,6 +69,32 @@ inline std::vector<std::size_t> equal_chunk_bounds(std::size_t chunks, int parts
   const std::size_t count = static_cast<std::size_t>(std::max(parts, 1));
   std::vector<std::size_t> bounds(count + 1);
   for (std::size_t t = 0; t <= count; ++t) bounds[t] = chunks * t / count;
+  return bounds;
+}
+
+// Bounds giving each of `parts` about the same number of pairs, from a half list's row starts
+// (size rows + 1): rows differ in length (the first cells' rows also hold the pairs across the
+// periodic boundary), so equal rows are not equal work.
+inline std::vector<std::size_t> split_chunks_by_pairs(const std::vector<std::uint32_t>& row_start,
+                                                      std::size_t chunk_rows, int parts) {
+  const std::size_t n = row_start.size() - 1;
+  const std::size_t chunks = (n + chunk_rows - 1) / chunk_rows;
+  const std::size_t count = static_cast<std::size_t>(std::max(parts, 1));
+  std::vector<std::size_t> bounds(count + 1, chunks);
+  bounds[0] = 0;
+  const double total = static_cast<double>(row_start[n]);
+  auto pairs_before = [&](std::size_t chunk) {
+    return static_cast<double>(row_start[std::min(n, chunk * chunk_rows)]);
+  };
+  std::size_t c = 0;
+  for (std::size_t t = 1; t < count; ++t) {
+    // The first chunk boundary at or past t/parts of the pairs, moved back by one chunk when
+    // that lands nearer the ideal share.
+    const double target = total * static_cast<double>(t) / static_cast<double>(count);
+    while (c < chunks && pairs_before(c) < target) ++c;
+    if (c > bounds[t - 1] && target - pairs_before(c - 1) < pairs_before(c) - target) --c;
+    bounds[t] = std::max(c, bounds[t - 1]);
+  }
   return bounds;
 }
 

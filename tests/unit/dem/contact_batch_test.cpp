@@ -67,25 +67,11 @@ TEST(ContactBatch, SameBitsAsTheOnePairEvaluator) {
               .normalized();
       c.d = n * (c.grains.radius_i + c.grains.radius_j - c.depth * (1 + 0.3 * unit(rng)));
       const Vec3 w = c.grains.radius_i * c.w_i + c.grains.radius_j * c.w_j;
-      batch.dx[m] = c.d.x();
-      batch.dy[m] = c.d.y();
-      batch.dz[m] = c.d.z();
-      batch.radius_i[m] = c.grains.radius_i;
-      batch.radius_j[m] = c.grains.radius_j;
-      batch.mass_i[m] = c.grains.mass_i;
-      batch.mass_j[m] = c.grains.mass_j;
-      batch.vx[m] = c.v_rel.x();
-      batch.vy[m] = c.v_rel.y();
-      batch.vz[m] = c.v_rel.z();
-      batch.wx[m] = w.x();
-      batch.wy[m] = w.y();
-      batch.wz[m] = w.z();
-      batch.ftx[m] = history[m].tangential_force.x();
-      batch.fty[m] = history[m].tangential_force.y();
-      batch.ftz[m] = history[m].tangential_force.z();
-      batch.stiffness[m] = history[m].tangential_stiffness;
+      const auto index = static_cast<std::uint32_t>(m);
+      batch.add(index, index, index, c.d, c.grains.radius_i, c.grains.radius_j, c.grains.mass_i,
+                c.grains.mass_j, c.v_rel, w, history[m].tangential_force,
+                history[m].tangential_stiffness);
       if (history[m].tangential_stiffness > 0) ++carried;
-      batch.size = m + 1;
     }
     batch.evaluate(k);
     for (std::size_t m = 0; m < count; ++m) {

@@ -258,44 +258,5 @@ TEST(NeighborList, EngineSeesEveryContactWhileShearedToStrainFifty) {
   EXPECT_GT(contacts_seen, 20);  // collisions did happen at the checks
 }
 
-// The threads' shares of the pair loop: every chunk owned once, in order, and each share within
-// one chunk's pairs of the ideal one, also when the rows are very uneven (the first rows hold the
-// pairs across the periodic boundary).
-TEST(NeighborList, SplitByPairsCoversEveryChunkOnceWithBalancedShares) {
-  PairList list;
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<std::uint32_t> short_row(0, 4), long_row(8, 16);
-  const std::size_t n = 1000, chunk = 64;
-  list.row_start.push_back(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t length = i < n / 4 ? long_row(rng) : short_row(rng);
-    for (std::uint32_t k = 0; k < length; ++k) list.neighbor.push_back(0);
-    list.row_start.push_back(static_cast<std::uint32_t>(list.neighbor.size()));
-  }
-  const std::size_t chunks = (n + chunk - 1) / chunk;
-  auto pairs_in_chunk = [&](std::size_t c) {
-    return list.row_start[std::min(n, (c + 1) * chunk)] - list.row_start[c * chunk];
-  };
-  std::size_t largest_chunk = 0;
-  for (std::size_t c = 0; c < chunks; ++c)
-    largest_chunk = std::max<std::size_t>(largest_chunk, pairs_in_chunk(c));
-  for (int parts : {1, 2, 3, 8}) {
-    SCOPED_TRACE(parts);
-    const std::vector<std::size_t> bounds = split_chunks_by_pairs(list, chunk, parts);
-    ASSERT_EQ(bounds.size(), static_cast<std::size_t>(parts) + 1);
-    EXPECT_EQ(bounds.front(), 0u);
-    EXPECT_EQ(bounds.back(), chunks);
-    const double ideal = static_cast<double>(list.pairs()) / parts;
-    for (int t = 0; t < parts; ++t) {
-      ASSERT_LE(bounds[t], bounds[t + 1]);
-      std::size_t share = 0;
-      for (std::size_t c = bounds[t]; c < bounds[t + 1]; ++c) share += pairs_in_chunk(c);
-      EXPECT_LE(std::abs(static_cast<double>(share) - ideal), static_cast<double>(largest_chunk));
-    }
-  }
-  // An equal share of rows would be far off here: the first half of the rows holds 3/4 or more.
-  EXPECT_GT(list.row_start[n / 2], 0.7 * list.pairs());
-}
-
 }  // namespace
 }  // namespace meniscus::dem

@@ -45,13 +45,6 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box
 PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<double>& radius,
                          const ShearBox& box, const CellGrid& grid, double gap_range);
 
-// Boundaries of `parts` consecutive ranges of row chunks (chunk = `chunk_rows` rows) holding
-// about equal numbers of pairs: part t owns chunks [b[t], b[t+1]). Rows differ in length (a
-// half list gives the rows of the first cells the pairs across the periodic boundary too), so
-// an equal share of rows is not an equal share of work.
-std::vector<std::size_t> split_chunks_by_pairs(const PairList& list, std::size_t chunk_rows,
-                                               int parts);
-
 // References for tests: the same lists by testing every pair.
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
                                      double range);
