@@ -4,3 +4,8 @@ target_link_libraries(bench_engine PRIVATE meniscus::dem benchmark::benchmark Op
 # The selection benchmark instantiates the engine template directly (a private header).
 target_include_directories(bench_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core/dem/src)
 target_compile_options(bench_engine PRIVATE -O3 -ffp-contract=off -fno-math-errno)
+
+# Two threads against one in paired bursts (bench/thread_pairs.cpp): the ratio on a drifting VM.
+add_executable(thread_pairs thread_pairs.cpp sheared_box.cpp)
+target_link_libraries(thread_pairs PRIVATE meniscus::dem meniscus_warnings)
+target_compile_options(thread_pairs PRIVATE -O3 -ffp-contract=off -fno-math-errno)

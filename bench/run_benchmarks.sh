@@ -72,6 +72,17 @@ speedups=""
 for n in 1000 4000 16000 64000; do
   speedups+="N = $n: $(ratio "$(rate "dry/N:$n/threads:2/")" "$(rate "dry/N:$n/threads:1/")"); "
 done
+# Two threads over one in paired bursts (bench/thread_pairs.cpp): a one- and a two-thread engine
+# in the same state take turns, so each ratio compares two bursts of the same moment.
+pairs_bin="$build/bench/thread_pairs"
+paired_speedups="bench/thread_pairs was not built."
+if [[ -x $pairs_bin ]]; then
+  paired_speedups=""
+  for n in 1000 4000 16000 64000; do
+    summary=$("$pairs_bin" "$n" 20 0.2 | tail -1)
+    paired_speedups+="N = $n: $(sed -E 's/.*median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (quartiles \2)/' <<< "$summary"); "
+  done
+fi
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
 # Flatness: each size's cost per particle-step against the mean cost of the four sizes.
 flat=$(printf '%s\n' $one_thread | awk '{ cost[NR] = 1 / $1; sum += cost[NR] }
@@ -97,7 +108,9 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo "$header"
   table '^"?dry/'
   echo
-  echo "- Two threads over one (target >= 1.8): $speedups"
+  echo "- Two threads over one (target >= 1.8), median of 20 paired bursts of 0.2 s"
+  echo "  (bench/thread_pairs): $paired_speedups"
+  echo "- The same from the table's medians (runs minutes apart, not paired): $speedups"
   echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %): the"
   echo "  farthest size lies $flat % from the four sizes' mean cost (fastest and slowest differ by $spread %)."
   echo

@@ -128,9 +128,14 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
         for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
           const std::uint32_t i = members[a];
           for (int nc : near) {
+            // Pairs across the sliding boundary belong to the grain above it (see the header);
+            // the others to the lower index. Rows differ by more than one only across it.
+            const int row_gap = cy - nc / (grid.nz * grid.nx);
+            if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
+            const bool across = row_gap > 1;
             for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
               const std::uint32_t j = members[b];
-              if (j <= i) continue;
+              if (!across && j <= i) continue;
               const Vec3 d = box.minimum_image(positions[i] - positions[j]);
               if (d.squaredNorm() < cutoff2(i, j)) rows[i].push_back(j);
             }
@@ -156,13 +161,25 @@ template <typename Cutoff2>
 PairList build_by_all_pairs(const std::vector<Vec3>& positions, const ShearBox& box,
                             const Cutoff2& cutoff2) {
   const std::size_t n = positions.size();
-  PairList list;
-  list.row_start.assign(n + 1, 0);
+  std::vector<std::vector<std::uint32_t>> rows(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const Vec3 d = box.minimum_image(positions[i] - positions[j]);
-      if (d.squaredNorm() < cutoff2(i, j)) list.neighbor.push_back(static_cast<std::uint32_t>(j));
+      if (!(d.squaredNorm() < cutoff2(i, j))) continue;
+      // Across the sliding boundary (minimum_image wrapped y): the row of the grain above.
+      const bool across = std::abs(positions[i].y() - positions[j].y()) > 0.5 * box.length.y();
+      if (across && positions[j].y() > positions[i].y()) {
+        rows[j].push_back(static_cast<std::uint32_t>(i));
+      } else {
+        rows[i].push_back(static_cast<std::uint32_t>(j));
+      }
     }
+  }
+  PairList list;
+  list.row_start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(rows[i].begin(), rows[i].end());
+    list.neighbor.insert(list.neighbor.end(), rows[i].begin(), rows[i].end());
     list.row_start[i + 1] = static_cast<std::uint32_t>(list.neighbor.size());
   }
   finish_transpose(list, n);

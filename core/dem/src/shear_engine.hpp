@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,8 +54,9 @@ class ShearEngine final : public Engine {
     lever_.assign(grains_.size(), Vec3::Zero());
     if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
     for (auto& r : grains_.position) box_.wrap(r);
+    size_chunk_arrays();
     rebuild();
-    compute_forces(false);
+    initial_forces();
     overlap_too_large_ = false;  // a loose or dense start may overlap; only the shear is checked
     // The stress of the initial state, so that a measurement before the first step is in Pa.
     Tensor3 kinetic;
@@ -65,7 +67,11 @@ class ShearEngine final : public Engine {
   }
 
   void advance(std::uint64_t steps) override {
-    for (std::uint64_t s = 0; s < steps; ++s) step();
+    if (threads_ == 1) {
+      for (std::uint64_t s = 0; s < steps; ++s) step_on_one_thread();
+    } else {
+      advance_in_team(steps);
+    }
     check_finite();
   }
 
@@ -98,29 +104,69 @@ class ShearEngine final : public Engine {
  private:
   static constexpr std::size_t kChunk = 32;  // rows per reduction chunk (fixed: determinism)
 
-  void step() {
-    box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
-    [[maybe_unused]] const ShearBox during = box_;  // the gradient G applied in this step
-    [[maybe_unused]] const Tensor3 stress_before = step_stress_;
-    kick_and_drift();
-    if (needs_rebuild()) rebuild();
-    compute_forces(true);
-    control();
-    if constexpr (E.energy_audit) {
-      if (phase_ == Phase::kShear) {
-        // -V sigma : G dt, trapezoidal in the stress; G_xy = gamma_dot, G_aa = dilation rates.
-        auto power = [&](const Tensor3& s) {
-          return -box_.volume() *
-                 (s(0, 1) * during.shear_rate + s(0, 0) * during.strain_rate.x() +
-                  s(1, 1) * during.strain_rate.y() + s(2, 2) * during.strain_rate.z());
-        };
-        boundary_work_j_ += 0.5 * (power(stress_before) + power(step_stress_)) * dt_;
-        dissipated_j_ += step_dissipated_j_;
+  // One step on one thread: Newton's third law applied at once in the pair loop.
+  void step_on_one_thread() {
+    open_step();
+    for (std::size_t c = 0; c < chunk_count(); ++c) drift_chunk(c);
+    const DriftStats stats = drift_stats();
+    commit(stats);
+    if (rebuild_due(stats)) rebuild();
+    direct_forces(true);
+    close_step();
+  }
+
+  // Steps on a team of threads inside one parallel region (a fork and join costs several
+  // barriers on this kind of machine): the drift, the pair loop and the gather each end on a
+  // barrier, the serial end of a step runs on one thread. The team leaves the region only when
+  // the list must be rebuilt (rebuild() runs its own parallel loops) or at the end.
+  void advance_in_team(std::uint64_t steps) {
+    std::uint64_t done = 0;
+    std::exception_ptr failure;
+    bool drifted = false;  // the step in progress stopped after its drift for a rebuild
+    if (steps == 0) return;
+    open_step();
+    while (true) {
+      if (drifted) {
+        commit(drift_stats());
+        rebuild();
       }
+#pragma omp parallel num_threads(threads_)
+      {
+        const auto me = static_cast<std::size_t>(omp_get_thread_num());
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
+        bool resumed = drifted;  // read by every thread before anyone writes it (after the region)
+        while (true) {
+          DriftStats stats{};
+          if (!resumed) {
+            run_share(split_, me, team, [this](std::size_t c) { drift_chunk(c); });
+#pragma omp barrier
+            stats = drift_stats();  // the same shared data for every thread: the same decision
+            if (rebuild_due(stats)) break;
+          }
+          run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
+#pragma omp barrier
+          run_share(split_, me, team, [this](std::size_t c) { gather_chunk(c, true); });
+#pragma omp barrier
+#pragma omp single
+          {
+            if (!resumed) commit(stats);
+            try {
+              close_step();
+            } catch (...) {
+              failure = std::current_exception();
+            }
+            split_.rebalance();
+            ++done;
+            if (!failure && done < steps) open_step();
+          }
+          if (failure || done == steps) break;
+          resumed = false;
+        }
+      }
+      if (failure) std::rethrow_exception(failure);
+      if (done == steps) return;
+      drifted = true;  // the region ended for a rebuild
     }
-    clock_.step += 1;
-    clock_.time_s += dt_;
-    clock_.strain += box_.shear_rate * dt_;
   }
 
   struct KickTerms {
@@ -131,6 +177,25 @@ class ShearEngine final : public Engine {
   KickTerms kick_terms() const {
     const bool prep = phase_ == Phase::kPreparation;
     return {0.5 * dt_, prep ? prep_damping_rate_ : 0.0, prep};
+  }
+
+  std::size_t chunk_count() const {
+    return (grains_.size() + kChunk - 1) / kChunk;
+  }
+  void size_chunk_arrays() {
+    chunk_max_d2_.assign(chunk_count(), 0.0);
+    tallies_.assign(chunk_count(), PairTally{});
+    kinetic_.assign(chunk_count(), Tensor3{});
+  }
+
+  // The serial start of a step: the wall's rate, then the box moved by one step. The box before
+  // the move gives the opening kick's gradient, the drift's affine field and the audit's G.
+  void open_step() {
+    box_.shear_rate = phase_ == Phase::kShear ? shear_rate_ : 0.0;
+    box_before_ = box_;
+    stress_before_ = step_stress_;
+    kick_ = kick_terms();
+    box_.advance(dt_);
   }
 
   // Half a kick of grain i: u += dt/2 (F/m - G u [- preparation damping]), w += dt/2 T/I.
@@ -149,58 +214,78 @@ class ShearEngine final : public Engine {
 
   // The closing half kick of one chunk of grains, after their forces are known; it also sums the
   // chunk's kinetic stress.
-  void close_chunk(std::size_t c, const KickTerms& k) {
+  void close_chunk(std::size_t c) {
     const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
     Tensor3 kinetic;
     for (std::size_t i = c * kChunk; i < end; ++i) {
-      half_kick(i, k, box_);
+      half_kick(i, kick_, box_);
       const Vec3& u = grains_.velocity[i];
       kinetic.add_outer(grains_.mass[i] * u, u);
     }
     kinetic_[c] = kinetic;
   }
 
-  // The opening half kick and the drift in one pass over the grains (each grain's drift needs
-  // only its own kick): r += (u + G r) dt, then wrapped into the moved cell.
-  void kick_and_drift() {
-    const std::size_t n = grains_.size();
-    const KickTerms k = kick_terms();
-    double max_d2 = 0;
-    const ShearBox before = box_;  // the kick's gradient and the drift's affine field
-    box_.advance(dt_);
-    const ShearBox& after = box_;
-    const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    chunk_max_d2_.resize(chunks);
-    auto drift_chunk = [&](std::size_t c) {
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      double chunk_max = 0;
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        half_kick(i, k, before);
-        Vec3& r = grains_.position[i];
-        const Vec3 du = grains_.velocity[i] * dt_;
-        r += du + before.affine_velocity(r) * dt_;
-        after.wrap(r);
-        displacement_[i] += du;
-        chunk_max = std::max(chunk_max, displacement_[i].squaredNorm());
-      }
-      chunk_max_d2_[c] = chunk_max;
-    };
-    // By the grains' split of the gather: each thread keeps touching the grains it closed.
-    if (threads_ == 1) {
-      for (std::size_t c = 0; c < chunks; ++c) drift_chunk(c);
-    } else {
-      run_parts(grain_split_, false, drift_chunk);
+  // The opening half kick and the drift of one chunk of grains (each grain's drift needs only its
+  // own kick): r += (u + G r) dt, then wrapped into the moved cell.
+  void drift_chunk(std::size_t c) {
+    const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+    double chunk_max = 0;
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      half_kick(i, kick_, box_before_);
+      Vec3& r = grains_.position[i];
+      const Vec3 du = grains_.velocity[i] * dt_;
+      r += du + box_before_.affine_velocity(r) * dt_;
+      box_.wrap(r);
+      displacement_[i] += du;
+      chunk_max = std::max(chunk_max, displacement_[i].squaredNorm());
     }
+    chunk_max_d2_[c] = chunk_max;
+  }
+
+  // What the drift did to the list's margin, read without writing (every thread of a team asks).
+  struct DriftStats {
+    double max_displacement = 0;    // largest fluctuation displacement since the build [m]
+    double affine_since_build = 0;  // accumulated |G| dt since the build
+  };
+  DriftStats drift_stats() const {
+    double max_d2 = 0;
     for (double d2 : chunk_max_d2_) max_d2 = std::max(max_d2, d2);
-    max_displacement_ = std::sqrt(max_d2);
-    affine_since_build_ +=
-        (std::abs(box_.shear_rate) + box_.strain_rate.cwiseAbs().maxCoeff()) * dt_;
+    return {std::sqrt(max_d2),
+            affine_since_build_ +
+                (std::abs(box_.shear_rate) + box_.strain_rate.cwiseAbs().maxCoeff()) * dt_};
+  }
+  void commit(const DriftStats& stats) {
+    max_displacement_ = stats.max_displacement;
+    affine_since_build_ = stats.affine_since_build;
+  }
+
+  // The serial end of a step: the step's stress, the cell control, the energy audit, the clock.
+  void close_step() {
+    reduce_tallies();
+    control();
+    if constexpr (E.energy_audit) {
+      if (phase_ == Phase::kShear) {
+        // -V sigma : G dt, trapezoidal in the stress; G_xy = gamma_dot, G_aa = dilation rates.
+        const ShearBox& during = box_before_;
+        auto power = [&](const Tensor3& s) {
+          return -box_.volume() *
+                 (s(0, 1) * during.shear_rate + s(0, 0) * during.strain_rate.x() +
+                  s(1, 1) * during.strain_rate.y() + s(2, 2) * during.strain_rate.z());
+        };
+        boundary_work_j_ += 0.5 * (power(stress_before_) + power(step_stress_)) * dt_;
+        dissipated_j_ += step_dissipated_j_;
+      }
+    }
+    clock_.step += 1;
+    clock_.time_s += dt_;
+    clock_.strain += box_.shear_rate * dt_;
   }
 
   // A pair's distance changes by at most |D_i| + |D_j| (fluctuations) plus the affine stretch
   // of its separation (< list range): beyond the skin the list may miss a pair.
-  bool needs_rebuild() const {
-    return 2 * max_displacement_ + affine_since_build_ * list_range_ >= params_.integration.skin_m;
+  bool rebuild_due(const DriftStats& s) const {
+    return 2 * s.max_displacement + s.affine_since_build * list_range_ >=
+           params_.integration.skin_m;
   }
 
   // Quantities that follow from the grains' sizes (recomputed when a checkpoint is loaded).
@@ -229,23 +314,16 @@ class ShearEngine final : public Engine {
     }
   }
 
-  // fn(chunk) for every chunk of `split`, each part on its own thread; with `timed`, the parts'
-  // times move the split's bounds (the results do not depend on them).
+  // This thread's parts of `split` (parts me, me + team, ...): fn(chunk) over each, the time
+  // added to the part's (the results do not depend on the bounds).
   template <class ChunkFn>
-  void run_parts(WorkSplit& split, bool timed, ChunkFn&& fn) {
-#pragma omp parallel num_threads(threads_)
-    {
-      const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
-      for (std::size_t p = static_cast<std::size_t>(omp_get_thread_num()); p < split.parts();
-           p += team) {
-        const auto start = std::chrono::steady_clock::now();
-        for (std::size_t c = split.begin(p); c < split.end(p); ++c) fn(c);
-        if (timed)
-          split.record(
-              p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      }
+  static void run_share(WorkSplit& split, std::size_t me, std::size_t team, ChunkFn&& fn) {
+    for (std::size_t p = me; p < split.parts(); p += team) {
+      const auto start = std::chrono::steady_clock::now();
+      for (std::size_t c = split.begin(p); c < split.end(p); ++c) fn(c);
+      split.record(p,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
-    if (timed) split.rebalance();
   }
 
   void rebuild();
@@ -254,17 +332,25 @@ class ShearEngine final : public Engine {
   void after_list_changed() {
     if (threads_ == 1) return;
     output_.assign(list_.pairs(), PairOutput<E>{});
-    if (pair_split_.parts() == 0) {
-      pair_split_ = WorkSplit(split_chunks_by_pairs(list_.row_start, kChunk, threads_));
-      grain_split_ =
-          WorkSplit(equal_chunk_bounds((grains_.size() + kChunk - 1) / kChunk, threads_));
+    if (split_.parts() == 0)
+      split_ = WorkSplit(split_chunks_by_pairs(list_.row_start, kChunk, threads_));
+  }
+  // Forces and torques of the current positions (the constructor's; the steps make theirs).
+  void initial_forces();
+  // One thread: the pair loop with Newton's third law at once, then the torques; with `closing`,
+  // each chunk's closing half kick follows (the kick of a grain needs only its own force).
+  void direct_forces(bool closing);
+  // Several threads: the forces and torques of one chunk of grains from the pair outputs, in the
+  // order the direct loop meets them (the same bits), then the chunk's closing kick.
+  void gather_chunk(std::size_t c, bool closing);
+  template <bool kDirect>
+  void evaluate_chunk(std::size_t c) {
+    if constexpr (kBatched) {
+      batched_chunk<kDirect>(c);
+    } else {
+      scalar_chunk<kDirect>(c);
     }
   }
-  // Forces and torques of the current positions; with `closing`, each chunk's closing half kick
-  // follows in the same pass (the kick of a grain needs only its own force).
-  void compute_forces(bool closing);
-  template <bool kDirect>
-  void pair_loop(bool closing);
   // The pairs of one chunk: the plain dry law evaluates its contacts in batches
   // (contact_batch.hpp), the effects keep the one-pair evaluator.
   static constexpr bool kBatched = E == EffectSet{};
@@ -274,6 +360,7 @@ class ShearEngine final : public Engine {
   void batched_chunk(std::size_t c);
   template <bool kDirect>
   void flush_batch(ContactBatch& batch, PairTally& tally);
+  void reduce_tallies();
   void control();
   void check_finite() const;
 
@@ -287,6 +374,9 @@ class ShearEngine final : public Engine {
   Phase phase_ = Phase::kPreparation;
   double shear_rate_ = 0;
   Clock clock_;
+  ShearBox box_before_;    // the box at the start of the step in progress (open_step)
+  Tensor3 stress_before_;  // the stress of the previous step (energy audit)
+  KickTerms kick_{};       // this step's half kicks
 
   double grain_volume_ = 0;
   double mean_diameter_ = 0;
@@ -297,11 +387,14 @@ class ShearEngine final : public Engine {
   PairList list_;
   std::vector<PairHistory<E>> history_;
   std::vector<PairOutput<E>> output_;
-  WorkSplit pair_split_;   // each thread's chunks in the pair loop (threads > 1)
-  WorkSplit grain_split_;  // each thread's chunks in the gather and the drift (threads > 1)
-  std::vector<double> chunk_max_d2_;  // per chunk: largest squared displacement since the build
+  // Each thread's chunks of grains (threads > 1), the same in the drift, the pair loop (their
+  // rows) and the gather: a thread's rows are its grains, whose cache lines stay in its core.
+  WorkSplit split_;
+  // Per chunk of grains (size_chunk_arrays): the largest squared displacement since the build,
+  // the pair loop's sums, the kinetic stress from the closing kick.
+  std::vector<double> chunk_max_d2_;
   std::vector<PairTally> tallies_;
-  std::vector<Tensor3> kinetic_;    // per chunk, from the closing kick
+  std::vector<Tensor3> kinetic_;
   std::vector<Vec3> displacement_;  // fluctuation displacement since the last list build
   std::vector<double> inverse_mass_, inverse_inertia_;  // cache_inverses()
   std::vector<Vec3> lever_;    // sum of n x F_t per grain (single-thread loop)
@@ -346,11 +439,14 @@ void ShearEngine<E>::rebuild() {
 #pragma omp parallel for schedule(static) num_threads(threads_)
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = next.row_start[i]; k < next.row_start[i + 1]; ++k) {
+        // The pair (a, b) in the old indices, in a's row or, seen from b, in b's.
         const std::uint32_t a = order[i], b = order[next.neighbor[k]];
-        const std::int64_t old = list_.find(std::min(a, b), std::max(a, b));
-        if (old < 0) continue;
-        carried[k] = history_[old];
-        if (a > b) carried[k].flip();
+        if (const std::int64_t old = list_.find(a, b); old >= 0) {
+          carried[k] = history_[old];
+        } else if (const std::int64_t flipped = list_.find(b, a); flipped >= 0) {
+          carried[k] = history_[flipped];
+          carried[k].flip();
+        }
       }
     }
   }
@@ -363,64 +459,65 @@ void ShearEngine<E>::rebuild() {
 }
 
 template <EffectSet E>
-template <bool kDirect>
-void ShearEngine<E>::pair_loop(bool closing) {
-  const std::size_t n = grains_.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  tallies_.assign(chunks, PairTally{});
-  const KickTerms kick = kick_terms();
-  if (closing) kinetic_.resize(chunks);
-  if constexpr (kDirect) {
-    std::fill(grains_.force.begin(), grains_.force.end(), Vec3::Zero());
-    std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
-    if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
-  }
-  auto evaluate_chunk = [&](std::size_t c) {
-    if constexpr (kBatched) {
-      batched_chunk<kDirect>(c);
-    } else {
-      scalar_chunk<kDirect>(c);
-    }
-  };
-  if constexpr (kDirect) {
-    for (std::size_t c = 0; c < chunks; ++c) evaluate_chunk(c);
+void ShearEngine<E>::initial_forces() {
+  if (threads_ == 1) {
+    direct_forces(false);
   } else {
-    run_parts(pair_split_, true, evaluate_chunk);
-  }
-  if constexpr (kDirect) {
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        Vec3 roll = Vec3::Zero();
-        if constexpr (E.rolling_resistance) roll = rolling_[i];
-        grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
-      }
-      if (closing) close_chunk(c, kick);
+#pragma omp parallel num_threads(threads_)
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
+#pragma omp barrier
+      run_share(split_, me, team, [this](std::size_t c) { gather_chunk(c, false); });
     }
-  } else {
-    // Gather: the pairs where the grain is second (they come from earlier rows), then its own
-    // row; the order in which the direct loop meets them, so both give the same bits.
-    run_parts(grain_split_, true, [&](std::size_t c) {
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
-        for (std::uint32_t q = list_.incoming_start[i]; q < list_.incoming_start[i + 1]; ++q) {
-          const std::uint32_t k = list_.incoming_pair[q];
-          f -= output_[k].force;
-          arm += output_[k].normal_cross_tangential;
-          if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
-        }
-        for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-          f += output_[k].force;
-          arm += output_[k].normal_cross_tangential;
-          if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
-        }
-        grains_.force[i] = f;
-        grains_.torque[i] = -grains_.radius[i] * arm + roll;
-      }
-      if (closing) close_chunk(c, kick);
-    });
   }
+  reduce_tallies();
+}
+
+template <EffectSet E>
+void ShearEngine<E>::direct_forces(bool closing) {
+  std::fill(grains_.force.begin(), grains_.force.end(), Vec3::Zero());
+  std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
+  if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
+  for (std::size_t c = 0; c < chunk_count(); ++c) evaluate_chunk<true>(c);
+  for (std::size_t c = 0; c < chunk_count(); ++c) {
+    const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      Vec3 roll = Vec3::Zero();
+      if constexpr (E.rolling_resistance) roll = rolling_[i];
+      grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+    }
+    if (closing) close_chunk(c);
+  }
+}
+
+template <EffectSet E>
+void ShearEngine<E>::gather_chunk(std::size_t c, bool closing) {
+  // The pairs where the grain is second from earlier rows, its own row, then those from later
+  // rows (pairs across the sliding boundary): the direct loop's order.
+  const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+  for (std::size_t i = c * kChunk; i < end; ++i) {
+    Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+    auto incoming = [&](std::uint32_t k) {
+      f -= output_[k].force;
+      arm += output_[k].normal_cross_tangential;
+      if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+    };
+    std::uint32_t q = list_.incoming_start[i];
+    const std::uint32_t q_end = list_.incoming_start[i + 1];
+    for (; q < q_end && list_.incoming_pair[q] < list_.row_start[i]; ++q)
+      incoming(list_.incoming_pair[q]);
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      f += output_[k].force;
+      arm += output_[k].normal_cross_tangential;
+      if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+    }
+    for (; q < q_end; ++q) incoming(list_.incoming_pair[q]);
+    grains_.force[i] = f;
+    grains_.torque[i] = -grains_.radius[i] * arm + roll;
+  }
+  if (closing) close_chunk(c);
 }
 
 // The pairs of one chunk through the one-pair evaluator (the effects).
@@ -537,12 +634,7 @@ void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally) {
 }
 
 template <EffectSet E>
-void ShearEngine<E>::compute_forces(bool closing) {
-  if (threads_ == 1) {
-    pair_loop<true>(closing);
-  } else {
-    pair_loop<false>(closing);
-  }
+void ShearEngine<E>::reduce_tallies() {
   Tensor3 contact;
   step_dissipated_j_ = 0;
   for (const PairTally& t : tallies_) {

@@ -1,9 +1,10 @@
 #pragma once
-// How a parallel phase of the step is shared between threads: consecutive ranges of chunks, one
-// per thread, whose bounds follow the measured times. Equal counts of grains or pairs are not equal
-// work: the threads that read what another core has just written (positions near their range's
-// edges, pair outputs across the periodic boundary) wait on those cache lines. The results do not
-// depend on the bounds (every chunk's sums are made in a fixed order), only the speed does.
+// How the parallel phases of a step are shared between threads: consecutive ranges of chunks of
+// grains, one per thread, whose bounds follow the measured times. Equal counts of grains or pairs
+// are not equal work: the threads that read what another core has just written (positions near
+// their range's edges, pair outputs across the periodic boundary) wait on those cache lines. The
+// results do not depend on the bounds (every chunk's sums are made in a fixed order), only the
+// speed does.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -23,16 +24,22 @@ class WorkSplit {
   std::size_t end(std::size_t part) const { return bounds_[part + 1]; }
   const std::vector<std::size_t>& bounds() const { return bounds_; }
 
-  // Each part's time for its chunks this step (written by its own thread).
-  void record(std::size_t part, double seconds) { seconds_[part] = seconds; }
+  // Adds to a part's time for its chunks this step (written by its own thread; a step's phases
+  // that share the split add up).
+  void record(std::size_t part, double seconds) { seconds_[part] += seconds; }
 
-  // After the phase: smooth the times (the VM's hiccups last a step or two) and move each bound
+  // After the step: smooth the times (the VM's hiccups last a step or two) and move each bound
   // by one chunk towards the slower neighbour's side when the imbalance exceeds one chunk's time.
   void rebalance() {
-    if (parts() < 2) return;
+    if (parts() < 2) {
+      seconds_.assign(parts(), 0.0);
+      return;
+    }
     if (smoothed_.empty()) smoothed_ = seconds_;
-    for (std::size_t t = 0; t < parts(); ++t)
+    for (std::size_t t = 0; t < parts(); ++t) {
       smoothed_[t] += kSmoothing * (seconds_[t] - smoothed_[t]);
+      seconds_[t] = 0;
+    }
     for (std::size_t t = 1; t < parts(); ++t) {
       const std::size_t left = end(t - 1) - begin(t - 1), right = end(t) - begin(t);
       if (left == 0 || right == 0) continue;
@@ -73,8 +80,8 @@ inline std::vector<std::size_t> equal_chunk_bounds(std::size_t chunks, int parts
 }
 
 // Bounds giving each of `parts` about the same number of pairs, from a half list's row starts
-// (size rows + 1): rows differ in length (the first cells' rows also hold the pairs across the
-// periodic boundary), so equal rows are not equal work.
+// (size rows + 1): rows differ in length (the top cells' rows also hold the pairs across the
+// sliding boundary), so equal rows are not equal work.
 inline std::vector<std::size_t> split_chunks_by_pairs(const std::vector<std::uint32_t>& row_start,
                                                       std::size_t chunk_rows, int parts) {
   const std::size_t n = row_start.size() - 1;

@@ -41,12 +41,33 @@ std::vector<std::vector<std::uint32_t>> all_images_reference(const std::vector<V
   return rows;
 }
 
+// The listed pairs as rows of the lower index (the reference's form), whichever row holds them.
 std::vector<std::vector<std::uint32_t>> rows_of(const PairList& list) {
   std::vector<std::vector<std::uint32_t>> rows(list.grains());
-  for (std::size_t i = 0; i < list.grains(); ++i)
-    rows[i].assign(list.neighbor.begin() + list.row_start[i],
-                   list.neighbor.begin() + list.row_start[i + 1]);
+  for (std::uint32_t i = 0; i < list.grains(); ++i)
+    for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k)
+      rows[std::min(i, list.neighbor[k])].push_back(std::max(i, list.neighbor[k]));
+  for (auto& row : rows) std::sort(row.begin(), row.end());
   return rows;
+}
+
+// Which row holds a pair: the grain above for a pair across the sliding boundary (its y
+// separation wraps), else the lower index. Counts the pairs across.
+std::size_t expect_rows_own_their_pairs(const PairList& list, const std::vector<Vec3>& r,
+                                        const ShearBox& box, const std::string& where) {
+  std::size_t across = 0;
+  for (std::uint32_t i = 0; i < list.grains(); ++i) {
+    for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list.neighbor[k];
+      if (std::abs(r[i].y() - r[j].y()) > 0.5 * box.length.y()) {
+        ++across;
+        EXPECT_GT(r[i].y(), r[j].y()) << "pair " << i << ", " << j << " across: " << where;
+      } else {
+        EXPECT_LT(i, j) << "pair " << i << ", " << j << ": " << where;
+      }
+    }
+  }
+  return across;
 }
 
 struct Shape {
@@ -103,10 +124,7 @@ TEST(NeighborList, CellListEqualsBruteForceAcrossTheSlidingBoundary) {
         ASSERT_EQ(fast.incoming_start, brute.incoming_start) << where;
         ASSERT_EQ(fast.incoming_pair, brute.incoming_pair) << where;
         checked_pairs += fast.pairs();
-        for (std::size_t i = 0; i < n; ++i)
-          for (std::uint32_t k = fast.row_start[i]; k < fast.row_start[i + 1]; ++k)
-            if (std::abs(r[i].y() - r[fast.neighbor[k]].y()) > 0.5 * box.length.y())
-              ++crossing_pairs;
+        crossing_pairs += expect_rows_own_their_pairs(fast, r, box, where);
       }
     }
   }

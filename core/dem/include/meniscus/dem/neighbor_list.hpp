@@ -1,8 +1,11 @@
 #pragma once
 // Verlet list with a skin, built from a cell list that is exact across the sliding (Lees-Edwards)
-// boundary at any accumulated strain. Half list: pair (i, j) is stored once, in row i < j, rows
-// sorted by j. A transposed index lets each grain gather the pairs where it is the second member,
-// so forces are summed in a fixed order whatever the number of threads.
+// boundary at any accumulated strain. Half list: each pair is stored once, in the row of its
+// lower index, except the pairs across the sliding boundary (their y separation wraps), which are
+// stored in the row of the grain above (larger y). With grains sorted by cell (y slowest), threads
+// that own consecutive rows then each read one neighbouring slab, not one of them both. Rows are
+// sorted by neighbour. A transposed index lets each grain gather the pairs where it is the second
+// member, so forces are summed in a fixed order whatever the number of threads.
 #include <cstdint>
 #include <vector>
 
@@ -18,7 +21,7 @@ struct PairList {
   std::vector<std::uint32_t> incoming_pair;   // pair indices, ascending
   std::size_t pairs() const { return neighbor.size(); }
   std::size_t grains() const { return row_start.empty() ? 0 : row_start.size() - 1; }
-  // Index of pair (i, j), i < j, or -1 when it is not listed.
+  // Index of the pair listed in row i with neighbour j, or -1 when there is none.
   std::int64_t find(std::uint32_t i, std::uint32_t j) const;
 };
 
