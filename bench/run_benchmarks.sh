@@ -72,15 +72,22 @@ speedups=""
 for n in 1000 4000 16000 64000; do
   speedups+="N = $n: $(ratio "$(rate "dry/N:$n/threads:2/")" "$(rate "dry/N:$n/threads:1/")"); "
 done
-# Two threads over one in paired bursts (bench/thread_pairs.cpp): a one- and a two-thread engine
-# in the same state take turns, so each ratio compares two bursts of the same moment.
+# Two threads over one in interleaved bursts (bench/thread_pairs.cpp): the one-thread engine, two
+# independent copies of it at once (the ceiling of that moment) and the two-thread engine take
+# turns, so each round compares one moment of the VM. Raw rounds in docs/thread_pairs.csv.
 pairs_bin="$build/bench/thread_pairs"
 paired_speedups="bench/thread_pairs was not built."
 if [[ -x $pairs_bin ]]; then
   paired_speedups=""
+  : > docs/thread_pairs.csv
   for n in 1000 4000 16000 64000; do
-    summary=$("$pairs_bin" "$n" 20 0.2 | tail -1)
-    paired_speedups+="N = $n: $(sed -E 's/.*median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (quartiles \2)/' <<< "$summary"); "
+    out=$("$pairs_bin" "$n" 20 0.2)
+    if [[ $n == 1000 ]]; then head -1 <<< "$out" | sed 's/^/N,/' >> docs/thread_pairs.csv; fi
+    grep -E '^[0-9]' <<< "$out" | sed "s/^/$n,/" >> docs/thread_pairs.csv
+    summary=$(tail -1 <<< "$out")
+    speedup=$(sed -E 's/^# N [0-9]+: two threads \/ one, median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (quartiles \2)/' <<< "$summary")
+    ceiling=$(sed -E 's/.*the ceiling\), median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (\2)/' <<< "$summary")
+    paired_speedups+="N = $n: **$speedup**, ceiling $ceiling; "
   done
 fi
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
@@ -108,8 +115,9 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo "$header"
   table '^"?dry/'
   echo
-  echo "- Two threads over one (target >= 1.8), median of 20 paired bursts of 0.2 s"
-  echo "  (bench/thread_pairs): $paired_speedups"
+  echo "- Two threads over one (target >= 1.8), median of 20 rounds of 0.2 s bursts (bench/thread_pairs;"
+  echo "  the ceiling is what two independent one-thread copies gave together in the same rounds):"
+  echo "  $paired_speedups"
   echo "- The same from the table's medians (runs minutes apart, not paired): $speedups"
   echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %): the"
   echo "  farthest size lies $flat % from the four sizes' mean cost (fastest and slowest differ by $spread %)."

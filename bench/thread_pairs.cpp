@@ -1,16 +1,25 @@
-// Two threads against one on the benchmark box, timed in paired bursts: the same prepared state
-// is loaded into a one-thread and a two-thread engine, which then take turns for a short burst
-// each. A virtual machine's speed drifts by 10-25 % within minutes; two bursts a fraction of a
-// second apart share their moment, so the ratio of each pair measures the threads, not the
-// moment. Prints one CSV row per pair and the median and quartiles of the ratios.
-// Usage: thread_pairs N [pairs=20] [burst_s=0.2]   (N = 1000, 4000, 16000 or 64000)
+// Two threads against one on the benchmark box, timed in interleaved bursts of the same moment.
+// A virtual machine's speed drifts by 10-25 % within minutes, and what two cores give together
+// depends on the host (another guest on a sibling hyperthread, shared caches and memory): so each
+// round times three bursts of the same prepared state, in rotating order:
+//   one      the one-thread engine;
+//   copies   two independent one-thread engines at once, one pinned to each CPU: the throughput of
+//            perfectly parallel work at that moment, the ceiling for two threads;
+//   two      the two-thread engine.
+// Per round: speedup = two / one and ceiling = copies / one. Prints one CSV row per round, then
+// the medians and quartiles.
+// Usage: thread_pairs N [rounds=20] [burst_s=0.2]   (N = 1000, 4000, 16000 or 64000)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <sched.h>
 
 #include "meniscus/dem/packing.hpp"
 #include "sheared_box.hpp"
@@ -47,6 +56,18 @@ double seconds_for(dem::Engine& engine, std::uint64_t steps) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Restricts the calling thread to one CPU (cpu >= 0) or lets it run on all (cpu < 0). The
+// two-thread engine's worker thread was created before any pinning and keeps the full set.
+void pin_to(int cpu, const cpu_set_t& all) {
+  cpu_set_t set = all;
+  if (cpu >= 0) {
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+  }
+  if (sched_setaffinity(0, sizeof(set), &set) != 0)
+    throw std::runtime_error("cannot pin to CPU " + std::to_string(cpu));
+}
+
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const double at = q * static_cast<double>(v.size() - 1);
@@ -59,45 +80,68 @@ double quantile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) try {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: thread_pairs N [pairs=20] [burst_s=0.2]\n");
+    std::fprintf(stderr, "usage: thread_pairs N [rounds=20] [burst_s=0.2]\n");
     return 2;
   }
   const int n = std::stoi(argv[1]);
-  const int pairs = argc > 2 ? std::stoi(argv[2]) : 20;
+  const int rounds = argc > 2 ? std::stoi(argv[2]) : 20;
   const double burst_s = argc > 3 ? std::stod(argv[3]) : 0.2;
   const BoxSpec spec = spec_for(n);
   const std::string state = meniscus::bench::make_sheared_box(spec)->save();
   auto one = engine_from(spec, 1, state);
+  auto copy = engine_from(spec, 1, state);
   auto two = engine_from(spec, 2, state);
-  // Burst length from a first timing of the single thread; both warm their caches first.
+  cpu_set_t all;
+  if (sched_getaffinity(0, sizeof(all), &all) != 0 || !CPU_ISSET(0, &all) || !CPU_ISSET(1, &all))
+    throw std::runtime_error("needs CPUs 0 and 1");
+  // Burst length from a first timing of the single thread; the two-thread engine's first steps
+  // also create its worker thread, before any pinning.
   std::uint64_t steps = 20;
-  const double probe = seconds_for(*one, steps);
   seconds_for(*two, steps);
+  seconds_for(*copy, steps);
+  const double probe = seconds_for(*one, steps);
   steps = std::max<std::uint64_t>(20, static_cast<std::uint64_t>(burst_s / probe * steps));
+  // Both copies at once: the wall time until the later one is done.
+  auto copies_seconds = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    std::thread other([&] {
+      pin_to(1, all);
+      copy->advance(steps);
+    });
+    pin_to(0, all);
+    one->advance(steps);
+    pin_to(-1, all);
+    other.join();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   std::printf(
-      "pair,steps,one_thread_particle_steps_per_s,two_threads_particle_steps_per_s,ratio\n");
-  std::vector<double> ratios, rate_one, rate_two;
-  for (int p = 0; p < pairs; ++p) {
-    // Alternate which goes first, so that neither always follows the other.
-    double t1 = 0, t2 = 0;
-    if (p % 2 == 0) {
-      t1 = seconds_for(*one, steps);
-      t2 = seconds_for(*two, steps);
-    } else {
-      t2 = seconds_for(*two, steps);
-      t1 = seconds_for(*one, steps);
+      "round,steps,one_thread_particle_steps_per_s,two_copies_particle_steps_per_s,"
+      "two_threads_particle_steps_per_s,speedup,ceiling\n");
+  const double work = static_cast<double>(n) * static_cast<double>(steps);
+  std::vector<double> speedups, ceilings, rate_one, rate_copies, rate_two;
+  for (int r = 0; r < rounds; ++r) {
+    double seconds[3] = {};  // one, copies, two
+    for (int b = 0; b < 3; ++b) {
+      const int which = (b + r) % 3;
+      if (which == 0) seconds[0] = seconds_for(*one, steps);
+      if (which == 1) seconds[1] = copies_seconds();
+      if (which == 2) seconds[2] = seconds_for(*two, steps);
     }
-    const double work = static_cast<double>(n) * static_cast<double>(steps);
-    rate_one.push_back(work / t1);
-    rate_two.push_back(work / t2);
-    ratios.push_back(t1 / t2);
-    std::printf("%d,%llu,%.4g,%.4g,%.3f\n", p, static_cast<unsigned long long>(steps),
-                rate_one.back(), rate_two.back(), ratios.back());
+    rate_one.push_back(work / seconds[0]);
+    rate_copies.push_back(2 * work / seconds[1]);
+    rate_two.push_back(work / seconds[2]);
+    speedups.push_back(rate_two.back() / rate_one.back());
+    ceilings.push_back(rate_copies.back() / rate_one.back());
+    std::printf("%d,%llu,%.4g,%.4g,%.4g,%.3f,%.3f\n", r, static_cast<unsigned long long>(steps),
+                rate_one.back(), rate_copies.back(), rate_two.back(), speedups.back(),
+                ceilings.back());
   }
   std::printf(
-      "# N %d: two threads / one, median %.3f (quartiles %.3f-%.3f) over %d pairs; "
-      "one thread median %.3g, two threads median %.3g particle-steps/s\n",
-      n, quantile(ratios, 0.5), quantile(ratios, 0.25), quantile(ratios, 0.75), pairs,
+      "# N %d: two threads / one, median %.3f (quartiles %.3f-%.3f) over %d rounds; two "
+      "independent copies / one (the ceiling), median %.3f (quartiles %.3f-%.3f); one thread "
+      "%.3g, two threads %.3g particle-steps/s (medians)\n",
+      n, quantile(speedups, 0.5), quantile(speedups, 0.25), quantile(speedups, 0.75), rounds,
+      quantile(ceilings, 0.5), quantile(ceilings, 0.25), quantile(ceilings, 0.75),
       quantile(rate_one, 0.5), quantile(rate_two, 0.5));
   return 0;
 } catch (const std::exception& e) {
