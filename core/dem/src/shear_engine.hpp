@@ -215,10 +215,13 @@ class ShearEngine final : public Engine {
   // The closing half kick of one chunk of grains, after their forces are known; it also sums the
   // chunk's kinetic stress.
   void close_chunk(std::size_t c) {
+    // Local copies: the grains' stores could alias the members, which would be reloaded per grain.
+    const KickTerms k = kick_;
+    const ShearBox box = box_;
     const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
     Tensor3 kinetic;
     for (std::size_t i = c * kChunk; i < end; ++i) {
-      half_kick(i, kick_, box_);
+      half_kick(i, k, box);
       const Vec3& u = grains_.velocity[i];
       kinetic.add_outer(grains_.mass[i] * u, u);
     }
@@ -228,14 +231,16 @@ class ShearEngine final : public Engine {
   // The opening half kick and the drift of one chunk of grains (each grain's drift needs only its
   // own kick): r += (u + G r) dt, then wrapped into the moved cell.
   void drift_chunk(std::size_t c) {
+    const KickTerms k = kick_;  // local copies, as in close_chunk
+    const ShearBox before = box_before_, after = box_;
     const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
     double chunk_max = 0;
     for (std::size_t i = c * kChunk; i < end; ++i) {
-      half_kick(i, kick_, box_before_);
+      half_kick(i, k, before);
       Vec3& r = grains_.position[i];
       const Vec3 du = grains_.velocity[i] * dt_;
-      r += du + box_before_.affine_velocity(r) * dt_;
-      box_.wrap(r);
+      r += du + before.affine_velocity(r) * dt_;
+      after.wrap(r);
       displacement_[i] += du;
       chunk_max = std::max(chunk_max, displacement_[i].squaredNorm());
     }
