@@ -103,7 +103,7 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo "# Benchmarks"
   echo
   echo "Written by \`bench/run_benchmarks.sh\` on $(date -u +%Y-%m-%d) on $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/ {print $2}') GiB, $(. /etc/os-release; echo "$PRETTY_NAME")."
-  echo "Build: Release, -O3 -march=native, g++ $(g++ -dumpversion). Engine version $(git describe --always --dirty 2>/dev/null || echo unknown)."
+  echo "Build: Release, -O3 -march=native, g++ $(g++ -dumpversion). Engine version $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- core bench 2>/dev/null || echo ", with uncommitted changes in core/ or bench/")."
   echo
   echo "Scene (bench/sheared_box.hpp, the same in bench/lammps/sheared_box.in): dense dry sheared box"
   echo "at constant volume, phi = 0.615, 50 1/s, Hertz-Mindlin, E = 1.14e8 Pa, nu = 0.35, mu = 0.09,"
