@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "meniscus/common/error.hpp"
 #include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/packing.hpp"
 #include "meniscus/scene/derive.hpp"
@@ -105,10 +106,38 @@ TEST(EngineDeterminism, DenseShearedStateEvolvesIdenticallyOnOneAndTwoThreads) {
     Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
     runs[t] = make_engine(p.engine, std::move(loose.grains), loose.box);
     runs[t]->load(bytes);
-    runs[t]->advance(3000);
   }
+  // The one-thread engine in one call, the two-thread one in pieces: a run of steps on a team
+  // must carry nothing between calls that one thread does not.
+  runs[0]->advance(3000);
+  for (const std::uint64_t piece : {1, 999, 2000}) runs[1]->advance(piece);
   expect_same_state(*runs[0], *runs[1]);
   EXPECT_GT(runs[0]->clock().strain, 0.05);
+}
+
+// A step far above the stability bound must end in a NumericalError, not a crash, also when the
+// error is raised on a team of threads (the step's serial end runs inside the parallel region),
+// and at the same step with the same message on 1 and 2 threads.
+TEST(EngineDeterminism, TooLargeAStepFailsTheSameWayOnOneAndTwoThreads) {
+  const scene::RunPlan plan = small_plan();
+  Saved saved = sheared_and_saved(plan);
+  std::string messages[2];
+  for (int t = 0; t < 2; ++t) {
+    scene::RunPlan p = plan;
+    p.engine.integration.threads = t + 1;
+    p.engine.integration.timestep_s *= 50;
+    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
+    auto engine = make_engine(p.engine, std::move(loose.grains), loose.box);
+    engine->load(saved.bytes);
+    try {
+      engine->advance(20000);
+      ADD_FAILURE() << t + 1 << " thread(s): 20000 steps of 50x the stable step did not fail";
+    } catch (const NumericalError& e) {
+      messages[t] = e.what();
+    }
+  }
+  EXPECT_NE(messages[0].find("overlap exceeded"), std::string::npos) << messages[0];
+  EXPECT_EQ(messages[0], messages[1]);
 }
 
 // Wet: the bridges (history flag "bonded", which persists while grains are apart) are part of

@@ -41,6 +41,26 @@ TEST(WorkSplit, BoundsMoveUntilTheMeasuredTimesBalance) {
   EXPECT_LT(std::abs(seconds[0] - seconds[1]), 3e-6 + 1e-12);  // within one chunk's time
 }
 
+// The phases of a step that share a split add their times: two records of half a step's time
+// each move the bounds exactly as one record of the whole.
+TEST(WorkSplit, TimesRecordedInOneStepAddUp) {
+  const std::size_t chunks = 64;
+  WorkSplit once(equal_chunk_bounds(chunks, 2)), twice(equal_chunk_bounds(chunks, 2));
+  for (int step = 0; step < 300; ++step) {
+    const std::vector<double> seconds = times_of(once, chunks);
+    for (std::size_t p = 0; p < once.parts(); ++p) once.record(p, seconds[p]);
+    const std::vector<double> parts = times_of(twice, chunks);
+    for (std::size_t p = 0; p < twice.parts(); ++p) {
+      twice.record(p, 0.5 * parts[p]);  // halves: exact in binary
+      twice.record(p, 0.5 * parts[p]);
+    }
+    once.rebalance();
+    twice.rebalance();
+    ASSERT_EQ(once.bounds(), twice.bounds()) << "step " << step;
+  }
+  EXPECT_NE(once.bounds()[1], 32u);  // the bounds did move
+}
+
 TEST(WorkSplit, EveryChunkStaysOwnedOnceAndNoPartEmpties) {
   const std::size_t chunks = 10;
   WorkSplit split(equal_chunk_bounds(chunks, 3));
