@@ -5,6 +5,8 @@
 // Forces: pair loop over the half Verlet list; on one thread Newton's third law at once, on
 // several one slot per pair (no write conflicts) then a gather per grain in list order: the same
 // sums in the same order for any thread count. The plain dry law goes through ContactBatch.
+// Threads: one parallel region per run of steps (advance_in_team), each thread owning one range
+// of grains and their rows in every phase (work_split.hpp).
 #include <omp.h>
 
 #include <algorithm>
@@ -332,8 +334,8 @@ class ShearEngine final : public Engine {
   }
 
   void rebuild();
-  // The per-pair outputs and the threads' shares of the pairs follow the list.
-  // The splits start from equal pairs and equal grains, then follow the measured times.
+  // The per-pair outputs follow the list. The threads' split starts from equal pairs, then
+  // follows the measured times.
   void after_list_changed() {
     if (threads_ == 1) return;
     output_.assign(list_.pairs(), PairOutput<E>{});
