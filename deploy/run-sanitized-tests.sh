@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, in ./build-asan
 # (RelWithDebInfo, -fsanitize=address,undefined, any report fails the test). The build takes
-# longer than the release one; the 276 unit tests then take about 2.5 minutes on 2 cores.
+# longer than the release one: from scratch, about 27 minutes on 2 cores, 2.5 of them the 276 tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
