@@ -2,6 +2,8 @@
 // Counters: particle_steps_per_s (the figure of merit), pairs_per_particle, contacts per grain.
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
+
 #include "shear_engine.hpp"
 #include "sheared_box.hpp"
 
@@ -27,16 +29,13 @@ void run(benchmark::State& state, BoxSpec spec) {
 // cost per particle-step compares one state at four sizes.
 void dry(benchmark::State& state) {
   BoxSpec spec;
-  const int n = static_cast<int>(state.range(0));
-  spec.threads = static_cast<int>(state.range(1));
-  spec.base_grains = 1000;
-  if (n == 4000) spec.tiles = {2, 2, 1};
-  if (n == 16000) spec.tiles = {4, 2, 2};
-  if (n == 64000) spec.tiles = {4, 4, 4};
-  if (spec.grains() != static_cast<std::uint32_t>(n)) {
-    state.SkipWithError("no tiling of the 1000-grain cell gives this N");
+  try {
+    spec = meniscus::bench::dry_box_of(static_cast<int>(state.range(0)));
+  } catch (const std::invalid_argument& e) {
+    state.SkipWithError(e.what());
     return;
   }
+  spec.threads = static_cast<int>(state.range(1));
   run(state, spec);
 }
 

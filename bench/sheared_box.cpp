@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 
@@ -13,6 +14,17 @@
 #include "meniscus/dem/restitution.hpp"
 
 namespace meniscus::bench {
+
+BoxSpec dry_box_of(int n) {
+  BoxSpec spec;
+  spec.base_grains = 1000;
+  if (n == 4000) spec.tiles = {2, 2, 1};
+  if (n == 16000) spec.tiles = {4, 2, 2};
+  if (n == 64000) spec.tiles = {4, 4, 4};
+  if (spec.grains() != static_cast<std::uint32_t>(n))
+    throw std::invalid_argument("N must be 1000, 4000, 16000 or 64000 (tilings of the base cell)");
+  return spec;
+}
 
 dem::EngineParams benchmark_params(const BoxSpec& spec) {
   dem::EngineParams p;

@@ -24,6 +24,10 @@ struct BoxSpec {
   dem::EffectSet effects{};
 };
 
+// The dry box of n grains tiled from the 1000-grain cell (1x1x1, 2x2x1, 4x2x2, 4x4x4); throws
+// std::invalid_argument for another n.
+BoxSpec dry_box_of(int n);
+
 dem::EngineParams benchmark_params(const BoxSpec& spec);
 
 // A sheared engine in steady flow (warmed up over a strain of 0.05).

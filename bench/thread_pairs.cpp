@@ -29,17 +29,6 @@ namespace {
 using meniscus::bench::BoxSpec;
 namespace dem = meniscus::dem;
 
-BoxSpec spec_for(int n) {
-  BoxSpec spec;
-  spec.base_grains = 1000;
-  if (n == 4000) spec.tiles = {2, 2, 1};
-  if (n == 16000) spec.tiles = {4, 2, 2};
-  if (n == 64000) spec.tiles = {4, 4, 4};
-  if (spec.grains() != static_cast<std::uint32_t>(n))
-    throw std::invalid_argument("N must be 1000, 4000, 16000 or 64000 (tilings of the base cell)");
-  return spec;
-}
-
 // An engine on `threads` threads in the state `bytes` (a checkpoint of the prepared box).
 std::unique_ptr<dem::Engine> engine_from(BoxSpec spec, int threads, const std::string& bytes) {
   spec.threads = threads;
@@ -86,7 +75,7 @@ int main(int argc, char** argv) try {
   const int n = std::stoi(argv[1]);
   const int rounds = argc > 2 ? std::stoi(argv[2]) : 20;
   const double burst_s = argc > 3 ? std::stod(argv[3]) : 0.2;
-  const BoxSpec spec = spec_for(n);
+  const BoxSpec spec = meniscus::bench::dry_box_of(n);
   const std::string state = meniscus::bench::make_sheared_box(spec)->save();
   auto one = engine_from(spec, 1, state);
   auto copy = engine_from(spec, 1, state);

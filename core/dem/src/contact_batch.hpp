@@ -29,6 +29,14 @@ struct ContactBatch {
 
   bool full() const { return size == kCapacity; }
 
+  // One vector into entry m of three component arrays.
+  using Column = std::array<double, kCapacity>;
+  static void store(Column& x, Column& y, Column& z, std::size_t m, const Vec3& v) {
+    x[m] = v.x();
+    y[m] = v.y();
+    z[m] = v.z();
+  }
+
   // Appends touching pair k = (i, j): d = r_i - r_j, v = u_i - u_j + G d, w = r_i w_i + r_j w_j,
   // and its Mindlin spring (force and previous stiffness).
   void add(std::uint32_t k, std::uint32_t i, std::uint32_t j, const Vec3& d, double r_i, double r_j,
@@ -38,22 +46,14 @@ struct ContactBatch {
     pair[m] = k;
     row[m] = i;
     col[m] = j;
-    dx[m] = d.x();
-    dy[m] = d.y();
-    dz[m] = d.z();
+    store(dx, dy, dz, m, d);
     radius_i[m] = r_i;
     radius_j[m] = r_j;
     mass_i[m] = m_i;
     mass_j[m] = m_j;
-    vx[m] = v.x();
-    vy[m] = v.y();
-    vz[m] = v.z();
-    wx[m] = w.x();
-    wy[m] = w.y();
-    wz[m] = w.z();
-    ftx[m] = spring.x();
-    fty[m] = spring.y();
-    ftz[m] = spring.z();
+    store(vx, vy, vz, m, v);
+    store(wx, wy, wz, m, w);
+    store(ftx, fty, ftz, m, spring);
     stiffness[m] = spring_stiffness;
   }
 

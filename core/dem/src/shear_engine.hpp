@@ -145,9 +145,7 @@ class ShearEngine final : public Engine {
             stats = drift_stats();  // the same shared data for every thread: the same decision
             if (rebuild_due(stats)) break;
           }
-          run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
-#pragma omp barrier
-          run_share(split_, me, team, [this](std::size_t c) { gather_chunk(c, true); });
+          forces_on_team(me, team, true);
 #pragma omp barrier
 #pragma omp single
           {
@@ -350,6 +348,13 @@ class ShearEngine final : public Engine {
   // Several threads: the forces and torques of one chunk of grains from the pair outputs, in the
   // order the direct loop meets them (the same bits), then the chunk's closing kick.
   void gather_chunk(std::size_t c, bool closing);
+  // This thread's share of the pair loop, a barrier, then its share of the gather (called by
+  // every thread of a team, inside a parallel region).
+  void forces_on_team(std::size_t me, std::size_t team, bool closing) {
+    run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
+#pragma omp barrier
+    run_share(split_, me, team, [this, closing](std::size_t c) { gather_chunk(c, closing); });
+  }
   template <bool kDirect>
   void evaluate_chunk(std::size_t c) {
     if constexpr (kBatched) {
@@ -471,13 +476,8 @@ void ShearEngine<E>::initial_forces() {
     direct_forces(false);
   } else {
 #pragma omp parallel num_threads(threads_)
-    {
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
-#pragma omp barrier
-      run_share(split_, me, team, [this](std::size_t c) { gather_chunk(c, false); });
-    }
+    forces_on_team(static_cast<std::size_t>(omp_get_thread_num()),
+                   static_cast<std::size_t>(omp_get_num_threads()), false);
   }
   reduce_tallies();
 }
