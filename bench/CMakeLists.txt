@@ -9,3 +9,8 @@ target_compile_options(bench_engine PRIVATE -O3 -ffp-contract=off -fno-math-errn
 add_executable(thread_pairs thread_pairs.cpp sheared_box.cpp)
 target_link_libraries(thread_pairs PRIVATE meniscus::dem meniscus_warnings)
 target_compile_options(thread_pairs PRIVATE -O3 -ffp-contract=off -fno-math-errno)
+
+# Cost per particle-step at the four sizes in interleaved bursts (bench/size_rounds.cpp).
+add_executable(size_rounds size_rounds.cpp sheared_box.cpp)
+target_link_libraries(size_rounds PRIVATE meniscus::dem meniscus_warnings)
+target_compile_options(size_rounds PRIVATE -O3 -ffp-contract=off -fno-math-errno)

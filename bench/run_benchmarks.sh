@@ -90,6 +90,15 @@ if [[ -x $pairs_bin ]]; then
     paired_speedups+="N = $n: **$speedup**, ceiling $ceiling; "
   done
 fi
+# Flatness in interleaved bursts (bench/size_rounds.cpp): the four sizes take turns on one pinned
+# CPU, so each round compares one moment. Raw rounds in docs/size_rounds.csv.
+rounds_bin="$build/bench/size_rounds"
+paired_flat="bench/size_rounds was not built."
+if [[ -x $rounds_bin ]]; then
+  "$rounds_bin" 16 0.2 0 > docs/size_rounds.csv
+  paired_flat=$(tail -1 docs/size_rounds.csv | sed 's/^# //')
+  sed -i '$d' docs/size_rounds.csv
+fi
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
 # Flatness: each size's cost per particle-step against the mean cost of the four sizes.
 flat=$(printf '%s\n' $one_thread | awk '{ cost[NR] = 1 / $1; sum += cost[NR] }
@@ -119,8 +128,11 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo "  the ceiling is what two independent one-thread copies gave together in the same rounds):"
   echo "  $paired_speedups"
   echo "- The same from the table's medians (runs minutes apart, not paired): $speedups"
-  echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %): the"
-  echo "  farthest size lies $flat % from the four sizes' mean cost (fastest and slowest differ by $spread %)."
+  echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %), in 16"
+  echo "  rounds of 0.2 s bursts of each size (bench/size_rounds, rounds in docs/size_rounds.csv):"
+  echo "  $paired_flat."
+  echo "- The same from the table's medians (runs minutes apart, not paired): the farthest size lies"
+  echo "  $flat % from the four sizes' mean cost (fastest and slowest differ by $spread %)."
   echo
   echo "## Side by side with LAMMPS"
   echo

@@ -1,0 +1,105 @@
+// Cost per particle-step at N = 1000, 4000, 16000 and 64000 on one thread, timed in interleaved
+// bursts of the same moment. This virtual machine's speed drifts by 10-25 % within minutes (and
+// the one-thread rate of one size by up to 40 % between runs), so sizes timed minutes apart
+// compare moments, not sizes. Each round times one burst of each size, in rotating order, on
+// the one CPU the process is pinned to (no migration between vCPUs of unequal speed).
+// Per round: each size's cost [ns per particle-step] and the farthest size's distance from the
+// mean of the four, the flatness measure of the target (+-15 %). Prints one CSV row per round,
+// then the medians.
+// Usage: size_rounds [rounds=16] [burst_s=0.2] [cpu=0]
+#include <sched.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sheared_box.hpp"
+
+namespace {
+
+namespace dem = meniscus::dem;
+
+constexpr std::array<int, 4> kSizes{1000, 4000, 16000, 64000};
+
+double seconds_for(dem::Engine& engine, std::uint64_t steps) {
+  const auto start = std::chrono::steady_clock::now();
+  engine.advance(steps);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// The farthest of `costs` from their mean, relative to the mean.
+template <std::size_t K>
+double farthest_from_mean(const std::array<double, K>& costs) {
+  double mean = 0;
+  for (double c : costs) mean += c / K;
+  double worst = 0;
+  for (double c : costs) worst = std::max(worst, std::abs(c - mean) / mean);
+  return worst;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const int rounds = argc > 1 ? std::stoi(argv[1]) : 16;
+  const double burst_s = argc > 2 ? std::stod(argv[2]) : 0.2;
+  const int cpu = argc > 3 ? std::stoi(argv[3]) : 0;
+  if (rounds < 1 || burst_s <= 0) throw std::invalid_argument("rounds >= 1 and burst_s > 0");
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0)
+    throw std::runtime_error("cannot pin to CPU " + std::to_string(cpu));
+
+  std::vector<std::unique_ptr<dem::Engine>> engines;
+  std::vector<std::uint64_t> steps;
+  for (int n : kSizes) {
+    meniscus::bench::BoxSpec spec = meniscus::bench::dry_box_of(n);
+    spec.threads = 1;
+    engines.push_back(meniscus::bench::make_sheared_box(spec));
+    const std::uint64_t probe = 20;
+    const double seconds = seconds_for(*engines.back(), probe);
+    steps.push_back(std::max<std::uint64_t>(
+        probe, static_cast<std::uint64_t>(burst_s / seconds * static_cast<double>(probe))));
+  }
+
+  std::printf("round,cost_ns_1000,cost_ns_4000,cost_ns_16000,cost_ns_64000,farthest_pct\n");
+  std::array<std::vector<double>, kSizes.size()> costs;
+  std::vector<double> farthest;
+  for (int r = 0; r < rounds; ++r) {
+    std::array<double, kSizes.size()> cost{};
+    for (std::size_t b = 0; b < kSizes.size(); ++b) {
+      const std::size_t s = (b + static_cast<std::size_t>(r)) % kSizes.size();
+      const double seconds = seconds_for(*engines[s], steps[s]);
+      cost[s] = seconds / (static_cast<double>(kSizes[s]) * static_cast<double>(steps[s])) * 1e9;
+      costs[s].push_back(cost[s]);
+    }
+    farthest.push_back(farthest_from_mean(cost));
+    std::printf("%d,%.2f,%.2f,%.2f,%.2f,%.1f\n", r, cost[0], cost[1], cost[2], cost[3],
+                100 * farthest.back());
+  }
+  std::array<double, kSizes.size()> medians{};
+  for (std::size_t s = 0; s < kSizes.size(); ++s) medians[s] = median(costs[s]);
+  std::printf(
+      "# one thread on CPU %d, %d rounds: cost per particle-step (medians) %.1f, %.1f, %.1f and "
+      "%.1f ns at N = 1000, 4000, 16000 and 64000; farthest size from the mean, median of the "
+      "rounds %.1f %% (of the medians %.1f %%)\n",
+      cpu, rounds, medians[0], medians[1], medians[2], medians[3], 100 * median(farthest),
+      100 * farthest_from_mean(medians));
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "size_rounds: %s\n", e.what());
+  return 1;
+}
