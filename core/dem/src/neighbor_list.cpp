@@ -42,12 +42,18 @@ CellGrid make_cell_grid(const ShearBox& box, double range) {
 }
 
 std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const CellGrid& grid) {
+  // A counting sort by cell: stable, and linear in the grains.
+  const std::size_t cell_count = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
   std::vector<int> cell(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) cell[i] = grid.index_of(positions[i]);
+  std::vector<std::uint32_t> start(cell_count + 1, 0);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    cell[i] = grid.index_of(positions[i]);
+    ++start[static_cast<std::size_t>(cell[i]) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<std::uint32_t> order(positions.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    order[start[static_cast<std::size_t>(cell[i])]++] = static_cast<std::uint32_t>(i);
   return order;
 }
 
@@ -101,7 +107,7 @@ void finish_transpose(PairList& list, std::size_t n) {
 // Cutoff(i, j) gives the squared centre distance below which pair (i, j) is listed.
 template <typename Cutoff2>
 PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& box,
-                          const CellGrid& grid, const Cutoff2& cutoff2) {
+                          const CellGrid& grid, const Cutoff2& cutoff2, int threads) {
   const std::size_t n = positions.size();
   const int cell_count = grid.nx * grid.ny * grid.nz;
   // Counting sort of grains into cells.
@@ -118,29 +124,33 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
     for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  // Each grain's row is written only by the thread that takes its cell, and sorted: the list
+  // does not depend on the threads or their schedule.
   std::vector<std::vector<std::uint32_t>> rows(n);
-  for (int cy = 0; cy < grid.ny; ++cy) {
-    for (int cz = 0; cz < grid.nz; ++cz) {
-      for (int cx = 0; cx < grid.nx; ++cx) {
-        const int c = (cy * grid.nz + cz) * grid.nx + cx;
-        if (cell_start[c] == cell_start[c + 1]) continue;
-        const std::vector<int> near = neighbor_cells(grid, box, cx, cy, cz);
-        for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
-          const std::uint32_t i = members[a];
-          for (int nc : near) {
-            // Pairs across the sliding boundary belong to the grain above it (see the header);
-            // the others to the lower index. Rows differ by more than one only across it.
-            const int row_gap = cy - nc / (grid.nz * grid.nx);
-            if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
-            const bool across = row_gap > 1;
-            for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
-              const std::uint32_t j = members[b];
-              if (!across && j <= i) continue;
-              const Vec3 d = box.minimum_image(positions[i] - positions[j]);
-              if (d.squaredNorm() < cutoff2(i, j)) rows[i].push_back(j);
-            }
+  const int layers = grid.ny * grid.nz;
+#pragma omp parallel for schedule(dynamic, 2) num_threads(std::max(1, threads))
+  for (int layer = 0; layer < layers; ++layer) {
+    const int cy = layer / grid.nz, cz = layer % grid.nz;
+    for (int cx = 0; cx < grid.nx; ++cx) {
+      const int c = (cy * grid.nz + cz) * grid.nx + cx;
+      if (cell_start[c] == cell_start[c + 1]) continue;
+      const std::vector<int> near = neighbor_cells(grid, box, cx, cy, cz);
+      for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
+        const std::uint32_t i = members[a];
+        for (int nc : near) {
+          // Pairs across the sliding boundary belong to the grain above it (see the header);
+          // the others to the lower index. Rows differ by more than one only across it.
+          const int row_gap = cy - nc / (grid.nz * grid.nx);
+          if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
+          const bool across = row_gap > 1;
+          for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
+            const std::uint32_t j = members[b];
+            if (!across && j <= i) continue;
+            const Vec3 d = box.minimum_image(positions[i] - positions[j]);
+            if (d.squaredNorm() < cutoff2(i, j)) rows[i].push_back(j);
           }
         }
+        std::sort(rows[i].begin(), rows[i].end());
       }
     }
   }
@@ -149,10 +159,7 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
   list.row_start.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) list.row_start[i + 1] = list.row_start[i] + rows[i].size();
   list.neighbor.reserve(list.row_start[n]);
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end());
-    list.neighbor.insert(list.neighbor.end(), row.begin(), row.end());
-  }
+  for (const auto& row : rows) list.neighbor.insert(list.neighbor.end(), row.begin(), row.end());
   finish_transpose(list, n);
   return list;
 }
@@ -189,18 +196,21 @@ PairList build_by_all_pairs(const std::vector<Vec3>& positions, const ShearBox& 
 }  // namespace
 
 PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
-                         const CellGrid& grid, double range) {
+                         const CellGrid& grid, double range, int threads) {
   const double range2 = range * range;
-  return build_with_cells(positions, box, grid,
-                          [range2](std::size_t, std::size_t) { return range2; });
+  return build_with_cells(
+      positions, box, grid, [range2](std::size_t, std::size_t) { return range2; }, threads);
 }
 
 PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<double>& radius,
-                         const ShearBox& box, const CellGrid& grid, double gap_range) {
-  return build_with_cells(positions, box, grid, [&](std::size_t i, std::size_t j) {
-    const double c = radius[i] + radius[j] + gap_range;
-    return c * c;
-  });
+                         const ShearBox& box, const CellGrid& grid, double gap_range, int threads) {
+  return build_with_cells(
+      positions, box, grid,
+      [&](std::size_t i, std::size_t j) {
+        const double c = radius[i] + radius[j] + gap_range;
+        return c * c;
+      },
+      threads);
 }
 
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,

@@ -444,7 +444,8 @@ void ShearEngine<E>::rebuild() {
 
   // Each pair at its own range (r_i + r_j + gap range): the cells are sized for the largest.
   PairList next = build_pair_list(grains_.position, grains_.radius, box_, grid,
-                                  interaction_range(params_) + params_.integration.skin_m);
+                                  interaction_range(params_) + params_.integration.skin_m,
+                                  threads_);
   std::vector<PairHistory<E>> carried(next.pairs());
   const std::size_t n = grains_.size();
   if (!list_.neighbor.empty()) {

@@ -123,6 +123,11 @@ TEST(NeighborList, CellListEqualsBruteForceAcrossTheSlidingBoundary) {
         ASSERT_EQ(fast.neighbor, brute.neighbor) << where;
         ASSERT_EQ(fast.incoming_start, brute.incoming_start) << where;
         ASSERT_EQ(fast.incoming_pair, brute.incoming_pair) << where;
+        // Built on two threads: the same list.
+        const PairList on_two = build_pair_list(r, box, grid, range, 2);
+        ASSERT_EQ(on_two.row_start, fast.row_start) << "two threads: " << where;
+        ASSERT_EQ(on_two.neighbor, fast.neighbor) << "two threads: " << where;
+        ASSERT_EQ(on_two.incoming_pair, fast.incoming_pair) << "two threads: " << where;
         checked_pairs += fast.pairs();
         crossing_pairs += expect_rows_own_their_pairs(fast, r, box, where);
       }
@@ -183,6 +188,10 @@ TEST(NeighborList, PerPairRangeEqualsAllImagesReference) {
     ASSERT_EQ(fast.row_start, brute.row_start) << "offset " << offset;
     ASSERT_EQ(fast.neighbor, brute.neighbor) << "offset " << offset;
     ASSERT_EQ(fast.incoming_pair, brute.incoming_pair) << "offset " << offset;
+    const PairList on_two =
+        build_pair_list(r, radius, box, make_cell_grid(box, 2 * r_max + gap), gap, 2);
+    ASSERT_EQ(on_two.neighbor, fast.neighbor) << "two threads, offset " << offset;
+    ASSERT_EQ(on_two.row_start, fast.row_start) << "two threads, offset " << offset;
     // Independent check: a pair is listed iff one of its images is within r_i + r_j + gap.
     const auto wide = all_images_reference(r, box, 2 * r_max + gap);
     const auto rows = rows_of(fast);
@@ -274,6 +283,31 @@ TEST(NeighborList, EngineSeesEveryContactWhileShearedToStrainFifty) {
   }
   EXPECT_NEAR(engine->clock().strain, 50.0, 1e-6);
   EXPECT_GT(contacts_seen, 20);  // collisions did happen at the checks
+}
+
+// The grains' order for the pair loop: a permutation, sorted by cell, by index within a cell.
+TEST(NeighborList, CellOrderIsAStableSortByCell) {
+  ShearBox box;
+  box.length = Vec3(6.2, 4.7, 5.3);
+  const CellGrid grid = make_cell_grid(box, 1.2);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> r(500);
+  for (auto& p : r) p = Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.length);
+  const std::vector<std::uint32_t> order = cell_order(r, grid);
+  ASSERT_EQ(order.size(), r.size());
+  std::vector<bool> seen(r.size(), false);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    ASSERT_LT(order[k], r.size());
+    ASSERT_FALSE(seen[order[k]]) << "grain " << order[k] << " twice";
+    seen[order[k]] = true;
+    if (k == 0) continue;
+    const int before = grid.index_of(r[order[k - 1]]), here = grid.index_of(r[order[k]]);
+    ASSERT_LE(before, here) << "position " << k;
+    if (before == here) {
+      EXPECT_LT(order[k - 1], order[k]) << "position " << k;
+    }
+  }
 }
 
 }  // namespace

@@ -35,18 +35,21 @@ struct CellGrid {
 // Throws meniscus::InputError when the box is too small for the range (fewer than 3 cells).
 CellGrid make_cell_grid(const ShearBox& box, double range);
 
-// Grain order sorted by cell (stable), for memory locality of the pair loop.
+// Grain order sorted by cell (stable: by index within a cell), for memory locality of the pair
+// loop.
 std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const CellGrid& grid);
 
-// All pairs closer than `range` (centre distance), found through the cell grid.
+// All pairs closer than `range` (centre distance), found through the cell grid, on `threads`
+// threads (the same list for any number).
 PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
-                         const CellGrid& grid, double range);
+                         const CellGrid& grid, double range, int threads = 1);
 
 // Pairs whose surfaces are closer than `gap_range`: centre distance < r_i + r_j + gap_range, as
 // the engine lists them (a pair of small grains is not kept at the range of two large ones).
 // The grid's cells must be no smaller than 2 max(r) + gap_range.
 PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<double>& radius,
-                         const ShearBox& box, const CellGrid& grid, double gap_range);
+                         const ShearBox& box, const CellGrid& grid, double gap_range,
+                         int threads = 1);
 
 // References for tests: the same lists by testing every pair.
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
