@@ -14,3 +14,8 @@ target_compile_options(thread_pairs PRIVATE -O3 -ffp-contract=off -fno-math-errn
 add_executable(size_rounds size_rounds.cpp sheared_box.cpp)
 target_link_libraries(size_rounds PRIVATE meniscus::dem meniscus_warnings)
 target_compile_options(size_rounds PRIVATE -O3 -ffp-contract=off -fno-math-errno)
+
+# The barrier cost of a two-thread team and the speedup it leaves (bench/barrier_floor.cpp).
+add_executable(barrier_floor barrier_floor.cpp)
+target_link_libraries(barrier_floor PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
+target_compile_options(barrier_floor PRIVATE -O2)

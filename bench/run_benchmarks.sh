@@ -99,6 +99,16 @@ if [[ -x $rounds_bin ]]; then
   paired_flat=$(tail -1 docs/size_rounds.csv | sed 's/^# //')
   sed -i '$d' docs/size_rounds.csv
 fi
+# What the four barriers of a team step leave of the ideal two-thread speedup, for the one-thread
+# costs just measured (bench/barrier_floor.cpp).
+floor_bin="$build/bench/barrier_floor"
+barrier_line="bench/barrier_floor was not built."
+if [[ -x $floor_bin && -x $rounds_bin ]]; then
+  costs=$(sed -E 's/.*\(medians\) ([0-9.]+), ([0-9.]+), ([0-9.]+) and ([0-9.]+) ns.*/\1 \2 \3 \4/' <<< "$paired_flat")
+  # shellcheck disable=SC2086
+  floor_out=$("$floor_bin" $costs)
+  barrier_line="$(head -1 <<< "$floor_out"); $(tail -n +2 <<< "$floor_out" | sed -E 's/: one-thread step.*at most ([0-9.]+)x.*/: \1x/' | tr '\n' ';' | sed 's/;/; /g')"
+fi
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
 # Flatness: each size's cost per particle-step against the mean cost of the four sizes.
 flat=$(printf '%s\n' $one_thread | awk '{ cost[NR] = 1 / $1; sum += cost[NR] }
@@ -128,6 +138,9 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo "  the ceiling is what two independent one-thread copies gave together in the same rounds):"
   echo "  $paired_speedups"
   echo "- The same from the table's medians (runs minutes apart, not paired): $speedups"
+  echo "- The floor that synchronisation alone sets (bench/barrier_floor: a team step waits at four"
+  echo "  barriers, so two threads take at least t1 / 2 + 4 barriers, with t1 the one-thread step at"
+  echo "  the costs of bench/size_rounds below): $barrier_line"
   echo "- One-thread cost per particle-step from N = 1000 to 64000 (target flat within +-15 %), in 16"
   echo "  rounds of 0.2 s bursts of each size (bench/size_rounds, rounds in docs/size_rounds.csv):"
   echo "  $paired_flat."
