@@ -2,9 +2,12 @@
 // The engine, instantiated once per supported effect combination (engine_table.cpp).
 // Integrator: velocity Verlet on the fluctuations u with the g-SLLOD term (du/dt = F/m - G u, so
 // that the full velocity u + G r obeys Newton), forces evaluated with the half-step velocity.
-// Forces: pair loop over the half Verlet list; on one thread Newton's third law at once, on
-// several one slot per pair (no write conflicts) then a gather per grain in list order: the same
-// sums in the same order for any thread count. The plain dry law goes through ContactBatch.
+// Forces: pair loop over the half Verlet list; on one thread Newton's third law at once. On
+// several threads the plain dry law does the same for each thread's own grains, and evaluates a
+// second time the pairs of other threads' rows that reach them (own_forces); the effects write
+// one slot per pair, then gather per grain in list order. Either way every grain's force is
+// summed in pair order: the same bits for any thread count. The plain dry law goes through
+// ContactBatch.
 // Threads: one parallel region per run of steps (advance_in_team), each thread owning one range
 // of grains and their rows in every phase (work_split.hpp).
 #include <omp.h>
@@ -105,6 +108,7 @@ class ShearEngine final : public Engine {
 
  private:
   static constexpr std::size_t kChunk = 32;  // rows per reduction chunk (fixed: determinism)
+  static constexpr std::uint64_t kRebalanceSteps = 32;  // see advance_in_team
 
   // One step on one thread: Newton's third law applied at once in the pair loop.
   void step_on_one_thread() {
@@ -155,7 +159,17 @@ class ShearEngine final : public Engine {
             } catch (...) {
               failure = std::current_exception();
             }
-            split_.rebalance();
+            if constexpr (kBatched) {
+              // A moved bound changes the foreign pairs (a scan of the list): the dry team
+              // rebalances on the times of kRebalanceSteps steps at once.
+              if (clock_.step % kRebalanceSteps == 0) {
+                const std::vector<std::size_t> bounds = split_.bounds();
+                split_.rebalance();
+                if (split_.bounds() != bounds) find_foreign_pairs();
+              }
+            } else {
+              split_.rebalance();
+            }
             ++done;
             if (!failure && done < steps) open_step();
           }
@@ -336,9 +350,17 @@ class ShearEngine final : public Engine {
   // follows the measured times.
   void after_list_changed() {
     if (threads_ == 1) return;
-    output_.assign(list_.pairs(), PairOutput<E>{});
     if (split_.parts() == 0)
       split_ = WorkSplit(split_chunks_by_pairs(list_.row_start, kChunk, threads_));
+    if constexpr (kBatched) {
+      row_of_pair_.resize(list_.pairs());
+      for (std::uint32_t i = 0; i < list_.grains(); ++i)
+        for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k)
+          row_of_pair_[k] = i;
+      find_foreign_pairs();
+    } else {
+      output_.assign(list_.pairs(), PairOutput<E>{});
+    }
   }
   // Forces and torques of the current positions (the constructor's; the steps make theirs).
   void initial_forces();
@@ -351,10 +373,36 @@ class ShearEngine final : public Engine {
   // This thread's share of the pair loop, a barrier, then its share of the gather (called by
   // every thread of a team, inside a parallel region).
   void forces_on_team(std::size_t me, std::size_t team, bool closing) {
-    run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
+    if constexpr (kBatched) {
+      own_forces(me);
 #pragma omp barrier
-    run_share(split_, me, team, [this, closing](std::size_t c) { gather_chunk(c, closing); });
+      own_close(me, closing);
+    } else {
+      run_share(split_, me, team, [this](std::size_t c) { evaluate_chunk<false>(c); });
+#pragma omp barrier
+      run_share(split_, me, team, [this, closing](std::size_t c) { gather_chunk(c, closing); });
+    }
   }
+  // The dry law on a team: each thread sums the forces on its own grains as one thread does, in
+  // pair order, from the pairs of its rows and from the pairs of other threads' rows whose
+  // second grain is its own (foreign pairs), which it evaluates too, with its own copy of their
+  // springs. No pair output crosses between the cores, and the sums are the one-thread bits.
+  // The closing kicks wait for every thread's pairs: a foreign pair reads the other thread's
+  // half-step velocities.
+  void own_forces(std::size_t me);
+  void own_close(std::size_t me, bool closing);
+  struct ForeignPair {
+    std::uint32_t pair, row;
+  };
+  // Pairs in other threads' rows whose second grain a thread owns: rows below its range (summed
+  // before its own rows) and above it (after), ascending, each with its copy of the spring.
+  struct ForeignPairs {
+    std::vector<ForeignPair> below, above;
+    std::vector<PairHistory<E>> below_history, above_history;
+  };
+  void find_foreign_pairs();
+  void evaluate_foreign(const std::vector<ForeignPair>& pairs,
+                        std::vector<PairHistory<E>>& springs);
   template <bool kDirect>
   void evaluate_chunk(std::size_t c) {
     if constexpr (kBatched) {
@@ -369,9 +417,12 @@ class ShearEngine final : public Engine {
   template <bool kDirect>
   void scalar_chunk(std::size_t c);
   template <bool kDirect>
-  void batched_chunk(std::size_t c);
+  void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
+                     std::uint32_t own_end = UINT32_MAX);
+  // kDirect: Newton's third law at once, to second grains in [own_begin, own_end) only.
   template <bool kDirect>
-  void flush_batch(ContactBatch& batch, PairTally& tally);
+  void flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin = 0,
+                   std::uint32_t own_end = UINT32_MAX);
   void reduce_tallies();
   void control();
   void check_finite() const;
@@ -398,7 +449,9 @@ class ShearEngine final : public Engine {
 
   PairList list_;
   std::vector<PairHistory<E>> history_;
-  std::vector<PairOutput<E>> output_;
+  std::vector<PairOutput<E>> output_;       // threads > 1, laws other than the plain dry one
+  std::vector<std::uint32_t> row_of_pair_;  // threads > 1, dry law: the row of each pair
+  std::vector<ForeignPairs> foreign_;       // per thread (own_forces)
   // Each thread's chunks of grains (threads > 1), the same in the drift, the pair loop (their
   // rows) and the gather: a thread's rows are its grains, whose cache lines stay in its core.
   WorkSplit split_;
@@ -443,9 +496,9 @@ void ShearEngine<E>::rebuild() {
   cache_inverses();
 
   // Each pair at its own range (r_i + r_j + gap range): the cells are sized for the largest.
-  PairList next = build_pair_list(grains_.position, grains_.radius, box_, grid,
-                                  interaction_range(params_) + params_.integration.skin_m,
-                                  threads_);
+  PairList next =
+      build_pair_list(grains_.position, grains_.radius, box_, grid,
+                      interaction_range(params_) + params_.integration.skin_m, threads_);
   std::vector<PairHistory<E>> carried(next.pairs());
   const std::size_t n = grains_.size();
   if (!list_.neighbor.empty()) {
@@ -584,7 +637,7 @@ void ShearEngine<E>::scalar_chunk(std::size_t c) {
 // whose results are applied in pair order (the order of the one-pair loop: the same sums).
 template <EffectSet E>
 template <bool kDirect>
-void ShearEngine<E>::batched_chunk(std::size_t c) {
+void ShearEngine<E>::batched_chunk(std::size_t c, std::uint32_t own_begin, std::uint32_t own_end) {
   PairTally tally;
   ContactBatch batch;
   const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
@@ -608,16 +661,17 @@ void ShearEngine<E>::batched_chunk(std::size_t c) {
                 grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d),
                 radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
                 h.tangential_force, h.tangential_stiffness);
-      if (batch.full()) flush_batch<kDirect>(batch, tally);
+      if (batch.full()) flush_batch<kDirect>(batch, tally, own_begin, own_end);
     }
   }
-  flush_batch<kDirect>(batch, tally);
+  flush_batch<kDirect>(batch, tally, own_begin, own_end);
   tallies_[c] = tally;
 }
 
 template <EffectSet E>
 template <bool kDirect>
-void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally) {
+void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin,
+                                 std::uint32_t own_end) {
   batch.evaluate(constants_);
   for (std::size_t m = 0; m < batch.size; ++m) {
     const std::uint32_t k = batch.pair[m], i = batch.row[m], j = batch.col[m];
@@ -630,15 +684,95 @@ void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally) {
                       batch.radius_i[m], batch.radius_j[m]);
     if constexpr (kDirect) {
       grains_.force[i] += force;
-      grains_.force[j] -= force;
       lever_[i] += lever;
-      lever_[j] += lever;
+      if (j >= own_begin && j < own_end) {
+        grains_.force[j] -= force;
+        lever_[j] += lever;
+      }
     } else {
       output_[k].force = force;
       output_[k].normal_cross_tangential = lever;
     }
   }
   batch.size = 0;
+}
+
+template <EffectSet E>
+void ShearEngine<E>::find_foreign_pairs() {
+  foreign_.assign(split_.parts(), ForeignPairs{});
+  const std::size_t n = grains_.size();
+  for (std::size_t t = 0; t < split_.parts(); ++t) {
+    const auto first = static_cast<std::uint32_t>(std::min(n, split_.begin(t) * kChunk));
+    const auto last = static_cast<std::uint32_t>(std::min(n, split_.end(t) * kChunk));
+    ForeignPairs& f = foreign_[t];
+    for (std::uint32_t g = first; g < last; ++g) {
+      for (std::uint32_t q = list_.incoming_start[g]; q < list_.incoming_start[g + 1]; ++q) {
+        const std::uint32_t k = list_.incoming_pair[q], row = row_of_pair_[k];
+        if (row < first) f.below.push_back({k, row});
+        if (row >= last) f.above.push_back({k, row});
+      }
+    }
+    auto by_pair = [](const ForeignPair& a, const ForeignPair& b) { return a.pair < b.pair; };
+    std::sort(f.below.begin(), f.below.end(), by_pair);
+    std::sort(f.above.begin(), f.above.end(), by_pair);
+    for (const ForeignPair& p : f.below) f.below_history.push_back(history_[p.pair]);
+    for (const ForeignPair& p : f.above) f.above_history.push_back(history_[p.pair]);
+  }
+}
+
+// The foreign pairs' forces on this thread's grains (the second of each pair), through the
+// one-pair evaluator, which gives the batch's bits; their stress is the row owner's to count.
+template <EffectSet E>
+void ShearEngine<E>::evaluate_foreign(const std::vector<ForeignPair>& pairs,
+                                      std::vector<PairHistory<E>>& springs) {
+  PairTally ignored;
+  PairOutput<E> out;
+  for (std::size_t m = 0; m < pairs.size(); ++m) {
+    const std::uint32_t i = pairs[m].row, j = list_.neighbor[pairs[m].pair];
+    const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
+    const auto v_rel = [&]() -> Vec3 {
+      return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+    };
+    if (evaluate_pair<E>(constants_,
+                         {grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]},
+                         d, v_rel, grains_.angular_velocity[i], grains_.angular_velocity[j],
+                         springs[m], out, ignored)) {
+      grains_.force[j] -= out.force;
+      lever_[j] += out.normal_cross_tangential;
+    }
+  }
+}
+
+template <EffectSet E>
+void ShearEngine<E>::own_forces(std::size_t me) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t n = grains_.size();
+  const std::size_t first_chunk = split_.begin(me), last_chunk = split_.end(me);
+  const auto first = static_cast<std::uint32_t>(std::min(n, first_chunk * kChunk));
+  const auto last = static_cast<std::uint32_t>(std::min(n, last_chunk * kChunk));
+  std::fill(grains_.force.begin() + first, grains_.force.begin() + last, Vec3::Zero());
+  std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
+  ForeignPairs& foreign = foreign_[me];
+  // Pair order for every grain: the rows below this range, its own rows, the rows above.
+  evaluate_foreign(foreign.below, foreign.below_history);
+  for (std::size_t c = first_chunk; c < last_chunk; ++c) batched_chunk<true>(c, first, last);
+  evaluate_foreign(foreign.above, foreign.above_history);
+  split_.record(me,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+template <EffectSet E>
+void ShearEngine<E>::own_close(std::size_t me, bool closing) {
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t c = split_.begin(me); c < split_.end(me); ++c) {
+    const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
+    // "+ 0" as in direct_forces: it turns the -0 of a grain without contacts into +0.
+    for (std::size_t i = c * kChunk; i < end; ++i)
+      grains_.torque[i] = -grains_.radius[i] * lever_[i] + Vec3::Zero();
+    if (closing) close_chunk(c);
+  }
+  split_.record(me,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 template <EffectSet E>
