@@ -20,25 +20,16 @@
 #include <string>
 #include <vector>
 
+#include "burst_timing.hpp"
 #include "sheared_box.hpp"
 
 namespace {
 
 namespace dem = meniscus::dem;
+using meniscus::bench::quantile;
+using meniscus::bench::seconds_for;
 
 constexpr std::array<int, 4> kSizes{1000, 4000, 16000, 64000};
-
-double seconds_for(dem::Engine& engine, std::uint64_t steps) {
-  const auto start = std::chrono::steady_clock::now();
-  engine.advance(steps);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 // The farthest of `costs` from their mean, relative to the mean.
 template <std::size_t K>
@@ -91,12 +82,12 @@ int main(int argc, char** argv) try {
                 100 * farthest.back());
   }
   std::array<double, kSizes.size()> medians{};
-  for (std::size_t s = 0; s < kSizes.size(); ++s) medians[s] = median(costs[s]);
+  for (std::size_t s = 0; s < kSizes.size(); ++s) medians[s] = quantile(costs[s], 0.5);
   std::printf(
       "# one thread on CPU %d, %d rounds: cost per particle-step (medians) %.1f, %.1f, %.1f and "
       "%.1f ns at N = 1000, 4000, 16000 and 64000; farthest size from the mean, median of the "
       "rounds %.1f %% (of the medians %.1f %%)\n",
-      cpu, rounds, medians[0], medians[1], medians[2], medians[3], 100 * median(farthest),
+      cpu, rounds, medians[0], medians[1], medians[2], medians[3], 100 * quantile(farthest, 0.5),
       100 * farthest_from_mean(medians));
   return 0;
 } catch (const std::exception& e) {

@@ -21,12 +21,15 @@
 
 #include <sched.h>
 
+#include "burst_timing.hpp"
 #include "meniscus/dem/packing.hpp"
 #include "sheared_box.hpp"
 
 namespace {
 
 using meniscus::bench::BoxSpec;
+using meniscus::bench::quantile;
+using meniscus::bench::seconds_for;
 namespace dem = meniscus::dem;
 
 // An engine on `threads` threads in the state `bytes` (a checkpoint of the prepared box).
@@ -39,12 +42,6 @@ std::unique_ptr<dem::Engine> engine_from(BoxSpec spec, int threads, const std::s
   return engine;
 }
 
-double seconds_for(dem::Engine& engine, std::uint64_t steps) {
-  const auto start = std::chrono::steady_clock::now();
-  engine.advance(steps);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Restricts the calling thread to one CPU (cpu >= 0) or lets it run on all (cpu < 0). The
 // two-thread engine's worker thread was created before any pinning and keeps the full set.
 void pin_to(int cpu, const cpu_set_t& all) {
@@ -55,14 +52,6 @@ void pin_to(int cpu, const cpu_set_t& all) {
   }
   if (sched_setaffinity(0, sizeof(set), &set) != 0)
     throw std::runtime_error("cannot pin to CPU " + std::to_string(cpu));
-}
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(at);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace

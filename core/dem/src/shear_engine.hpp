@@ -162,11 +162,7 @@ class ShearEngine final : public Engine {
             if constexpr (kBatched) {
               // A moved bound changes the foreign pairs (a scan of the list): the dry team
               // rebalances on the times of kRebalanceSteps steps at once.
-              if (clock_.step % kRebalanceSteps == 0) {
-                const std::vector<std::size_t> bounds = split_.bounds();
-                split_.rebalance();
-                if (split_.bounds() != bounds) find_foreign_pairs();
-              }
+              if (clock_.step % kRebalanceSteps == 0 && split_.rebalance()) find_foreign_pairs();
             } else {
               split_.rebalance();
             }
@@ -346,17 +342,13 @@ class ShearEngine final : public Engine {
   }
 
   void rebuild();
-  // The per-pair outputs follow the list. The threads' split starts from equal pairs, then
-  // follows the measured times.
+  // The threads' split starts from equal pairs, then follows the measured times; the foreign
+  // pairs (dry law) or the per-pair outputs (the effects) follow the list.
   void after_list_changed() {
     if (threads_ == 1) return;
     if (split_.parts() == 0)
       split_ = WorkSplit(split_chunks_by_pairs(list_.row_start, kChunk, threads_));
     if constexpr (kBatched) {
-      row_of_pair_.resize(list_.pairs());
-      for (std::uint32_t i = 0; i < list_.grains(); ++i)
-        for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k)
-          row_of_pair_[k] = i;
       find_foreign_pairs();
     } else {
       output_.assign(list_.pairs(), PairOutput<E>{});
@@ -367,11 +359,15 @@ class ShearEngine final : public Engine {
   // One thread: the pair loop with Newton's third law at once, then the torques; with `closing`,
   // each chunk's closing half kick follows (the kick of a grain needs only its own force).
   void direct_forces(bool closing);
+  // Zeroes the force, lever and rolling sums of grains [first, last).
+  void clear_sums(std::size_t first, std::size_t last);
+  // The torques of chunks [first_chunk, last_chunk) from their sums, then (closing) their kicks.
+  void torques_and_close(std::size_t first_chunk, std::size_t last_chunk, bool closing);
   // Several threads: the forces and torques of one chunk of grains from the pair outputs, in the
   // order the direct loop meets them (the same bits), then the chunk's closing kick.
   void gather_chunk(std::size_t c, bool closing);
-  // This thread's share of the pair loop, a barrier, then its share of the gather (called by
-  // every thread of a team, inside a parallel region).
+  // This thread's share of the forces and torques, with a barrier inside; with `closing`, its
+  // grains' closing kicks (called by every thread of a team, inside a parallel region).
   void forces_on_team(std::size_t me, std::size_t team, bool closing) {
     if constexpr (kBatched) {
       own_forces(me);
@@ -449,9 +445,8 @@ class ShearEngine final : public Engine {
 
   PairList list_;
   std::vector<PairHistory<E>> history_;
-  std::vector<PairOutput<E>> output_;       // threads > 1, laws other than the plain dry one
-  std::vector<std::uint32_t> row_of_pair_;  // threads > 1, dry law: the row of each pair
-  std::vector<ForeignPairs> foreign_;       // per thread (own_forces)
+  std::vector<PairOutput<E>> output_;  // threads > 1, laws other than the plain dry one
+  std::vector<ForeignPairs> foreign_;  // per thread (own_forces)
   // Each thread's chunks of grains (threads > 1), the same in the drift, the pair loop (their
   // rows) and the gather: a thread's rows are its grains, whose cache lines stay in its core.
   WorkSplit split_;
@@ -538,11 +533,23 @@ void ShearEngine<E>::initial_forces() {
 
 template <EffectSet E>
 void ShearEngine<E>::direct_forces(bool closing) {
-  std::fill(grains_.force.begin(), grains_.force.end(), Vec3::Zero());
-  std::fill(lever_.begin(), lever_.end(), Vec3::Zero());
-  if constexpr (E.rolling_resistance) std::fill(rolling_.begin(), rolling_.end(), Vec3::Zero());
+  clear_sums(0, grains_.size());
   for (std::size_t c = 0; c < chunk_count(); ++c) evaluate_chunk<true>(c);
-  for (std::size_t c = 0; c < chunk_count(); ++c) {
+  torques_and_close(0, chunk_count(), closing);
+}
+
+template <EffectSet E>
+void ShearEngine<E>::clear_sums(std::size_t first, std::size_t last) {
+  std::fill(grains_.force.begin() + first, grains_.force.begin() + last, Vec3::Zero());
+  std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
+  if constexpr (E.rolling_resistance)
+    std::fill(rolling_.begin() + first, rolling_.begin() + last, Vec3::Zero());
+}
+
+template <EffectSet E>
+void ShearEngine<E>::torques_and_close(std::size_t first_chunk, std::size_t last_chunk,
+                                       bool closing) {
+  for (std::size_t c = first_chunk; c < last_chunk; ++c) {
     const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < end; ++i) {
       Vec3 roll = Vec3::Zero();
@@ -699,24 +706,20 @@ void ShearEngine<E>::flush_batch(ContactBatch& batch, PairTally& tally, std::uin
 
 template <EffectSet E>
 void ShearEngine<E>::find_foreign_pairs() {
+  // One pass over the rows in order: each thread's lists come out ascending in the pair index.
   foreign_.assign(split_.parts(), ForeignPairs{});
-  const std::size_t n = grains_.size();
-  for (std::size_t t = 0; t < split_.parts(); ++t) {
-    const auto first = static_cast<std::uint32_t>(std::min(n, split_.begin(t) * kChunk));
-    const auto last = static_cast<std::uint32_t>(std::min(n, split_.end(t) * kChunk));
-    ForeignPairs& f = foreign_[t];
-    for (std::uint32_t g = first; g < last; ++g) {
-      for (std::uint32_t q = list_.incoming_start[g]; q < list_.incoming_start[g + 1]; ++q) {
-        const std::uint32_t k = list_.incoming_pair[q], row = row_of_pair_[k];
-        if (row < first) f.below.push_back({k, row});
-        if (row >= last) f.above.push_back({k, row});
-      }
+  std::vector<std::uint32_t> part_of_chunk(chunk_count());
+  for (std::uint32_t t = 0; t < split_.parts(); ++t)
+    std::fill(part_of_chunk.begin() + split_.begin(t), part_of_chunk.begin() + split_.end(t), t);
+  for (std::uint32_t i = 0; i < list_.grains(); ++i) {
+    const std::uint32_t row_part = part_of_chunk[i / kChunk];
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t part = part_of_chunk[list_.neighbor[k] / kChunk];
+      if (part == row_part) continue;
+      ForeignPairs& f = foreign_[part];
+      (row_part < part ? f.below : f.above).push_back({k, i});
+      (row_part < part ? f.below_history : f.above_history).push_back(history_[k]);
     }
-    auto by_pair = [](const ForeignPair& a, const ForeignPair& b) { return a.pair < b.pair; };
-    std::sort(f.below.begin(), f.below.end(), by_pair);
-    std::sort(f.above.begin(), f.above.end(), by_pair);
-    for (const ForeignPair& p : f.below) f.below_history.push_back(history_[p.pair]);
-    for (const ForeignPair& p : f.above) f.above_history.push_back(history_[p.pair]);
   }
 }
 
@@ -750,8 +753,7 @@ void ShearEngine<E>::own_forces(std::size_t me) {
   const std::size_t first_chunk = split_.begin(me), last_chunk = split_.end(me);
   const auto first = static_cast<std::uint32_t>(std::min(n, first_chunk * kChunk));
   const auto last = static_cast<std::uint32_t>(std::min(n, last_chunk * kChunk));
-  std::fill(grains_.force.begin() + first, grains_.force.begin() + last, Vec3::Zero());
-  std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
+  clear_sums(first, last);
   ForeignPairs& foreign = foreign_[me];
   // Pair order for every grain: the rows below this range, its own rows, the rows above.
   evaluate_foreign(foreign.below, foreign.below_history);
@@ -764,13 +766,7 @@ void ShearEngine<E>::own_forces(std::size_t me) {
 template <EffectSet E>
 void ShearEngine<E>::own_close(std::size_t me, bool closing) {
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t c = split_.begin(me); c < split_.end(me); ++c) {
-    const std::size_t end = std::min(grains_.size(), (c + 1) * kChunk);
-    // "+ 0" as in direct_forces: it turns the -0 of a grain without contacts into +0.
-    for (std::size_t i = c * kChunk; i < end; ++i)
-      grains_.torque[i] = -grains_.radius[i] * lever_[i] + Vec3::Zero();
-    if (closing) close_chunk(c);
-  }
+  torques_and_close(split_.begin(me), split_.end(me), closing);
   split_.record(me,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }

@@ -30,16 +30,18 @@ class WorkSplit {
 
   // After the step: smooth the times (the VM's hiccups last a step or two) and move each bound
   // by one chunk towards the slower neighbour's side when the imbalance exceeds one chunk's time.
-  void rebalance() {
+  // True when a bound moved.
+  bool rebalance() {
     if (parts() < 2) {
       seconds_.assign(parts(), 0.0);
-      return;
+      return false;
     }
     if (smoothed_.empty()) smoothed_ = seconds_;
     for (std::size_t t = 0; t < parts(); ++t) {
       smoothed_[t] += kSmoothing * (seconds_[t] - smoothed_[t]);
       seconds_[t] = 0;
     }
+    bool moved = false;
     for (std::size_t t = 1; t < parts(); ++t) {
       const std::size_t left = end(t - 1) - begin(t - 1), right = end(t) - begin(t);
       if (left == 0 || right == 0) continue;
@@ -49,11 +51,14 @@ class WorkSplit {
       if (excess > per_chunk && left > 1) {
         --bounds_[t];
         shift(t - 1, t, per_chunk);
+        moved = true;
       } else if (-excess > per_chunk && right > 1) {
         ++bounds_[t];
         shift(t, t - 1, per_chunk);
+        moved = true;
       }
     }
+    return moved;
   }
 
  private:

@@ -1,0 +1,28 @@
+#pragma once
+// Timing helpers shared by the paired-burst benchmarks (thread_pairs, size_rounds).
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "meniscus/dem/engine.hpp"
+
+namespace meniscus::bench {
+
+// Wall time of advancing `engine` by `steps` [s].
+inline double seconds_for(dem::Engine& engine, std::uint64_t steps) {
+  const auto start = std::chrono::steady_clock::now();
+  engine.advance(steps);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The q-quantile of v, linear between order statistics (q = 0.5: the median).
+inline double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(at);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace meniscus::bench
