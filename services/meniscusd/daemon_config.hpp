@@ -25,7 +25,7 @@ struct DaemonConfig {
   std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
   std::uint32_t max_queued_per_client = 100;
 
-  // The twin's comparator (issue 6): auto-simulation preset and the matching tolerances.
+  // The twin's comparator: auto-simulation preset and the matching tolerances.
   std::string auto_simulate = "off";  // "quick", "standard" or "off"
   double match_friction_abs = 0.01;
   double match_diameter_rel = 0.05;

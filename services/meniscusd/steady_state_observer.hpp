@@ -1,6 +1,6 @@
 #pragma once
-// The hook for whatever reacts to a newly stored experiment steady state (the comparator of
-// issue 6 registers here). Called on the api thread right after the steady state is committed.
+// The hook for whatever reacts to a newly stored experiment steady state (the twin's comparator
+// registers here). Called on the api thread right after the steady state is committed.
 #include "meniscus/v1/bus.pb.h"
 
 namespace meniscus::daemon {

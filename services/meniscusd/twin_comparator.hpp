@@ -1,5 +1,5 @@
 #pragma once
-// The daemon's comparator (issue 6): on every experiment steady state, compare it with the
+// The daemon's comparator: on every experiment steady state, compare it with the
 // simulations of the same material at that (I, P*), store the comparison and publish it on
 // compare/<run_id>; when none covers the state and auto-simulation is on, submit one simulation
 // built from the run's sample, and compare when it (or any other simulation) finishes.

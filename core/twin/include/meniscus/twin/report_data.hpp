@@ -1,5 +1,5 @@
 #pragma once
-// The numbers behind the report's figures (issue 6; physics.md section 7), computed from steady
+// The numbers behind the report's figures (physics.md section 7), computed from steady
 // states and comparisons alone so that they can be tested without files or a plotter:
 //   mu_eff_vs_inertial_number, solid_fraction_vs_inertial_number: per P*, experiment points with
 //     error bars, simulation lines (fitted laws, or the simulations joined in I);
