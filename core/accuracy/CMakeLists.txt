@@ -4,6 +4,7 @@ add_library(meniscus_accuracy STATIC
   src/model.cpp
   src/choose.cpp
   src/study.cpp
+  src/calibration.cpp
 )
 add_library(meniscus::accuracy ALIAS meniscus_accuracy)
 target_include_directories(meniscus_accuracy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

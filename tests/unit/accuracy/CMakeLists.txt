@@ -3,3 +3,8 @@
 meniscus_add_test(NAME accuracy_study_tests LABEL unit
   SOURCES study_test.cpp
   LIBS meniscus::accuracy meniscus::scene meniscus::common)
+
+# Cost calibration: applying, refining and storing a machine's CPU cost coefficients.
+meniscus_add_test(NAME accuracy_calibration_tests LABEL unit
+  SOURCES calibration_test.cpp
+  LIBS meniscus::runner meniscus::accuracy meniscus::scene meniscus::common)

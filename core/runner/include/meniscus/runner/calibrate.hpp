@@ -1,0 +1,42 @@
+#pragma once
+// The benchmark behind a machine's cost calibration (accuracy/calibration.hpp): four short runs
+// of the quick material (dry, capillary, capillary + viscous bridge, rolling resistance) on one
+// thread, each run's CPU time against the reference model's prediction for the same scene. The
+// ratios scale the reference's coefficients, so a quote priced with the calibration reproduces
+// the benchmark's CPU times, preparation included, as quotes of real jobs must.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "meniscus/v1/accuracy.pb.h"
+#include "meniscus/v1/scene.pb.h"
+
+namespace meniscus::runner {
+
+struct CalibrationOptions {
+  // 1000 grains sheared over strain 0.4 at I = 0.02: about a second of CPU per dry run on a
+  // current core, long enough for the sheared run to outweigh the preparation.
+  unsigned particles = 1000;
+  double strain = 0.4;
+  double inertial_number = 0.02;
+  std::function<void(const std::string& label, double cpu_s)> on_run;  // after each run
+};
+
+// The four benchmark scenes, in the order measured: dry, capillary, capillary + viscous, rolling.
+struct CalibrationScene {
+  std::string label;
+  meniscus::v1::Scene scene;
+};
+std::vector<CalibrationScene> calibration_scenes(const CalibrationOptions& options);
+
+// The calibration that makes the reference model, with its CPU coefficients scaled, predict each
+// scene's measured CPU time (`measured_cpu_s` in the scenes' order).
+meniscus::v1::CostCalibration calibration_from_measurements(
+    const meniscus::v1::CostAndErrorModel& reference, const std::vector<CalibrationScene>& scenes,
+    const std::vector<double>& measured_cpu_s);
+
+// Runs the benchmark here; `reference` supplies the error terms and the coefficients scaled.
+meniscus::v1::CostCalibration measure_cost_calibration(
+    const meniscus::v1::CostAndErrorModel& reference, const CalibrationOptions& options = {});
+
+}  // namespace meniscus::runner
