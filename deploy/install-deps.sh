@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev
   libcli11-dev
   gnuplot-nox
+  slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
 )
 
 missing=()

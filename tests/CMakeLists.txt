@@ -30,7 +30,7 @@ function(meniscus_add_test)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area unit integration validation hard)
+foreach(area unit integration validation hard slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
