@@ -15,6 +15,7 @@ add_library(meniscus_acquisition
   src/units.cpp
   src/formats/generic_csv.cpp
   src/formats/header_gap.cpp
+  src/formats/labelled_columns.cpp
   src/formats/reader.cpp
   src/formats/rheocompass.cpp
   src/formats/rheoplus.cpp

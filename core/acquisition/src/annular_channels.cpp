@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "enum_table.hpp"
 #include "meniscus/acquisition/parse_error.hpp"
 #include "meniscus/common/error.hpp"
 
@@ -116,15 +117,11 @@ BlockChannels check_block(const Block& block, std::size_t index) {
 }  // namespace
 
 std::string_view to_string(Availability availability) {
-  switch (availability) {
-    case Availability::present:
-      return "present";
-    case Availability::derivable:
-      return "derivable";
-    case Availability::missing:
-      return "missing";
-  }
-  return "missing";
+  constexpr std::pair<Availability, std::string_view> names[] = {
+      {Availability::present, "present"},
+      {Availability::derivable, "derivable"},
+      {Availability::missing, "missing"}};
+  return lookup(names, availability).value_or("missing");
 }
 
 bool BlockChannels::usable() const {

@@ -2,55 +2,40 @@
 
 #include <algorithm>
 
+#include "enum_table.hpp"
 #include "meniscus/acquisition/parse_error.hpp"
 #include "text/cells.hpp"
 
 namespace meniscus::acquisition {
+namespace {
+
+constexpr std::pair<Format, std::string_view> format_names[] = {
+    {Format::auto_detect, "auto"},  {Format::rheocompass, "rheocompass"},
+    {Format::rheoplus, "rheoplus"}, {Format::rspace, "rspace"},
+    {Format::trios, "trios"},       {Format::generic_csv, "csv"}};
+
+constexpr std::pair<Encoding, std::string_view> encoding_names[] = {
+    {Encoding::unknown, "unknown"},      {Encoding::utf8, "utf-8"},
+    {Encoding::utf8_bom, "utf-8 (bom)"}, {Encoding::utf16le, "utf-16le"},
+    {Encoding::utf16be, "utf-16be"},     {Encoding::windows1252, "windows-1252"}};
+
+}  // namespace
 
 std::string_view to_string(Format format) {
-  switch (format) {
-    case Format::auto_detect:
-      return "auto";
-    case Format::rheocompass:
-      return "rheocompass";
-    case Format::rheoplus:
-      return "rheoplus";
-    case Format::rspace:
-      return "rspace";
-    case Format::trios:
-      return "trios";
-    case Format::generic_csv:
-      return "csv";
-  }
-  return "auto";
+  return lookup(format_names, format).value_or("auto");
 }
 
 std::optional<Format> format_from_name(std::string_view name) {
   const std::string folded = text::fold(name);
-  for (Format format : {Format::auto_detect, Format::rheocompass, Format::rheoplus, Format::rspace,
-                        Format::trios, Format::generic_csv}) {
-    if (to_string(format) == folded) return format;
+  for (const auto& [format, format_name] : format_names) {
+    if (format_name == folded) return format;
   }
   if (folded == "generic" || folded == "generic_csv") return Format::generic_csv;
   return std::nullopt;
 }
 
 std::string_view to_string(Encoding encoding) {
-  switch (encoding) {
-    case Encoding::unknown:
-      return "unknown";
-    case Encoding::utf8:
-      return "utf-8";
-    case Encoding::utf8_bom:
-      return "utf-8 (bom)";
-    case Encoding::utf16le:
-      return "utf-16le";
-    case Encoding::utf16be:
-      return "utf-16be";
-    case Encoding::windows1252:
-      return "windows-1252";
-  }
-  return "unknown";
+  return lookup(encoding_names, encoding).value_or("unknown");
 }
 
 std::optional<std::size_t> Block::find(Channel channel) const {

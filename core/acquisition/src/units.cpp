@@ -4,6 +4,7 @@
 #include <numbers>
 #include <utility>
 
+#include "enum_table.hpp"
 #include "text/cells.hpp"
 
 namespace meniscus::acquisition {
@@ -77,32 +78,42 @@ constexpr std::array known_units{
     KnownUnit{"degF", Dimension::temperature, 5.0 / 9.0, 273.15 - 32.0 * 5.0 / 9.0},
 };
 
+constexpr std::pair<Dimension, std::string_view> si_units[] = {
+    {Dimension::dimensionless, "1"},
+    {Dimension::time, "s"},
+    {Dimension::torque, "N m"},
+    {Dimension::force, "N"},
+    {Dimension::length, "m"},
+    {Dimension::angle, "rad"},
+    {Dimension::angular_speed, "rad/s"},
+    {Dimension::rate, "1/s"},
+    {Dimension::pressure, "Pa"},
+    {Dimension::viscosity, "Pa s"},
+    {Dimension::temperature, "K"},
+};
+
+// The dimension of each measured channel; the text channels and Channel::other have none.
+constexpr std::pair<Channel, Dimension> channel_dimensions[] = {
+    {Channel::time, Dimension::time},
+    {Channel::step_time, Dimension::time},
+    {Channel::torque, Dimension::torque},
+    {Channel::normal_force, Dimension::force},
+    {Channel::gap, Dimension::length},
+    {Channel::rotation_speed, Dimension::angular_speed},
+    {Channel::angular_velocity, Dimension::angular_speed},
+    {Channel::angular_frequency, Dimension::angular_speed},
+    {Channel::deflection_angle, Dimension::angle},
+    {Channel::temperature, Dimension::temperature},
+    {Channel::shear_rate, Dimension::rate},
+    {Channel::shear_stress, Dimension::pressure},
+    {Channel::normal_stress, Dimension::pressure},
+    {Channel::viscosity, Dimension::viscosity},
+    {Channel::strain, Dimension::dimensionless},
+    {Channel::point_number, Dimension::dimensionless},
+};
+
 std::string_view si_unit_of(Dimension dimension) {
-  switch (dimension) {
-    case Dimension::dimensionless:
-      return "1";
-    case Dimension::time:
-      return "s";
-    case Dimension::torque:
-      return "N m";
-    case Dimension::force:
-      return "N";
-    case Dimension::length:
-      return "m";
-    case Dimension::angle:
-      return "rad";
-    case Dimension::angular_speed:
-      return "rad/s";
-    case Dimension::rate:
-      return "1/s";
-    case Dimension::pressure:
-      return "Pa";
-    case Dimension::viscosity:
-      return "Pa s";
-    case Dimension::temperature:
-      return "K";
-  }
-  return "";
+  return lookup(si_units, dimension).value_or("");
 }
 
 void replace_all(std::string& text, std::string_view from, std::string_view to) {
@@ -148,46 +159,16 @@ std::string canonical_unit(std::string_view unit) {
   return s;
 }
 
-bool fits(Channel channel, Dimension dimension) {
-  switch (channel) {
-    case Channel::time:
-    case Channel::step_time:
-      return dimension == Dimension::time;
-    case Channel::torque:
-      return dimension == Dimension::torque;
-    case Channel::normal_force:
-      return dimension == Dimension::force;
-    case Channel::gap:
-      return dimension == Dimension::length;
-    case Channel::rotation_speed:
-    case Channel::angular_velocity:
-    case Channel::angular_frequency:
-      return dimension == Dimension::angular_speed || dimension == Dimension::rate;
-    case Channel::deflection_angle:
-      return dimension == Dimension::angle;
-    case Channel::temperature:
-      return dimension == Dimension::temperature;
-    case Channel::shear_rate:
-      return dimension == Dimension::rate;
-    case Channel::shear_stress:
-    case Channel::normal_stress:
-      return dimension == Dimension::pressure;
-    case Channel::viscosity:
-      return dimension == Dimension::viscosity;
-    case Channel::strain:
-    case Channel::point_number:
-      return dimension == Dimension::dimensionless;
-    case Channel::status:
-    case Channel::action_name:
-    case Channel::other:
-      return true;
-  }
-  return false;
-}
-
 bool is_rotation(Channel channel) {
   return channel == Channel::rotation_speed || channel == Channel::angular_velocity ||
          channel == Channel::angular_frequency;
+}
+
+bool fits(Channel channel, Dimension dimension) {
+  const std::optional<Dimension> expected = lookup(channel_dimensions, channel);
+  if (!expected) return true;  // text and uninterpreted columns take any unit
+  // A rotation may be written as a revolution rate (1/min, rpm): unit_for_channel converts it.
+  return dimension == *expected || (is_rotation(channel) && dimension == Dimension::rate);
 }
 
 }  // namespace
@@ -216,40 +197,8 @@ std::optional<UnitConversion> unit_for_channel(Channel channel, std::string_view
 }
 
 std::string_view si_unit_of(Channel channel) {
-  switch (channel) {
-    case Channel::time:
-    case Channel::step_time:
-      return "s";
-    case Channel::torque:
-      return "N m";
-    case Channel::normal_force:
-      return "N";
-    case Channel::gap:
-      return "m";
-    case Channel::rotation_speed:
-    case Channel::angular_velocity:
-    case Channel::angular_frequency:
-      return "rad/s";
-    case Channel::deflection_angle:
-      return "rad";
-    case Channel::temperature:
-      return "K";
-    case Channel::shear_rate:
-      return "1/s";
-    case Channel::shear_stress:
-    case Channel::normal_stress:
-      return "Pa";
-    case Channel::viscosity:
-      return "Pa s";
-    case Channel::strain:
-    case Channel::point_number:
-      return "1";
-    case Channel::status:
-    case Channel::action_name:
-    case Channel::other:
-      return "";
-  }
-  return "";
+  const std::optional<Dimension> dimension = lookup(channel_dimensions, channel);
+  return dimension ? si_unit_of(*dimension) : "";
 }
 
 }  // namespace meniscus::acquisition

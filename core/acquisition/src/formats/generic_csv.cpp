@@ -21,7 +21,6 @@ class GenericCsvReader final : public FormatReader {
  public:
   GenericCsvReader(ExportAssembler& out, ColumnMapping mapping)
       : out_(out), mapping_(std::move(mapping)) {
-    out_.document().format = Format::generic_csv;
     if (mapping_.decimal != '\0') out_.decimal_detector().force(mapping_.decimal);
   }
 

@@ -5,9 +5,33 @@
 #include "text/cells.hpp"
 
 namespace meniscus::acquisition {
+namespace {
 
-std::unique_ptr<FormatReader> make_reader(Format format, ExportAssembler& out,
-                                          const ParseOptions& options) {
+// What a format fixes for all of its files, so that no reader has to set it.
+struct FixedByFormat {
+  Format format;
+  char field_separator;       // '\0': the reader finds it in the file
+  std::string_view language;  // empty: the file's labels tell, or nothing does
+};
+
+constexpr FixedByFormat fixed_by_format[] = {
+    {Format::rheocompass, '\t', ""},
+    {Format::rheoplus, '\t', "en"},
+    {Format::rspace, '\0', "en"},
+    {Format::trios, '\0', "en"},
+};
+
+void mark_document(Export& document, Format format) {
+  document.format = format;
+  for (const FixedByFormat& fixed : fixed_by_format) {
+    if (fixed.format != format) continue;
+    if (fixed.field_separator != '\0') document.field_separator = fixed.field_separator;
+    if (!fixed.language.empty()) document.language = std::string(fixed.language);
+  }
+}
+
+std::unique_ptr<FormatReader> new_reader(Format format, ExportAssembler& out,
+                                         const ParseOptions& options) {
   switch (format) {
     case Format::rheocompass:
       return make_rheocompass_reader(out);
@@ -28,6 +52,15 @@ std::unique_ptr<FormatReader> make_reader(Format format, ExportAssembler& out,
       break;
   }
   throw ParseError(out.source(), 0, 0, "no reader for format 'auto': detect the format first");
+}
+
+}  // namespace
+
+std::unique_ptr<FormatReader> make_reader(Format format, ExportAssembler& out,
+                                          const ParseOptions& options) {
+  std::unique_ptr<FormatReader> reader = new_reader(format, out, options);
+  mark_document(out.document(), format);
+  return reader;
 }
 
 std::optional<Format> format_signature(std::string_view line) {

@@ -26,7 +26,8 @@ std::unique_ptr<FormatReader> make_trios_reader(ExportAssembler& out);
 std::unique_ptr<FormatReader> make_generic_csv_reader(ExportAssembler& out,
                                                       const ColumnMapping& mapping);
 
-// Picks the reader for an explicit format (not auto_detect).
+// Picks the reader for an explicit format (not auto_detect), and marks the document with the
+// format and with what the format fixes for all its files (field separator, language).
 std::unique_ptr<FormatReader> make_reader(Format format, ExportAssembler& out,
                                           const ParseOptions& options);
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/labelled_columns.hpp"
 #include "formats/reader.hpp"
 #include "formats/rheocompass_labels.hpp"
 #include "meniscus/acquisition/parse_error.hpp"
@@ -40,23 +41,9 @@ bool looks_like_data(const std::vector<std::string>& cells) {
   return cells.size() > 2 && text::trim(cells[0]).empty() && looks_numeric(cells[2]);
 }
 
-std::string join_cells(const std::vector<std::string>& cells, std::size_t from) {
-  std::string out;
-  for (std::size_t i = from; i < cells.size(); ++i) {
-    const std::string_view cell = text::trim(cells[i]);
-    if (cell.empty()) continue;
-    if (!out.empty()) out += ' ';
-    out += cell;
-  }
-  return out;
-}
-
 class RheoCompassReader final : public FormatReader {
  public:
-  explicit RheoCompassReader(ExportAssembler& out) : out_(out) {
-    out_.document().format = Format::rheocompass;
-    out_.document().field_separator = '\t';
-  }
+  explicit RheoCompassReader(ExportAssembler& out) : out_(out) {}
 
   void consume(const text::Line& line) override {
     std::vector<std::string> cells = text::split_cells(line.text, '\t');
@@ -90,7 +77,7 @@ class RheoCompassReader final : public FormatReader {
           out_.error(line.number, 1, "data row outside an interval (no column header): skipped");
         } else if (!out_.has_block()) {
           out_.document().metadata.emplace_back(std::string(text::trim(cells[0])),
-                                                join_cells(cells, 1));
+                                                text::join_cells(cells, 1));
         } else {
           out_.warn(line.number, 1, "unrecognised line " + text::quote_cell(line.text));
         }
@@ -117,7 +104,7 @@ class RheoCompassReader final : public FormatReader {
   }
 
   void on_section(Section section, const std::vector<std::string>& cells, const text::Line& line) {
-    const std::string value = join_cells(cells, 1);
+    const std::string value = text::join_cells(cells, 1);
     switch (section) {
       case Section::project:
         out_.document().metadata.emplace_back("Project", value);
@@ -210,22 +197,8 @@ class RheoCompassReader final : public FormatReader {
       spec.name += " (columns changed at line " + std::to_string(header_line_) + ")";
     if (!test_.empty()) spec.metadata.emplace_back("Test", test_);
     if (!result_.empty()) spec.metadata.emplace_back("Result", result_);
-    for (std::size_t i = 1; i < header_.size(); ++i) {
-      const std::string_view label = text::trim(header_[i]);
-      if (label.empty()) continue;
-      ColumnSpec column;
-      column.label = std::string(label);
-      column.sublabel = sublabels_[i];
-      if (i < units.size()) {
-        std::string_view unit = text::trim(units[i]);
-        if (unit.size() >= 2 && unit.front() == '[' && unit.back() == ']') {
-          unit = text::trim(unit.substr(1, unit.size() - 2));
-        }
-        column.unit = std::string(unit);
-      }
-      column.file_column = i + 1;
-      spec.columns.push_back(std::move(column));
-    }
+    spec.columns = labelled_columns(header_, units, 1, UnitCells::in_brackets);
+    for (ColumnSpec& column : spec.columns) column.sublabel = sublabels_[column.file_column - 1];
     out_.open_block(spec);
   }
 

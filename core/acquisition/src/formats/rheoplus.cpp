@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/header_gap.hpp"
+#include "formats/labelled_columns.hpp"
 #include "formats/reader.hpp"
 #include "meniscus/acquisition/parse_error.hpp"
 #include "text/cells.hpp"
@@ -21,17 +22,6 @@ std::optional<long> leading_whole_number(std::string_view value) {
   return number;
 }
 
-std::string value_of(const std::vector<std::string>& cells) {
-  std::string out;
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    const std::string_view cell = text::trim(cells[i]);
-    if (cell.empty()) continue;
-    if (!out.empty()) out += ' ';
-    out += cell;
-  }
-  return out;
-}
-
 std::string key_of(std::string_view cell) {
   cell = text::trim(cell);
   if (cell.starts_with("- ")) cell.remove_prefix(2);
@@ -41,11 +31,7 @@ std::string key_of(std::string_view cell) {
 
 class RheoplusReader final : public FormatReader {
  public:
-  explicit RheoplusReader(ExportAssembler& out) : out_(out) {
-    out_.document().format = Format::rheoplus;
-    out_.document().field_separator = '\t';
-    out_.document().language = "en";
-  }
+  explicit RheoplusReader(ExportAssembler& out) : out_(out) {}
 
   void consume(const text::Line& line) override {
     if (text::trim(line.text).empty()) {
@@ -110,7 +96,7 @@ class RheoplusReader final : public FormatReader {
 
   void on_key_value(const std::vector<std::string>& cells, const text::Line& line) {
     const std::string key = key_of(cells[0]);
-    const std::string value = value_of(cells);
+    const std::string value = text::join_cells(cells, 1);
     if (key.empty()) {
       // A continuation line ("\t\t\tAngular Frequency omega = 10 rad/s").
       if (!series_metadata_.empty() && !value.empty()) {
@@ -150,21 +136,7 @@ class RheoplusReader final : public FormatReader {
     spec.metadata = series_metadata_;
     spec.name = (series_name_.empty() ? std::string("data series") : series_name_) +
                 " / interval " + std::to_string(interval_);
-    for (std::size_t i = 0; i < header_.size(); ++i) {
-      const std::string_view label = text::trim(header_[i]);
-      if (label.empty()) continue;
-      ColumnSpec column;
-      column.label = std::string(label);
-      if (i < units.size()) {
-        std::string_view unit = text::trim(units[i]);
-        if (unit.size() >= 2 && unit.front() == '[' && unit.back() == ']') {
-          unit = text::trim(unit.substr(1, unit.size() - 2));
-        }
-        column.unit = std::string(unit);
-      }
-      column.file_column = i + 1;
-      spec.columns.push_back(std::move(column));
-    }
+    spec.columns = labelled_columns(header_, units, 0, UnitCells::in_brackets);
     out_.open_block(spec);
   }
 

@@ -29,10 +29,7 @@ bool is_header_row(const std::vector<std::string>& cells) {
 
 class RSpaceReader final : public FormatReader {
  public:
-  explicit RSpaceReader(ExportAssembler& out) : out_(out) {
-    out_.document().format = Format::rspace;
-    out_.document().language = "en";
-  }
+  explicit RSpaceReader(ExportAssembler& out) : out_(out) {}
 
   void consume(const text::Line& line) override {
     if (text::trim(line.text).empty()) return;

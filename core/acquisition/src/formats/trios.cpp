@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/header_gap.hpp"
+#include "formats/labelled_columns.hpp"
 #include "formats/reader.hpp"
 #include "meniscus/acquisition/parse_error.hpp"
 #include "meniscus/acquisition/units.hpp"
@@ -26,23 +27,9 @@ bool is_units_row(const std::vector<std::string>& cells) {
   return units > 0;
 }
 
-std::string joined_value(const std::vector<std::string>& cells) {
-  std::string out;
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    const std::string_view cell = text::trim(cells[i]);
-    if (cell.empty()) continue;
-    if (!out.empty()) out += ' ';
-    out += cell;
-  }
-  return out;
-}
-
 class TriosReader final : public FormatReader {
  public:
-  explicit TriosReader(ExportAssembler& out) : out_(out) {
-    out_.document().format = Format::trios;
-    out_.document().language = "en";
-  }
+  explicit TriosReader(ExportAssembler& out) : out_(out) {}
 
   void consume(const text::Line& line) override {
     const std::string_view trimmed = text::trim(line.text);
@@ -103,7 +90,7 @@ class TriosReader final : public FormatReader {
 
   void on_key_value(const std::vector<std::string>& cells) {
     std::string key(text::trim(cells[0]));
-    std::string value = joined_value(cells);
+    std::string value = text::join_cells(cells, 1);
     if (cells.size() == 1) {
       // "Gap 1000 µm" written with spaces: the key is what comes before the first digit.
       const std::size_t digit = key.find_first_of("0123456789-");
@@ -128,7 +115,7 @@ class TriosReader final : public FormatReader {
     }
     if (candidate_) {
       step_metadata_.emplace_back(std::string(text::trim(candidate_->cells[0])),
-                                  joined_value(candidate_->cells));
+                                  text::join_cells(candidate_->cells, 1));
     }
     if (looks_numeric(cells[0])) {
       throw ParseError(out_.source(), line.number, 1,
@@ -148,15 +135,7 @@ class TriosReader final : public FormatReader {
     spec.units_line = line.number;
     spec.header_gap_m = gap_;
     spec.metadata = step_metadata_;
-    for (std::size_t i = 0; i < candidate_->cells.size(); ++i) {
-      const std::string_view label = text::trim(candidate_->cells[i]);
-      if (label.empty()) continue;
-      ColumnSpec column;
-      column.label = std::string(label);
-      if (i < units.size()) column.unit = std::string(text::trim(units[i]));
-      column.file_column = i + 1;
-      spec.columns.push_back(std::move(column));
-    }
+    spec.columns = labelled_columns(candidate_->cells, units, 0, UnitCells::as_written);
     out_.open_block(spec);
     candidate_.reset();
   }

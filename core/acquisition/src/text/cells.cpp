@@ -87,6 +87,17 @@ bool all_empty(const std::vector<std::string>& cells) {
   return true;
 }
 
+std::string join_cells(const std::vector<std::string>& cells, std::size_t from) {
+  std::string out;
+  for (std::size_t i = from; i < cells.size(); ++i) {
+    const std::string_view cell = trim(cells[i]);
+    if (cell.empty()) continue;
+    if (!out.empty()) out += ' ';
+    out += cell;
+  }
+  return out;
+}
+
 std::string quote_cell(std::string_view cell) {
   constexpr std::size_t max_chars = 40;
   std::string out = "'";

@@ -14,6 +14,9 @@ std::string_view trim(std::string_view text);
 std::string fold(std::string_view text);
 // True when every cell is empty after trimming.
 bool all_empty(const std::vector<std::string>& cells);
+// The non-empty cells from index `from` on, trimmed and joined by one space: the value of a
+// "Key:<TAB>value<TAB>more" line.
+std::string join_cells(const std::vector<std::string>& cells, std::size_t from);
 // A short printable rendering of a cell for messages: quotes, escapes, cut after 40 characters.
 std::string quote_cell(std::string_view cell);
 
