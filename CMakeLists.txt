@@ -24,6 +24,7 @@ endif()
 
 add_library(meniscus_warnings INTERFACE)
 target_compile_options(meniscus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+include(cmake/MeniscusTargets.cmake)
 if(MENISCUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

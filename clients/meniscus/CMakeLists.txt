@@ -2,10 +2,10 @@ if(NOT TARGET meniscus::runner)
   return()  # the runner library is not in this tree yet
 endif()
 # The acquisition client's outbox, a library of its own so that it is testable alone.
-add_library(meniscus_cli_outbox STATIC outbox.cpp)
-target_include_directories(meniscus_cli_outbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meniscus_cli_outbox PUBLIC meniscus::proto
-  PRIVATE meniscus::common meniscus::experiment meniscus_warnings)
+meniscus_add_library(meniscus_cli_outbox STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES outbox.cpp
+  PUBLIC meniscus::proto
+  PRIVATE meniscus::common meniscus::experiment)
 
 add_executable(meniscus
   main.cpp

@@ -1,5 +1,2 @@
 # Small header-only vocabulary shared by every library: constants, error types.
-add_library(meniscus_common INTERFACE)
-add_library(meniscus::common ALIAS meniscus_common)
-target_include_directories(meniscus_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(meniscus_common INTERFACE cxx_std_20)
+meniscus_add_library(meniscus_common INTERFACE ALIAS meniscus::common INCLUDE include)

@@ -1,15 +1,9 @@
 # The DEM engine: grains, sheared periodic cell, neighbour search, contact law, effects,
 # integrator, measurements, checkpoints. Knows no protobuf, ZeroMQ or SQLite.
-add_library(meniscus_dem STATIC
-  src/engine_table.cpp
-  src/neighbor_list.cpp
-  src/packing.cpp
-  src/restitution.cpp
-)
-add_library(meniscus::dem ALIAS meniscus_dem)
-target_include_directories(meniscus_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(meniscus_dem PUBLIC meniscus::common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
+meniscus_add_library(meniscus_dem STATIC ALIAS meniscus::dem INCLUDE include PRIVATE_INCLUDE src
+  SOURCES src/engine_table.cpp src/neighbor_list.cpp src/packing.cpp src/restitution.cpp
+  PUBLIC meniscus::common Eigen3::Eigen
+  PRIVATE OpenMP::OpenMP_CXX)
 # No FMA contraction: the single-thread and multi-thread force paths must round identically,
 # so that results do not depend on --threads (the compiler would fuse differently in each).
 # No errno from sqrt: the engine never reads errno, and without this flag every square root in

@@ -4,25 +4,22 @@ if(NOT TARGET meniscus::runner OR NOT TARGET meniscus::scene)
 endif()
 
 # Everything but main(), so that tests can link the pieces.
-add_library(meniscusd_core STATIC
-  daemon_config.cpp
-  scheduler.cpp
-  event_publisher.cpp
-  request_handler.cpp
-  api_server.cpp
-  worker_pool.cpp
-  shutdown_signal.cpp
-  run_ingest.cpp
-  twin_comparator.cpp
-  twin_queries.cpp
-  accuracy_models.cpp
-)
-target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meniscusd_core
-  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene meniscus::experiment meniscus::common
-         CLI11::CLI11 spdlog::spdlog Threads::Threads
-  PRIVATE meniscus_warnings)
-target_link_libraries(meniscusd_core PUBLIC meniscus::twin_store)
+meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    daemon_config.cpp
+    scheduler.cpp
+    event_publisher.cpp
+    request_handler.cpp
+    api_server.cpp
+    worker_pool.cpp
+    shutdown_signal.cpp
+    run_ingest.cpp
+    twin_comparator.cpp
+    twin_queries.cpp
+    accuracy_models.cpp
+  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
+         meniscus::experiment meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
+         meniscus::twin_store)
 target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
 
 add_executable(meniscusd main.cpp)

@@ -1,8 +1,7 @@
 # The real meniscusd on loopback with a temporary database; each test starts and stops its own.
-if(NOT TARGET meniscusd OR NOT TARGET meniscus)
-  return()
-endif()
+# The tests run the binaries: they are built first.
 meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 180
+  REQUIRES meniscusd meniscus
   SOURCES
     daemon_harness.cpp
     submit_result_test.cpp
@@ -14,6 +13,5 @@ meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 180
     accuracy_job_test.cpp
     accuracy_model_test.cpp
   LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::accuracy
-       Threads::Threads)
-# The tests run the binaries: build them first.
-add_dependencies(daemon_integration_tests meniscusd meniscus)
+       Threads::Threads
+  DEPENDS meniscusd meniscus)

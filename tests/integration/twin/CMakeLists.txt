@@ -1,13 +1,8 @@
 # The twin end to end: `meniscus report` on a prepared database, and meniscusd's comparator on
 # loopback (a quick simulation, a replayed log, auto-simulation).
-if(NOT TARGET meniscusd OR NOT TARGET meniscus OR NOT TARGET meniscus::twin_store)
-  return()
-endif()
 meniscus_add_test(NAME twin_integration_tests LABEL integration TIMEOUT 600
-  SOURCES
-    ../daemon/daemon_harness.cpp
-    report_test.cpp
-    comparator_test.cpp
+  REQUIRES meniscusd meniscus meniscus::twin_store
+  SOURCES ../daemon/daemon_harness.cpp report_test.cpp comparator_test.cpp
   LIBS meniscus::twin_store meniscus::bus meniscus::storage meniscus::runner meniscus::scene
-       Threads::Threads)
-add_dependencies(twin_integration_tests meniscusd meniscus)
+       Threads::Threads
+  DEPENDS meniscusd meniscus)

@@ -10,10 +10,8 @@ meniscus_add_test(NAME acquisition_tests LABEL unit
     mutation_test.cpp
     real_files_test.cpp
     units_test.cpp
-  LIBS meniscus::acquisition)
-# meniscus_add_test's MENISCUS_TEST_DATA_DIR is taken relative to the calling folder, so name the
-# sample files' folder explicitly.
-target_compile_definitions(acquisition_tests PRIVATE
-  ACQUISITION_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rheometer")
-# The number-style detector is internal, but tested directly.
-target_include_directories(acquisition_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/acquisition/src)
+  LIBS meniscus::acquisition
+  # The number-style detector is internal, but tested directly.
+  INCLUDE ${PROJECT_SOURCE_DIR}/core/acquisition/src
+  # MENISCUS_TEST_DATA_DIR is the calling folder's data/: name the sample files' folder.
+  DEFINITIONS ACQUISITION_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rheometer")

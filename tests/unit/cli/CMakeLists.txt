@@ -1,6 +1,3 @@
-if(NOT TARGET meniscus_cli_outbox)
-  return()
-endif()
-meniscus_add_test(NAME cli_outbox_tests LABEL unit
+meniscus_add_test(NAME cli_outbox_tests LABEL unit REQUIRES meniscus_cli_outbox
   SOURCES outbox_test.cpp
   LIBS meniscus_cli_outbox)

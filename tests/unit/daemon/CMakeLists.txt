@@ -1,6 +1,5 @@
 # Pieces of meniscusd tested without the daemon.
 meniscus_add_test(NAME daemon_unit_tests LABEL unit
   SOURCES block_series_cache_test.cpp
-  LIBS meniscus::storage)
-target_include_directories(daemon_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/services/meniscusd
-  ${PROJECT_SOURCE_DIR}/tests/unit/storage)
+  LIBS meniscus::storage
+  INCLUDE ${PROJECT_SOURCE_DIR}/services/meniscusd ${PROJECT_SOURCE_DIR}/tests/unit/storage)

@@ -14,15 +14,14 @@ meniscus_add_test(NAME dem_tests LABEL unit
     work_split_test.cpp
     contact_batch_test.cpp
   LIBS meniscus::dem meniscus::scene meniscus::runner
-  TIMEOUT 300)
-# White-box tests of the pair law include the engine's private headers.
-target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/dem/src)
-# ... and compile them as the engine does (core/dem/CMakeLists.txt): without contraction, so
+  TIMEOUT 300
+  # White-box tests of the pair law include the engine's private headers.
+  INCLUDE ${PROJECT_SOURCE_DIR}/core/dem/src
+  # MENISCUS_TEST_DATA_DIR is the calling folder's data/: name ours.
+  DEFINITIONS DEM_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes")
+# Compiled as the engine is (core/dem/CMakeLists.txt): without contraction, so
 # that bit-for-bit comparisons of two evaluators compare the evaluators.
 target_compile_options(dem_tests PRIVATE -ffp-contract=off -fno-math-errno)
-# meniscus_add_test's MENISCUS_TEST_DATA_DIR is relative to the calling folder: name ours.
-target_compile_definitions(dem_tests PRIVATE
-  DEM_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes")
 if(TARGET meniscus)
   # The scene-validation test checks the CLI's exit code.
   add_dependencies(dem_tests meniscus)

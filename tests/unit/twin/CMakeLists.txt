@@ -1,7 +1,4 @@
-if(NOT TARGET meniscus::twin)
-  return()
-endif()
-meniscus_add_test(NAME twin_tests LABEL unit
+meniscus_add_test(NAME twin_tests LABEL unit REQUIRES meniscus::twin
   SOURCES
     comparator_test.cpp
     law_interpolation_test.cpp
