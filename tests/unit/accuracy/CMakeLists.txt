@@ -2,4 +2,5 @@
 # front and the model fit (pure logic, no runs).
 meniscus_add_test(NAME accuracy_study_tests LABEL unit
   SOURCES study_test.cpp
-  LIBS meniscus::accuracy meniscus::scene meniscus::common)
+  LIBS meniscus::accuracy meniscus::scene meniscus::common
+  INCLUDE ${PROJECT_SOURCE_DIR}/tests/unit)  # the helpers shared by areas: support/

@@ -8,6 +8,7 @@
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/scene_io.hpp"
+#include "support/input_error.hpp"
 
 namespace meniscus::accuracy {
 namespace {
@@ -16,14 +17,7 @@ v1::Scene dry_quick() {
   return scene::load_scene_file(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-quick.json");
 }
 
-std::string error_text(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::error_text;
 
 TEST(AccuracyStudyVary, ParsesEachField) {
   const VarySpec n = parse_vary("grains.count=250,500,1000");

@@ -49,6 +49,13 @@ void expect_same_si_values(const acquisition::Export& other) {
   }
 }
 
+// The annular log written as RheoCompass text in `language`, in UTF-16 as the instrument writes.
+acquisition::Export parse_rheocompass_in(const RheoCompassLanguage& language,
+                                         const std::string& name) {
+  return acquisition::parse_export(utf8_to_utf16le(write_rheocompass(read_annular_log(), language)),
+                                   name);
+}
+
 }  // namespace
 
 TEST(Layouts, RSpaceSemicolonDecimalComma) {
@@ -78,9 +85,7 @@ TEST(Layouts, RSpaceStepsToldApartByTheActionClockRestarting) {
 }
 
 TEST(Layouts, FrenchRheoCompass) {
-  const RheoCompassLanguage fr = french_rheocompass();
-  const auto parsed = acquisition::parse_export(
-      utf8_to_utf16le(write_rheocompass(read_annular_log(), fr)), "annulaire.csv");
+  const auto parsed = parse_rheocompass_in(french_rheocompass(), "annulaire.csv");
   EXPECT_EQ(parsed.language, "fr");
   EXPECT_EQ(parsed.number_style.decimal, ',');
   expect_same_si_values(parsed);
@@ -89,35 +94,14 @@ TEST(Layouts, FrenchRheoCompass) {
 }
 
 TEST(Layouts, GermanRheoCompass) {
-  RheoCompassLanguage de;
-  de.project = "Projekt:";
-  de.result = "Ergebnis:";
-  de.interval_points = "Intervall und Datenpunkte:";
-  de.interval_data = "Intervalldaten:";
-  de.columns = {"Messpunkt", "Zeit",     "Drehmoment",    "Normalkraft",
-                "Spalt",     "Drehzahl", "Auslenkwinkel", "Status"};
-  de.invalid = "(ungültig)";
-  de.decimal = ',';
-  const auto parsed = acquisition::parse_export(
-      utf8_to_utf16le(write_rheocompass(read_annular_log(), de)), "ringscher.csv");
+  const auto parsed = parse_rheocompass_in(german_rheocompass(), "ringscher.csv");
   EXPECT_EQ(parsed.language, "de");
   expect_same_si_values(parsed);
   EXPECT_EQ(parsed.blocks[0].invalid_points, 3u);
 }
 
 TEST(Layouts, PortugueseRheoCompass) {
-  RheoCompassLanguage pt;
-  pt.project = "Projeto:";
-  pt.test = "Teste:";
-  pt.result = "Resultado:";
-  pt.interval_points = "Intervalo e ponto de dados:";
-  pt.interval_data = "Dados do intervalo:";
-  pt.columns = {"Nº do ponto",        "Tempo", "Torque",
-                "Força Normal",       "Folga", "Velocidade de rotação",
-                "Ângulo de deflexão", "Estado"};
-  pt.decimal = ',';
-  const auto parsed = acquisition::parse_export(
-      utf8_to_utf16le(write_rheocompass(read_annular_log(), pt)), "anular.csv");
+  const auto parsed = parse_rheocompass_in(portuguese_rheocompass(), "anular.csv");
   EXPECT_EQ(parsed.language, "pt");
   expect_same_si_values(parsed);
 }

@@ -14,6 +14,17 @@ using namespace acquisition_test;
 
 namespace {
 
+// A real export as read from tests/data/rheometer, and as parsed.
+struct RealFile {
+  std::string bytes;
+  acquisition::Export parsed;
+};
+RealFile read_real_file(const std::string& name) {
+  std::string bytes = read_data(name);
+  acquisition::Export parsed = acquisition::parse_export(bytes, name);
+  return {std::move(bytes), std::move(parsed)};
+}
+
 void expect_matches_scan(const acquisition::Export& parsed,
                          const std::vector<ScannedBlock>& scanned) {
   ASSERT_EQ(parsed.blocks.size(), scanned.size());
@@ -38,9 +49,7 @@ void expect_matches_scan(const acquisition::Export& parsed,
 }  // namespace
 
 TEST(RealFiles, RheoCompassViscosityCurve) {
-  const std::string name = "antonpaar_rheocompass_en_viscosity-curve_utf16.csv";
-  const std::string bytes = read_data(name);
-  const auto parsed = acquisition::parse_export(bytes, name);
+  const auto [bytes, parsed] = read_real_file("antonpaar_rheocompass_en_viscosity-curve_utf16.csv");
   EXPECT_EQ(parsed.format, acquisition::Format::rheocompass);
   EXPECT_EQ(parsed.encoding, acquisition::Encoding::utf16le);
   EXPECT_EQ(parsed.language, "en");
@@ -70,9 +79,8 @@ TEST(RealFiles, RheoCompassViscosityCurve) {
 }
 
 TEST(RealFiles, RheoCompassStressRelaxation) {
-  const std::string name = "antonpaar_rheocompass_en_stress-relaxation_utf16.csv";
-  const std::string bytes = read_data(name);
-  const auto parsed = acquisition::parse_export(bytes, name);
+  const auto [bytes, parsed] =
+      read_real_file("antonpaar_rheocompass_en_stress-relaxation_utf16.csv");
   EXPECT_EQ(parsed.format, acquisition::Format::rheocompass);
   expect_matches_scan(parsed, scan_rheocompass(utf16le_to_utf8(bytes)));
   ASSERT_EQ(parsed.blocks.size(), 1u);
@@ -85,9 +93,7 @@ TEST(RealFiles, RheoCompassStressRelaxation) {
 }
 
 TEST(RealFiles, RheoplusAmplitudeSweep) {
-  const std::string name = "antonpaar_rheoplus_mcr302_amplitude-sweep.txt";
-  const std::string bytes = read_data(name);
-  const auto parsed = acquisition::parse_export(bytes, name);
+  const auto [bytes, parsed] = read_real_file("antonpaar_rheoplus_mcr302_amplitude-sweep.txt");
   EXPECT_EQ(parsed.format, acquisition::Format::rheoplus);
   EXPECT_EQ(parsed.encoding, acquisition::Encoding::utf8);
   EXPECT_EQ(parsed.number_style.decimal, '.');

@@ -2,6 +2,7 @@
 
 #include <iconv.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -212,18 +213,40 @@ std::string write_rheocompass(const AnnularLog& log, const RheoCompassLanguage& 
   return out;
 }
 
+namespace {
+
+// The section labels in the order project, test, result, interval points, interval data; the
+// numbers with a decimal comma.
+RheoCompassLanguage translated(const std::array<std::string, 5>& sections,
+                               std::vector<std::string> columns, std::string invalid) {
+  return {sections[0], sections[1],        sections[2],        sections[3],
+          sections[4], std::move(columns), std::move(invalid), ','};
+}
+
+}  // namespace
+
 RheoCompassLanguage french_rheocompass() {
-  RheoCompassLanguage fr;
-  fr.project = "Projet:";
-  fr.result = "Résultat:";
-  fr.interval_points = "Intervalle et points de données:";
-  fr.interval_data = "Interval données:";
-  fr.columns = {"N° de point",        "Temps",    "Couple",
-                "Force Normale",      "Entrefer", "Vitesse de rotation",
-                "Angle de déflexion", "Etat"};
-  fr.invalid = "(invalide)";
-  fr.decimal = ',';
-  return fr;
+  return translated(
+      {"Projet:", "Test:", "Résultat:", "Intervalle et points de données:", "Interval données:"},
+      {"N° de point", "Temps", "Couple", "Force Normale", "Entrefer", "Vitesse de rotation",
+       "Angle de déflexion", "Etat"},
+      "(invalide)");
+}
+
+RheoCompassLanguage german_rheocompass() {
+  return translated(
+      {"Projekt:", "Test:", "Ergebnis:", "Intervall und Datenpunkte:", "Intervalldaten:"},
+      {"Messpunkt", "Zeit", "Drehmoment", "Normalkraft", "Spalt", "Drehzahl", "Auslenkwinkel",
+       "Status"},
+      "(ungültig)");
+}
+
+RheoCompassLanguage portuguese_rheocompass() {
+  return translated(
+      {"Projeto:", "Teste:", "Resultado:", "Intervalo e ponto de dados:", "Dados do intervalo:"},
+      {"Nº do ponto", "Tempo", "Torque", "Força Normal", "Folga", "Velocidade de rotação",
+       "Ângulo de deflexão", "Estado"},
+      "(invalid)");  // not translated
 }
 
 std::string scaled(const std::string& cell, double factor, char decimal) {

@@ -60,8 +60,11 @@ struct RheoCompassLanguage {
 };
 std::string write_rheocompass(const AnnularLog& log, const RheoCompassLanguage& language);
 
-// The French RheoCompass labels (sections, columns, "(invalide)") with a decimal comma.
+// The French, German and Portuguese RheoCompass labels (sections, columns, the invalid-point
+// flag where it is translated) with a decimal comma.
 RheoCompassLanguage french_rheocompass();
+RheoCompassLanguage german_rheocompass();
+RheoCompassLanguage portuguese_rheocompass();
 
 // Column positions in the annular log's rows: "", Point No., Time, Torque, Normal Force, Gap,
 // Rotational Speed, Deflection Angle, Status.

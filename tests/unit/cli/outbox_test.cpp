@@ -21,6 +21,12 @@ class OutboxTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path path() const { return dir_ / "outbox"; }
 
+  // What a client writes first: the export it opened and the run the daemon gave it.
+  static void open_run(Outbox& outbox, const std::string& request_id, std::uint64_t run_id) {
+    outbox.record_open(request_id, "log.csv");
+    outbox.record_run(run_id);
+  }
+
   static v1::AppendSamples batch(std::uint64_t first_seq, int count, std::uint32_t block) {
     v1::AppendSamples b;
     b.set_run_id(7);
@@ -48,8 +54,7 @@ TEST_F(OutboxTest, ANewOutboxHasNothingToResume) {
 TEST_F(OutboxTest, ARestartedClientGetsBackWhatTheDaemonHasNotAcknowledged) {
   {
     Outbox outbox(path());
-    outbox.record_open("request-1", "log.csv");
-    outbox.record_run(7);
+    open_run(outbox, "request-1", 7);
     outbox.record_batch(batch(1, 3, 0));
     outbox.record_batch(batch(4, 2, 1));
     outbox.record_ack(2);
@@ -76,8 +81,7 @@ TEST_F(OutboxTest, ARestartedClientGetsBackWhatTheDaemonHasNotAcknowledged) {
 
 TEST_F(OutboxTest, AFinishedRunLeavesNoFile) {
   Outbox outbox(path());
-  outbox.record_open("request-2", "log.csv");
-  outbox.record_run(9);
+  open_run(outbox, "request-2", 9);
   outbox.remove();
   EXPECT_FALSE(std::filesystem::exists(path()));
   EXPECT_FALSE(Outbox(path()).resumed());

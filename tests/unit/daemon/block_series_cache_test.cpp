@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "meniscus/storage/schema.hpp"
 #include "temp_database.hpp"
@@ -53,20 +55,25 @@ std::vector<v1::RunBlock> run_blocks(std::uint32_t count) {
   return out;
 }
 
+using Series = std::vector<double> storage::BlockSeries::*;
+constexpr std::pair<const char*, Series> series_columns[] = {
+    {"time_s", &storage::BlockSeries::time_s},
+    {"strain", &storage::BlockSeries::strain},
+    {"mu_eff", &storage::BlockSeries::mu_eff},
+    {"solid_fraction", &storage::BlockSeries::solid_fraction},
+    {"inertial_number", &storage::BlockSeries::inertial_number},
+    {"reduced_pressure", &storage::BlockSeries::reduced_pressure},
+    {"shear_rate_per_s", &storage::BlockSeries::shear_rate_per_s},
+    {"normal_stress_pa", &storage::BlockSeries::normal_stress_pa},
+    {"shear_stress_pa", &storage::BlockSeries::shear_stress_pa},
+    {"gap_m", &storage::BlockSeries::gap_m},
+    {"torque_nm", &storage::BlockSeries::torque_nm},
+};
+
 void expect_same(const storage::BlockSeries& a, const storage::BlockSeries& b) {
   EXPECT_EQ(a.block, b.block);
   EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.time_s, b.time_s);
-  EXPECT_EQ(a.strain, b.strain);
-  EXPECT_EQ(a.mu_eff, b.mu_eff);
-  EXPECT_EQ(a.solid_fraction, b.solid_fraction);
-  EXPECT_EQ(a.inertial_number, b.inertial_number);
-  EXPECT_EQ(a.reduced_pressure, b.reduced_pressure);
-  EXPECT_EQ(a.shear_rate_per_s, b.shear_rate_per_s);
-  EXPECT_EQ(a.normal_stress_pa, b.normal_stress_pa);
-  EXPECT_EQ(a.shear_stress_pa, b.shear_stress_pa);
-  EXPECT_EQ(a.gap_m, b.gap_m);
-  EXPECT_EQ(a.torque_nm, b.torque_nm);
+  for (const auto& [name, series] : series_columns) EXPECT_EQ(a.*series, b.*series) << name;
 }
 
 class BlockSeriesCacheTest : public ::testing::Test {

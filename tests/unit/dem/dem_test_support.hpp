@@ -46,6 +46,16 @@ inline EngineParams fixed_box_params(std::uint32_t count, const FixedBoxMaterial
   return p;
 }
 
+// `count` grains of 1 mm +- 10 % (polydisperse: unequal R* and m*) and 1000 kg/m^3.
+inline GrainParams millimetre_grains(std::uint32_t count) {
+  GrainParams spec;
+  spec.count = count;
+  spec.diameter_m = 1e-3;
+  spec.polydispersity = 0.1;
+  spec.density_kg_m3 = 1000;
+  return spec;
+}
+
 inline std::unique_ptr<Engine> make_fixed_engine(const EngineParams& params, Particles grains,
                                                  const ShearBox& box) {
   auto engine = make_engine(params, std::move(grains), box);

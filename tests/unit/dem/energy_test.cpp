@@ -50,12 +50,8 @@ Vec3 momentum(const Particles& p) {
 }
 
 TEST(Conservation, UndampedFrictionlessGasConservesEnergyAndMomentum) {
-  // 100 grains, d = 1 mm +- 10 % (polydisperse: unequal R* and m*), phi = 0.3, no overlap at t=0.
-  GrainParams spec;
-  spec.count = 100;
-  spec.diameter_m = 1e-3;
-  spec.polydispersity = 0.1;
-  spec.density_kg_m3 = 1000;
+  // 100 grains, d = 1 mm +- 10 %, phi = 0.3, no overlap at t=0.
+  const GrainParams spec = testing::millimetre_grains(100);
   Packing packing = random_packing(spec, 0.3, 11);
 
   // Random velocities, rms 0.1 m/s, zero total momentum; no spin.

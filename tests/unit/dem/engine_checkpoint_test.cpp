@@ -53,6 +53,27 @@ Saved sheared_and_saved(const scene::RunPlan& plan) {
   return s;
 }
 
+// Prepared on one thread from a start denser than jamming, then sheared a little.
+std::unique_ptr<Engine> dense_and_sheared(const scene::RunPlan& plan) {
+  Packing dense = random_packing(plan.engine.grains, 0.5, plan.seed);
+  auto engine = make_engine(plan.engine, std::move(dense.grains), dense.box);
+  engine->advance(15000);  // ~5.6 t_i of preparation: jammed at about sigma_n
+  engine->set_phase(Phase::kShear);
+  engine->set_shear_rate(plan.shear_rate_per_s);
+  engine->advance(500);
+  return engine;
+}
+
+// An engine of `plan` on `threads` threads that continues from the saved `bytes`. Built from the
+// same seed, so with the same radii as the saved state; loose, so without initial overlap.
+std::unique_ptr<Engine> restored_on(scene::RunPlan plan, int threads, const std::string& bytes) {
+  plan.engine.integration.threads = threads;
+  Packing loose = random_packing(plan.engine.grains, 0.3, plan.seed);
+  auto engine = make_engine(plan.engine, std::move(loose.grains), loose.box);
+  engine->load(bytes);
+  return engine;
+}
+
 TEST(EngineCheckpoint, LoadContinuesTheSameTrajectoryBitForBit) {
   const scene::RunPlan plan = small_plan();
   Saved a = sheared_and_saved(plan);
@@ -89,24 +110,12 @@ TEST(EngineCheckpoint, LoadIntoAnEngineBuiltFromAnOverlappingPackingContinues) {
 // thread from a start denser than jamming, then continued on 1 and on 2 threads.
 TEST(EngineDeterminism, DenseShearedStateEvolvesIdenticallyOnOneAndTwoThreads) {
   const scene::RunPlan plan = small_plan();
-  Packing dense = random_packing(plan.engine.grains, 0.5, plan.seed);
-  auto prepared = make_engine(plan.engine, std::move(dense.grains), dense.box);
-  prepared->advance(15000);  // ~5.6 t_i of preparation: jammed at about sigma_n
-  prepared->set_phase(Phase::kShear);
-  prepared->set_shear_rate(plan.shear_rate_per_s);
-  prepared->advance(500);
+  auto prepared = dense_and_sheared(plan);
   ASSERT_GT(prepared->measure().coordination, 3.0);  // a contact network, not a gas
   const std::string bytes = prepared->save();
 
   std::unique_ptr<Engine> runs[2];
-  for (int t = 0; t < 2; ++t) {
-    scene::RunPlan p = plan;
-    p.engine.integration.threads = t + 1;
-    // Same seed, so the same radii as the saved state; loose, so no initial overlap.
-    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
-    runs[t] = make_engine(p.engine, std::move(loose.grains), loose.box);
-    runs[t]->load(bytes);
-  }
+  for (int t = 0; t < 2; ++t) runs[t] = restored_on(plan, t + 1, bytes);
   // The one-thread engine in one call, the two-thread one in pieces: a run of steps on a team
   // must carry nothing between calls that one thread does not.
   runs[0]->advance(3000);
@@ -124,11 +133,8 @@ TEST(EngineDeterminism, TooLargeAStepFailsTheSameWayOnOneAndTwoThreads) {
   std::string messages[2];
   for (int t = 0; t < 2; ++t) {
     scene::RunPlan p = plan;
-    p.engine.integration.threads = t + 1;
     p.engine.integration.timestep_s *= 50;
-    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
-    auto engine = make_engine(p.engine, std::move(loose.grains), loose.box);
-    engine->load(saved.bytes);
+    auto engine = restored_on(p, t + 1, saved.bytes);
     try {
       engine->advance(20000);
       ADD_FAILURE() << t + 1 << " thread(s): 20000 steps of 50x the stable step did not fail";
@@ -146,22 +152,13 @@ TEST(EngineDeterminism, TooLargeAStepFailsTheSameWayOnOneAndTwoThreads) {
 TEST(EngineCheckpoint, WetStateWithBridgesContinuesBitForBitOnOneAndTwoThreads) {
   const scene::RunPlan plan = small_plan("small-wet.json");
   ASSERT_TRUE(plan.engine.effects.capillary.has_value());
-  Packing dense = random_packing(plan.engine.grains, 0.5, plan.seed);
-  auto original = make_engine(plan.engine, std::move(dense.grains), dense.box);
-  original->advance(15000);
-  original->set_phase(Phase::kShear);
-  original->set_shear_rate(plan.shear_rate_per_s);
-  original->advance(500);
+  auto original = dense_and_sheared(plan);
   const Measurement m = original->measure();
   ASSERT_GT(m.bridges_per_grain, m.coordination);  // some bridges are stretched, not in contact
   const std::string bytes = original->save();
   std::unique_ptr<Engine> restored[2];
   for (int t = 0; t < 2; ++t) {
-    scene::RunPlan p = plan;
-    p.engine.integration.threads = t + 1;
-    Packing loose = random_packing(p.engine.grains, 0.3, p.seed);
-    restored[t] = make_engine(p.engine, std::move(loose.grains), loose.box);
-    restored[t]->load(bytes);
+    restored[t] = restored_on(plan, t + 1, bytes);
     restored[t]->advance(2000);
   }
   original->advance(2000);

@@ -236,11 +236,7 @@ TEST(NeighborList, MinimumImageAndWrapFollowLeesEdwards) {
 // walks the list) are all the contacts a brute-force search finds across the sliding boundary,
 // and the grains stay wrapped in the cell.
 TEST(NeighborList, EngineSeesEveryContactWhileShearedToStrainFifty) {
-  GrainParams spec;
-  spec.count = 120;
-  spec.diameter_m = 1e-3;
-  spec.polydispersity = 0.1;
-  spec.density_kg_m3 = 1000;
+  const GrainParams spec = testing::millimetre_grains(120);
   Packing packing = random_packing(spec, 0.35, 3);
   testing::FixedBoxMaterial mat;
   mat.young_modulus_pa = 1e7;

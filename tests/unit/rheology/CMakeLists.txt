@@ -9,4 +9,5 @@ meniscus_add_test(NAME rheology_tests LABEL unit
     rheometer_truth_test.cpp
     steady_window_test.cpp
     student_t_test.cpp
-  LIBS meniscus::rheology)
+  LIBS meniscus::rheology
+  INCLUDE ${PROJECT_SOURCE_DIR}/tests/unit)  # the helpers shared by areas: support/

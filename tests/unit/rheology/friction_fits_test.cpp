@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <random>
 #include <vector>
 
@@ -33,9 +34,19 @@ std::vector<DataPoint> sample_law(const std::function<double(double)>& law, doub
   return points;
 }
 
-void expect_within(const Estimate& estimate, double truth, double sigmas, const char* what) {
-  EXPECT_NEAR(estimate.value, truth, sigmas * estimate.standard_error) << what;
-  EXPECT_GT(estimate.standard_error, 0.0) << what;
+// A fitted parameter and the value of the law that generated the points.
+struct Parameter {
+  Estimate estimate;
+  double truth;
+  const char* name;
+};
+
+// Each parameter within 3 of its stated uncertainties of the truth, and an uncertainty stated.
+void expect_within_three_sigma(std::initializer_list<Parameter> parameters) {
+  for (const Parameter& p : parameters) {
+    EXPECT_NEAR(p.estimate.value, p.truth, 3.0 * p.estimate.standard_error) << p.name;
+    EXPECT_GT(p.estimate.standard_error, 0.0) << p.name;
+  }
 }
 
 // Generating laws (values typical of the seed paper's wet polystyrene at P* ~ 5).
@@ -78,9 +89,8 @@ TEST(FrictionFits, JopWithNoiseWithinThreeSigma) {
   std::mt19937_64 rng(1);
   const JopFrictionFit fit = fit_jop_friction(sample_law(jop_law, 0.003, &rng));
   EXPECT_TRUE(fit.details.converged);
-  expect_within(fit.mu_0, kMu0, 3.0, "mu_0");
-  expect_within(fit.mu_2, kMu2, 3.0, "mu_2");
-  expect_within(fit.inertial_number_0, kI0, 3.0, "I_0");
+  expect_within_three_sigma(
+      {{fit.mu_0, kMu0, "mu_0"}, {fit.mu_2, kMu2, "mu_2"}, {fit.inertial_number_0, kI0, "I_0"}});
   // chi^2 / dof = 1 +- 3 sqrt(2 / 22).
   EXPECT_EQ(fit.details.degrees_of_freedom, 22u);
   EXPECT_NEAR(fit.details.reduced_chi_square, 1.0, 3.0 * std::sqrt(2.0 / 22.0));
@@ -119,9 +129,9 @@ TEST(FrictionFits, PowerLawRecoveredExactlyAndWithNoise) {
   std::mt19937_64 rng(5);
   const PowerLawFrictionFit noisy = fit_power_law_friction(sample_law(power_law, 0.003, &rng));
   EXPECT_TRUE(noisy.details.converged);
-  expect_within(noisy.mu_0, kMu0, 3.0, "mu_0");
-  expect_within(noisy.coefficient, kPowerCoefficient, 3.0, "c");
-  expect_within(noisy.exponent, kPowerExponent, 3.0, "alpha");
+  expect_within_three_sigma({{noisy.mu_0, kMu0, "mu_0"},
+                             {noisy.coefficient, kPowerCoefficient, "c"},
+                             {noisy.exponent, kPowerExponent, "alpha"}});
 }
 
 TEST(FrictionFits, SolidFractionRecoveredExactlyAndWithNoise) {
@@ -134,9 +144,9 @@ TEST(FrictionFits, SolidFractionRecoveredExactlyAndWithNoise) {
   std::mt19937_64 rng(8);
   const SolidFractionFit noisy = fit_solid_fraction(sample_law(phi_law, 0.001, &rng, false));
   EXPECT_FALSE(noisy.details.errors_given);
-  expect_within(noisy.phi_0, kPhi0, 3.0, "phi_0");
-  expect_within(noisy.coefficient, kPhiCoefficient, 3.0, "c_phi");
-  expect_within(noisy.exponent, kPhiExponent, 3.0, "beta");
+  expect_within_three_sigma({{noisy.phi_0, kPhi0, "phi_0"},
+                             {noisy.coefficient, kPhiCoefficient, "c_phi"},
+                             {noisy.exponent, kPhiExponent, "beta"}});
   // The scatter-based chi^2 / dof estimates the noise variance: 1e-6 within 3 sqrt(2 / 22).
   EXPECT_NEAR(noisy.details.reduced_chi_square / 1e-6, 1.0, 3.0 * std::sqrt(2.0 / 22.0));
 }

@@ -8,18 +8,12 @@
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/rheology/least_squares.hpp"
+#include "support/input_error.hpp"
 
 namespace meniscus::rheology {
 namespace {
 
-std::string field_of_error(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "no error";
-}
+using test_support::field_of_error;
 
 // y = p0 + p1 x, with the numerical gradient (no gradient given).
 Model line_model() {

@@ -10,6 +10,7 @@
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/rheology/steady_state.hpp"
+#include "support/input_error.hpp"
 
 namespace meniscus::rheology {
 namespace {
@@ -47,13 +48,19 @@ double compacting_fraction(double strain) {
   return 0.6 - 0.05 * std::exp(-strain / kRelaxationStrain);
 }
 
-std::string field_of_error(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "no error";
+using test_support::field_of_error;
+
+// A relaxing friction and a compacting solid fraction, with noise (seed 42), on the uniform strain.
+struct Transient {
+  std::vector<double> strain, mu, phi;
+};
+Transient noisy_transient() {
+  Transient run;
+  run.strain = uniform_strain();
+  std::mt19937_64 rng(42);
+  run.mu = noisy(run.strain, relaxing_friction, rng);
+  run.phi = noisy(run.strain, compacting_fraction, rng, 0.1 * kNoise);
+  return run;
 }
 
 TEST(SteadyWindow, ExponentialTransientIsDroppedUntilItIsWithinNoise) {
@@ -61,10 +68,7 @@ TEST(SteadyWindow, ExponentialTransientIsDroppedUntilItIsWithinNoise) {
   // gamma_0 ln(A / (2 sigma)) = 1.61 and below the noise of a block mean (sigma / sqrt(180)) near
   // 3.4; the window must start after the former, at >= strain 1, and long before strain 6, where
   // the transient is 1e-3 sigma (a start beyond would mean a chain of false alarms).
-  const auto strain = uniform_strain();
-  std::mt19937_64 rng(42);
-  const auto mu = noisy(strain, relaxing_friction, rng);
-  const auto phi = noisy(strain, compacting_fraction, rng, 0.1 * kNoise);
+  const auto [strain, mu, phi] = noisy_transient();
   const auto window = find_steady_window(strain, {mu, phi});
   ASSERT_TRUE(window.has_value());
   EXPECT_GE(window->from_strain, 1.0);
@@ -203,10 +207,7 @@ TEST(SteadyWindow, NonUniformStrainSampling) {
 }
 
 TEST(SteadyWindow, AnalyseSteadyStateAveragesEveryChannelOverTheWindow) {
-  const auto strain = uniform_strain();
-  std::mt19937_64 rng(42);
-  const auto mu = noisy(strain, relaxing_friction, rng);
-  const auto phi = noisy(strain, compacting_fraction, rng, 0.1 * kNoise);
+  const auto [strain, mu, phi] = noisy_transient();
   const auto state = analyse_steady_state(strain, {mu, phi});
   const auto window = find_steady_window(strain, {mu, phi});
   ASSERT_TRUE(state && window);

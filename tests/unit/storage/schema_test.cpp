@@ -15,6 +15,18 @@ bool table_exists(Database& db, const std::string& name) {
   return statement.column_int(0) == 1;
 }
 
+// The first column of the one row `sql` gives.
+std::int64_t single_int(Database& db, const std::string& sql) {
+  Statement statement = db.prepare(sql);
+  statement.step();
+  return statement.column_int(0);
+}
+std::string single_text(Database& db, const std::string& sql) {
+  Statement statement = db.prepare(sql);
+  statement.step();
+  return statement.column_text(0);
+}
+
 TEST(Schema, EmptyFileIsMigratedToTheLatestVersion) {
   testing::TempDatabase temp;
   Database db = Database::open(temp.path());
@@ -36,9 +48,7 @@ TEST(Schema, MigratingAnUpToDateFileChangesNothing) {
   }
   Database db = Database::open(temp.path());
   EXPECT_EQ(migrate(db), latest_schema_version());
-  Statement count = db.prepare("SELECT count(*) FROM liquids");
-  count.step();
-  EXPECT_EQ(count.column_int(0), 1);
+  EXPECT_EQ(single_int(db, "SELECT count(*) FROM liquids"), 1);
 }
 
 TEST(Schema, AFileFromANewerBuildIsRefused) {
@@ -54,15 +64,9 @@ TEST(Schema, AFileFromANewerBuildIsRefused) {
 TEST(Schema, ConnectionsUseWalAndFullSync) {
   testing::TempDatabase temp;
   Database db = open_and_migrate(temp.path());
-  Statement journal = db.prepare("PRAGMA journal_mode");
-  journal.step();
-  EXPECT_EQ(journal.column_text(0), "wal");
-  Statement synchronous = db.prepare("PRAGMA synchronous");
-  synchronous.step();
-  EXPECT_EQ(synchronous.column_int(0), 2);  // FULL
-  Statement foreign_keys = db.prepare("PRAGMA foreign_keys");
-  foreign_keys.step();
-  EXPECT_EQ(foreign_keys.column_int(0), 1);
+  EXPECT_EQ(single_text(db, "PRAGMA journal_mode"), "wal");
+  EXPECT_EQ(single_int(db, "PRAGMA synchronous"), 2);  // FULL
+  EXPECT_EQ(single_int(db, "PRAGMA foreign_keys"), 1);
 }
 
 TEST(Schema, RawSamplesIgnoreAResentSequenceNumber) {
