@@ -2,7 +2,8 @@
 # front and the model fit (pure logic, no runs).
 meniscus_add_test(NAME accuracy_study_tests LABEL unit
   SOURCES study_test.cpp
-  LIBS meniscus::accuracy meniscus::scene meniscus::common)
+  LIBS meniscus::accuracy meniscus::scene meniscus::common
+  INCLUDE ${PROJECT_SOURCE_DIR}/tests/unit)  # the helpers shared by areas: support/
 
 # Cost calibration: applying, refining and storing a machine's CPU cost coefficients.
 meniscus_add_test(NAME accuracy_calibration_tests LABEL unit
