@@ -34,3 +34,5 @@ target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 target_sources(meniscus PRIVATE cmd_study.cpp)
 # Cost and error models in the daemon (`model push`, `model list`; study --store-model).
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
+# Scenes by the project's rules (`scene auto`: the twin's auto-simulation scene for a state).
+target_sources(meniscus PRIVATE cmd_scene.cpp)
