@@ -25,28 +25,13 @@ rm -rf "$out"
 mkdir -p "$out/scenes"
 cd "$out"  # meniscusd's default database is ./meniscus.db: here, demo-out/meniscus.db
 
-# A number of a flat JSON file (the example files are flat enough for this).
-json_number() { sed -n "s/.*\"$2\"[[:space:]]*:[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$1" | head -n 1; }
-
-# --- The experiment's state: sigma_n from the log's normal force (Eq. 5), then P*.
-diameter=$(json_number "$sample" grain_diameter_m)
-density=$(json_number "$sample" grain_density_kg_m3)
-spread=$(json_number "$sample" grain_diameter_std_over_mean)
-friction=$(json_number "$sample" intergranular_friction)
-mass=$(json_number "$sample" grain_mass_kg)
-tension=$(json_number "$sample" surface_tension_n_m)
-angle=$(json_number "$sample" contact_angle_deg)
-eps=$(json_number "$sample" liquid_content)
-r_in=$(json_number "$cell" inner_radius_m)
-r_out=$(json_number "$cell" outer_radius_m)
-# Mean of the export's "Normal Force" column (UTF-16 text, tab-separated, column 5).
-normal_force=$(iconv -f UTF-16 -t UTF-8 "$log" | tr -d '\r' |
-  awk -F'\t' '$2 ~ /^[0-9]+$/ && $5 != "" { s += $5; n++ } END { printf "%.6g", s / n }')
-read -r sigma_n p_star < <(awk -v fn="$normal_force" -v m="$mass" -v ri="$r_in" -v ro="$r_out" \
-  -v d="$diameter" -v g="$tension" 'BEGIN {
-    pi = atan2(0, -1); s = (fn + m * 9.81 / 2) / (pi * (ro * ro - ri * ri));
-    printf "%.6g %.4g\n", s, s * d * d / (pi * d * g) }')
-echo "== the experiment: mean normal force ${normal_force} N -> sigma_n = ${sigma_n} Pa, P* = ${p_star} =="
+# --- The experiment's state: each block's steady state, by the daemon's own code (no daemon yet).
+"$meniscus" inspect "$log" --cell "$cell" --sample "$sample" --json >inspection.json
+# The simulations take the P* and sigma_n of the log's last, fastest step (number 7): the example's
+# stress-controlled rheometer holds the normal force, so every step has about the same.
+block=7
+echo "== the experiment's steady states (meniscus inspect); the simulations take block $block's P* and sigma_n =="
+"$meniscus" inspect "$log" --cell "$cell" --sample "$sample"
 
 # --- Ports: the defaults when free, otherwise two free ones.
 port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
@@ -70,35 +55,22 @@ for _ in $(seq 50); do
 done
 echo "== meniscusd on $api (events $events), database $out/meniscus.db =="
 
-# --- Quick simulations: 400 grains, strain 2.5, kappa 1e3 (small on purpose; a minute or so).
-scene() {  # name inertial_number wet|dry
-  local capillary="" state
-  if [[ $3 == wet ]]; then
-    capillary="\"effects\": { \"capillary\": { \"surface_tension_n_m\": $tension, \"contact_angle_deg\": $angle, \"liquid_content\": $eps } },"
-    state="\"inertial_number\": $2, \"reduced_pressure\": $p_star"
-  else
-    state="\"inertial_number\": $2, \"normal_stress_pa\": $sigma_n"
-  fi
-  cat >"scenes/$1.json" <<JSON
-{
-  "name": "demo $3 I = $2",
-  "grains": { "count": 400, "diameter_m": $diameter, "polydispersity": $spread, "density_kg_m3": $density },
-  "material": { "young_modulus_pa": 3.4e9, "poisson_ratio": 0.35, "friction": $friction, "restitution": 0.5, "stiffness_level": 1e3 },
-  $capillary
-  "shear": { $state },
-  "run": { "strain": 2.5, "timestep_fraction": 0.05, "seed": 1, "sample_every_strain": 0.02 }
-}
-JSON
+# --- Quick simulations: the scenes meniscusd's auto-simulation would submit (preset quick: 400
+# grains, strain 2.5, kappa 1e3; a minute or so each) at a few I, wet, and dry for Eq. 11.
+scene() {  # name inertial_number [--dry]
+  "$meniscus" scene auto --state inspection.json --block "$block" --sample "$sample" \
+    --inertial-number "$2" "${@:3}" >"scenes/$1.json"
   echo "scenes/$1.json"
 }
 jobs=()
 for i in 0.1 0.06 0.02 0.006; do
-  jobs+=("$("$meniscus" submit "$(scene "wet-$i" "$i" wet)" --api "$api" --tag demo)")
+  jobs+=("$("$meniscus" submit "$(scene "wet-$i" "$i")" --api "$api" --tag demo)")
 done
 for i in 0.1 0.02; do
-  jobs+=("$("$meniscus" submit "$(scene "dry-$i" "$i" dry)" --api "$api" --tag demo)")
+  jobs+=("$("$meniscus" submit "$(scene "dry-$i" "$i" --dry)" --api "$api" --tag demo)")
 done
-echo "== ${#jobs[@]} simulations submitted (wet at P* = $p_star, I = 0.1, 0.06, 0.02, 0.006; dry at I = 0.1, 0.02) =="
+echo "== ${#jobs[@]} simulations submitted (wet at I = 0.1, 0.06, 0.02, 0.006; dry at I = 0.1, 0.02):"
+"$meniscus" jobs --api "$api"
 for job in "${jobs[@]}"; do
   "$meniscus" watch "$job" --api "$api" --events "$events" || true
 done
