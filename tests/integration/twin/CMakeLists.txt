@@ -8,6 +8,7 @@ meniscus_add_test(NAME twin_integration_tests LABEL integration TIMEOUT 600
     ../daemon/daemon_harness.cpp
     report_test.cpp
     comparator_test.cpp
+    scene_auto_test.cpp
   LIBS meniscus::twin_store meniscus::bus meniscus::storage meniscus::runner meniscus::scene
        Threads::Threads)
 add_dependencies(twin_integration_tests meniscusd meniscus)

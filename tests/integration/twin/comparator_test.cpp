@@ -1,10 +1,13 @@
 // meniscusd's comparator on loopback: a quick wet simulation and a replayed one-step log give a
 // stored and published comparison equal to one recomputed from the stored steady states, within
-// 50 ms of the steady state; with auto_simulate, exactly one simulation and then the comparison.
+// 50 ms of the steady state; with auto_simulate, exactly one simulation, the scene `meniscus scene
+// auto` prints for the same state, and then the comparison.
+#include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "../daemon/daemon_harness.hpp"
@@ -28,6 +31,21 @@ CommandResult replay(const Daemon& daemon, const fs::path& dir) {
   return run_cli({"acquire", data("annular-one-step-i0.0114.csv"), "--cell", data("cell.json"),
                   "--sample", data("sample.json"), "--speed", "1000", "--api", daemon.api(),
                   "--outbox", (dir / "outbox").string()});
+}
+
+// The scene `meniscus scene auto` prints for the replayed log's steady state, as `meniscus inspect
+// --json` gives it.
+v1::Scene printed_auto_scene(const fs::path& dir) {
+  const CommandResult inspected =
+      run_cli({"inspect", data("annular-one-step-i0.0114.csv"), "--cell", data("cell.json"),
+               "--sample", data("sample.json"), "--json"});
+  EXPECT_EQ(inspected.exit_code, 0) << inspected.err;
+  const fs::path state = dir / "inspection.json";
+  std::ofstream(state) << inspected.out;
+  const CommandResult printed = run_cli({"scene", "auto", "--state", state.string(), "--sample",
+                                         data("sample.json"), "--preset", "quick"});
+  EXPECT_EQ(printed.exit_code, 0) << printed.err;
+  return parse<v1::Scene>(printed.out);
 }
 
 struct Received {
@@ -167,6 +185,13 @@ TEST(Comparator, AutoSimulateSubmitsExactlyOneSimulationThenCompares) {
   ASSERT_EQ(jobs.size(), 1u) << daemon.log();
   EXPECT_NE(std::find(jobs[0].tags().begin(), jobs[0].tags().end(), "twin-auto"),
             jobs[0].tags().end());
+  // `meniscus scene auto` prints the scene the twin submitted for the same state.
+  const v1::Scene submitted = client.get_job(jobs[0].id(), true).scene();
+  const v1::Scene printed = printed_auto_scene(dir.path());
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(printed, submitted))
+      << "printed:\n"
+      << printed.DebugString() << "submitted:\n"
+      << submitted.DebugString();
 
   const auto received = wait_for_comparison(events, std::chrono::seconds(300));
   ASSERT_TRUE(received) << daemon.log();
