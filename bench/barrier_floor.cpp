@@ -4,8 +4,9 @@
 // gather, and at the end of the serial close of the step. With t1 the one-thread time of a step
 // and b the cost of a barrier, two threads take at least t1 / 2 + 4 b even when no cache line
 // moves between the cores, so the speedup is at most t1 / (t1 / 2 + 4 b).
-// Prints the barrier cost (median of 9 rounds of 20000 barriers) and that bound for the given
-// one-thread costs per particle-step at N = 1000, 4000, 16000 and 64000 (bench/size_rounds).
+// Prints CSV, one row per size: the barrier cost (median, lowest and highest of 9 rounds of 20000
+// barriers) and that bound for the given one-thread costs per particle-step at N = 1000, 4000,
+// 16000 and 64000 (bench/size_rounds).
 // Usage: barrier_floor [cost_ns_1000 cost_ns_4000 cost_ns_16000 cost_ns_64000]
 #include <omp.h>
 
@@ -47,15 +48,15 @@ int main(int argc, char** argv) try {
   for (int r = 0; r < 9; ++r) samples.push_back(barrier_seconds());
   std::sort(samples.begin(), samples.end());
   const double barrier = samples[samples.size() / 2];
-  std::printf("one barrier of a two-thread team: %.2f us (median of %zu rounds, %.2f-%.2f)\n",
-              barrier * 1e6, samples.size(), samples.front() * 1e6, samples.back() * 1e6);
+  std::printf(
+      "n,cost_ns_per_particle_step,one_thread_step_us,barriers_per_step,barrier_us,"
+      "barrier_lowest_us,barrier_highest_us,barrier_rounds,max_speedup\n");
   for (std::size_t s = 0; s < kSizes.size(); ++s) {
     const int n = kSizes[s];
     const double t1 = n * cost_ns[s] * 1e-9;
-    std::printf(
-        "N = %d: one-thread step %.0f us at %.0f ns per particle-step; two threads at most "
-        "%.2fx with %d barriers per step\n",
-        n, t1 * 1e6, cost_ns[s], t1 / (0.5 * t1 + kBarriersPerStep * barrier), kBarriersPerStep);
+    std::printf("%d,%.2f,%.1f,%d,%.2f,%.2f,%.2f,%zu,%.2f\n", n, cost_ns[s], t1 * 1e6,
+                kBarriersPerStep, barrier * 1e6, samples.front() * 1e6, samples.back() * 1e6,
+                samples.size(), t1 / (0.5 * t1 + kBarriersPerStep * barrier));
   }
   return 0;
 } catch (const std::exception& e) {

@@ -16,13 +16,18 @@ mkdir -p docs
 "$bin" --benchmark_format=csv --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
   > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
 
+# value CSV COLUMN ROW-REGEX...: the COLUMN (a header name) of the first row of CSV whose first
+# field matches every ROW-REGEX (the benchmark programs write CSV, a header line first).
+value() {
+  local file=$1 column=$2
+  shift 2
+  awk -F, -v column="$column" -v patterns="$*" '
+    NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; n = split(patterns, p, " "); next }
+    { for (k = 1; k <= n; ++k) if ($1 !~ p[k]) next; print $(col[column]); exit }' "$file"
+}
 # rate NAME-REGEX [CSV] [ROW-REGEX]: the particle-steps/s of the benchmark whose name matches,
 # from the row matching ROW-REGEX (default: the median of the repetitions) of CSV (default: $csv).
-rate() {
-  awk -F, -v filter="$1" -v row="${3:-_median\"?$}" '
-    NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; next }
-    $1 ~ filter && $1 ~ row { print $(col["particle_steps_per_s"]); exit }' "${2:-$csv}"
-}
+rate() { value "${2:-$csv}" particle_steps_per_s "$1" "${3:-_median\"?$}"; }
 
 table() {  # $1: name filter (regex); one row per benchmark: median and spread of 3 repetitions
   awk -F, -v filter="$1" '
@@ -54,13 +59,13 @@ if command -v lmp >/dev/null; then
   # the codes, not the moments.
   lammps_rates=(); lammps_contacts=(); meniscus_rates=()
   for _ in 1 2 3 4 5; do
-    out=$(bash bench/run_lammps.sh 4000 0.615 5000 | head -1)
-    lammps_rates+=("$(sed -E 's/.*: ([0-9.e+]+) particle-steps\/s.*/\1/' <<< "$out")")
-    lammps_contacts+=("$(sed -E 's/.*contacts x2\/particle ([0-9.na]+).*/\1/' <<< "$out")")
+    bash bench/run_lammps.sh 4000 0.615 5000 > "$csv.lammps" 2>/dev/null
+    lammps_rates+=("$(value "$csv.lammps" particle_steps_per_s '^4000$')")
+    lammps_contacts+=("$(value "$csv.lammps" contacts_per_particle '^4000$')")
     "$bin" --benchmark_filter='^dry/N:4000/threads:1/' --benchmark_format=csv > "$csv.one" 2>/dev/null
     meniscus_rates+=("$(printf '%.4g' "$(rate 'dry/N:4000/threads:1/' "$csv.one" '.')")")
   done
-  rm -f "$csv.one"
+  rm -f "$csv.one" "$csv.lammps"
   median() { printf '%s\n' "$@" | sort -g | sed -n 3p; }
   lammps_rate=$(median "${lammps_rates[@]}")
   meniscus_4000=$(median "${meniscus_rates[@]}")
@@ -80,35 +85,48 @@ paired_speedups="bench/thread_pairs was not built."
 if [[ -x $pairs_bin ]]; then
   paired_speedups=""
   : > docs/thread_pairs.csv
+  rounds_csv=$(mktemp)
   for n in 1000 4000 16000 64000; do
-    out=$("$pairs_bin" "$n" 20 0.2)
-    if [[ $n == 1000 ]]; then head -1 <<< "$out" | sed 's/^/N,/' >> docs/thread_pairs.csv; fi
-    grep -E '^[0-9]' <<< "$out" | sed "s/^/$n,/" >> docs/thread_pairs.csv
-    summary=$(tail -1 <<< "$out")
-    speedup=$(sed -E 's/^# N [0-9]+: two threads \/ one, median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (quartiles \2)/' <<< "$summary")
-    ceiling=$(sed -E 's/.*the ceiling\), median ([0-9.]+) \(quartiles ([0-9.-]+)\).*/\1 (\2)/' <<< "$summary")
-    paired_speedups+="N = $n: **$speedup**, ceiling $ceiling; "
+    "$pairs_bin" "$n" 20 0.2 > "$rounds_csv"
+    if [[ $n == 1000 ]]; then head -1 "$rounds_csv" | sed 's/^/N,/' >> docs/thread_pairs.csv; fi
+    grep -E '^[0-9]' "$rounds_csv" | sed "s/^/$n,/" >> docs/thread_pairs.csv
+    quartiles() { echo "$(value "$rounds_csv" "$1" '^q25$')-$(value "$rounds_csv" "$1" '^q75$')"; }
+    paired_speedups+="N = $n: **$(value "$rounds_csv" speedup '^median$') (quartiles $(quartiles speedup))**, "
+    paired_speedups+="ceiling $(value "$rounds_csv" ceiling '^median$') ($(quartiles ceiling)); "
   done
+  rm -f "$rounds_csv"
 fi
 # Flatness in interleaved bursts (bench/size_rounds.cpp): the four sizes take turns on one pinned
 # CPU, so each round compares one moment. Raw rounds in docs/size_rounds.csv.
 rounds_bin="$build/bench/size_rounds"
 paired_flat="bench/size_rounds was not built."
+sizes_csv=$(mktemp)
 if [[ -x $rounds_bin ]]; then
-  "$rounds_bin" 16 0.2 0 > docs/size_rounds.csv
-  paired_flat=$(tail -1 docs/size_rounds.csv | sed 's/^# //')
-  sed -i '$d' docs/size_rounds.csv
+  size_rounds=16 size_cpu=0
+  "$rounds_bin" "$size_rounds" 0.2 "$size_cpu" > "$sizes_csv"
+  grep -E '^(round|[0-9])' "$sizes_csv" > docs/size_rounds.csv
+  median_costs=()
+  for n in 1000 4000 16000 64000; do median_costs+=("$(value "$sizes_csv" "cost_ns_$n" '^median$')"); done
+  printf -v paired_flat 'one thread on CPU %s, %s rounds: cost per particle-step (medians) %s, %s, %s and %s ns at N = 1000, 4000, 16000 and 64000; farthest size from the mean, median of the rounds %s %% (of the medians %s %%)' \
+    "$size_cpu" "$size_rounds" "${median_costs[@]}" "$(value "$sizes_csv" farthest_pct '^median$')" "$(value "$sizes_csv" farthest_pct '^of_medians$')"
 fi
 # What the four barriers of a team step leave of the ideal two-thread speedup, for the one-thread
 # costs just measured (bench/barrier_floor.cpp).
 floor_bin="$build/bench/barrier_floor"
 barrier_line="bench/barrier_floor was not built."
 if [[ -x $floor_bin && -x $rounds_bin ]]; then
-  costs=$(sed -E 's/.*\(medians\) ([0-9.]+), ([0-9.]+), ([0-9.]+) and ([0-9.]+) ns.*/\1 \2 \3 \4/' <<< "$paired_flat")
-  # shellcheck disable=SC2086
-  floor_out=$("$floor_bin" $costs)
-  barrier_line="$(head -1 <<< "$floor_out"); $(tail -n +2 <<< "$floor_out" | sed -E 's/: one-thread step.*at most ([0-9.]+)x.*/: \1x/' | tr '\n' ';' | sed 's/;/; /g')"
+  floor_csv=$(mktemp)
+  "$floor_bin" "${median_costs[@]}" > "$floor_csv"
+  printf -v barrier_line 'one barrier of a two-thread team: %s us (median of %s rounds, %s-%s); ' \
+    "$(value "$floor_csv" barrier_us .)" "$(value "$floor_csv" barrier_rounds .)" \
+    "$(value "$floor_csv" barrier_lowest_us .)" "$(value "$floor_csv" barrier_highest_us .)"
+  for n in 1000 4000 16000 64000; do
+    printf -v bound 'N = %s: %sx; ' "$n" "$(value "$floor_csv" max_speedup "^$n\$")"
+    barrier_line+=$bound
+  done
+  rm -f "$floor_csv"
 fi
+rm -f "$sizes_csv"
 one_thread=$(for n in 1000 4000 16000 64000; do rate "dry/N:$n/threads:1/"; done)
 # Flatness: each size's cost per particle-step against the mean cost of the four sizes.
 flat=$(printf '%s\n' $one_thread | awk '{ cost[NR] = 1 / $1; sum += cost[NR] }

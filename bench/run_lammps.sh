@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs LAMMPS (Debian package `lammps`) on the benchmark scene, single-threaded, and prints its
-# particle-steps per second, so that the ratio to Meniscus can be reproduced side by side.
+# particle-steps per second as CSV (a header and one row; LAMMPS's neighbour statistics on
+# stderr), so that the ratio to Meniscus can be reproduced side by side.
 # Usage: bench/run_lammps.sh [N=4000] [PHI=0.615] [STEPS=5000]
 set -euo pipefail
 n=${1:-4000}; phi=${2:-0.615}; steps=${3:-5000}
@@ -16,6 +17,7 @@ loop=$(grep "^Loop time" out.txt | tail -1 | awk '{print $4}')
 contacts=$(awk '/^Step c_z/ { block++; line = 0; next } /^Loop time/ { inside = 0 }
   block == 2 && $1 ~ /^[0-9]+$/ { if (line++ > 0) { sum += $2; count++ } }
   END { if (count) printf "%.2f", sum / count; else printf "nan" }' out.txt)
-awk -v n="$n" -v s="$steps" -v t="$loop" -v z="$contacts" \
-  'BEGIN { printf "lammps N=%d phi=%s steps=%d loop %.3f s: %.3g particle-steps/s, contacts x2/particle %s\n", n, "'"$phi"'", s, t, n*s/t, z }'
-grep -E "^Ave neighs/atom|^Neighbor list builds" out.txt || true
+echo "n,phi,steps,loop_s,particle_steps_per_s,contacts_per_particle"
+awk -v n="$n" -v phi="$phi" -v s="$steps" -v t="$loop" -v z="$contacts" \
+  'BEGIN { printf "%d,%s,%d,%.3f,%.3g,%s\n", n, phi, s, t, n*s/t, z }'
+grep -E "^Ave neighs/atom|^Neighbor list builds" out.txt >&2 || true

@@ -5,7 +5,8 @@
 // the one CPU the process is pinned to (no migration between vCPUs of unequal speed).
 // Per round: each size's cost [ns per particle-step] and the farthest size's distance from the
 // mean of the four, the flatness measure of the target (+-15 %). Prints one CSV row per round,
-// then the medians.
+// then a row median (each column's median over the rounds) and a row of_medians (the medians,
+// with the farthest of them from their mean).
 // Usage: size_rounds [rounds=16] [burst_s=0.2] [cpu=0]
 #include <sched.h>
 
@@ -67,6 +68,11 @@ int main(int argc, char** argv) try {
   }
 
   std::printf("round,cost_ns_1000,cost_ns_4000,cost_ns_16000,cost_ns_64000,farthest_pct\n");
+  auto print_row = [](const std::string& round, const std::array<double, kSizes.size()>& cost,
+                      double farthest) {
+    std::printf("%s,%.2f,%.2f,%.2f,%.2f,%.1f\n", round.c_str(), cost[0], cost[1], cost[2], cost[3],
+                100 * farthest);
+  };
   std::array<std::vector<double>, kSizes.size()> costs;
   std::vector<double> farthest;
   for (int r = 0; r < rounds; ++r) {
@@ -78,17 +84,12 @@ int main(int argc, char** argv) try {
       costs[s].push_back(cost[s]);
     }
     farthest.push_back(farthest_from_mean(cost));
-    std::printf("%d,%.2f,%.2f,%.2f,%.2f,%.1f\n", r, cost[0], cost[1], cost[2], cost[3],
-                100 * farthest.back());
+    print_row(std::to_string(r), cost, farthest.back());
   }
   std::array<double, kSizes.size()> medians{};
   for (std::size_t s = 0; s < kSizes.size(); ++s) medians[s] = quantile(costs[s], 0.5);
-  std::printf(
-      "# one thread on CPU %d, %d rounds: cost per particle-step (medians) %.1f, %.1f, %.1f and "
-      "%.1f ns at N = 1000, 4000, 16000 and 64000; farthest size from the mean, median of the "
-      "rounds %.1f %% (of the medians %.1f %%)\n",
-      cpu, rounds, medians[0], medians[1], medians[2], medians[3], 100 * quantile(farthest, 0.5),
-      100 * farthest_from_mean(medians));
+  print_row("median", medians, quantile(farthest, 0.5));
+  print_row("of_medians", medians, farthest_from_mean(medians));
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "size_rounds: %s\n", e.what());

@@ -7,7 +7,7 @@
 //            perfectly parallel work at that moment, the ceiling for two threads;
 //   two      the two-thread engine.
 // Per round: speedup = two / one and ceiling = copies / one. Prints one CSV row per round, then
-// the medians and quartiles.
+// rows median, q25 and q75 with each column's median and quartiles over the rounds.
 // Usage: thread_pairs N [rounds=20] [burst_s=0.2]   (N = 1000, 4000, 16000 or 64000)
 #include <algorithm>
 #include <chrono>
@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <sched.h>
@@ -95,6 +96,12 @@ int main(int argc, char** argv) try {
   std::printf(
       "round,steps,one_thread_particle_steps_per_s,two_copies_particle_steps_per_s,"
       "two_threads_particle_steps_per_s,speedup,ceiling\n");
+  auto print_row = [&](const std::string& round, double one_rate, double copies_rate,
+                       double two_rate, double speedup, double ceiling) {
+    std::printf("%s,%llu,%.4g,%.4g,%.4g,%.3f,%.3f\n", round.c_str(),
+                static_cast<unsigned long long>(steps), one_rate, copies_rate, two_rate, speedup,
+                ceiling);
+  };
   const double work = static_cast<double>(n) * static_cast<double>(steps);
   std::vector<double> speedups, ceilings, rate_one, rate_copies, rate_two;
   for (int r = 0; r < rounds; ++r) {
@@ -110,17 +117,14 @@ int main(int argc, char** argv) try {
     rate_two.push_back(work / seconds[2]);
     speedups.push_back(rate_two.back() / rate_one.back());
     ceilings.push_back(rate_copies.back() / rate_one.back());
-    std::printf("%d,%llu,%.4g,%.4g,%.4g,%.3f,%.3f\n", r, static_cast<unsigned long long>(steps),
-                rate_one.back(), rate_copies.back(), rate_two.back(), speedups.back(),
-                ceilings.back());
+    print_row(std::to_string(r), rate_one.back(), rate_copies.back(), rate_two.back(),
+              speedups.back(), ceilings.back());
   }
-  std::printf(
-      "# N %d: two threads / one, median %.3f (quartiles %.3f-%.3f) over %d rounds; two "
-      "independent copies / one (the ceiling), median %.3f (quartiles %.3f-%.3f); one thread "
-      "%.3g, two threads %.3g particle-steps/s (medians)\n",
-      n, quantile(speedups, 0.5), quantile(speedups, 0.25), quantile(speedups, 0.75), rounds,
-      quantile(ceilings, 0.5), quantile(ceilings, 0.25), quantile(ceilings, 0.75),
-      quantile(rate_one, 0.5), quantile(rate_two, 0.5));
+  const std::pair<const char*, double> summaries[] = {
+      {"median", 0.5}, {"q25", 0.25}, {"q75", 0.75}};
+  for (const auto& [label, q] : summaries)
+    print_row(label, quantile(rate_one, q), quantile(rate_copies, q), quantile(rate_two, q),
+              quantile(speedups, q), quantile(ceilings, q));
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "thread_pairs: %s\n", e.what());
