@@ -48,9 +48,8 @@ TEST(AcquisitionIntegration, InspectWithoutCellGivesNullSteadyStates) {
 }
 
 TEST(AcquisitionIntegration, DaemonRunStoresTheTruthsSteadyStates) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const auto result =
       run_cli({"acquire", kLog, "--cell", kCell, "--sample", kSample, "--api", daemon.api(),
                "--outbox", (dir.path() / "outbox").string(), "--operator", "tester"});
@@ -58,7 +57,6 @@ TEST(AcquisitionIntegration, DaemonRunStoresTheTruthsSteadyStates) {
   const std::uint64_t run_id = std::stoull(result.out);
   EXPECT_EQ(result.out, std::to_string(run_id) + "\n");  // the id alone
 
-  bus::Client client(daemon.client_options());
   const auto steady = run_steady(client, run_id);
   EXPECT_EQ(steady.run().state(), v1::RUN_STATE_FINISHED);
   EXPECT_EQ(steady.run().points(), 1003u);
@@ -137,9 +135,8 @@ CommandResult acquire_through_a_kill(Daemon& daemon, const TempDir& dir,
 }
 
 TEST(AcquisitionIntegration, KilledDaemonLosesAndDuplicatesNothing) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   // About 500 s of log at 250x: two seconds of acquisition, small batches so that many are in
   // flight when the daemon dies.
   const CommandResult result = acquire_through_a_kill(
@@ -152,9 +149,8 @@ TEST(AcquisitionIntegration, KilledDaemonLosesAndDuplicatesNothing) {
 }
 
 TEST(AcquisitionIntegration, KilledDaemonDuringAPipelinedAcquisitionLosesAndDuplicatesNothing) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   // As fast as the daemon acknowledges, three-sample batches, three in flight: batches are lost
   // in the daemon's socket and in its uncommitted transaction when it dies.
   const CommandResult result = acquire_through_a_kill(
@@ -165,7 +161,6 @@ TEST(AcquisitionIntegration, KilledDaemonDuringAPipelinedAcquisitionLosesAndDupl
       << "the kill missed the acquisition; stderr: " << result.err;
   expect_every_point_once(daemon);
   // Every block analysed once complete, whatever the kill cut: the truth's steady states.
-  bus::Client client(daemon.client_options());
   const auto steady = run_steady(client, std::stoull(result.out));
   expect_blocks_match_truth(steady);
 }

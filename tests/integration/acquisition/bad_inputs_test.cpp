@@ -67,9 +67,8 @@ void expect_daemon_answers(Daemon& daemon) {
 }
 
 TEST(AcquisitionBadInputs, RefusedFilesSayWhereAndStoreNothing) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const std::string log = experiment::read_file_bytes(example_log());
   std::string garbage(4096, '\0');
   for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<char>((i * 7919) % 256);
@@ -123,9 +122,8 @@ TEST(AcquisitionBadInputs, RefusedFilesSayWhereAndStoreNothing) {
 }
 
 TEST(AcquisitionBadInputs, NaNAndEmptyCellsAreNamedAndTheirPointsSkipped) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   std::vector<std::string> lines = log_lines();
   lines[14] = set_cell(lines[14], 4, "NaN");  // line 15: torque
   lines[15] = set_cell(lines[15], 6, "");     // line 16: gap
@@ -138,7 +136,6 @@ TEST(AcquisitionBadInputs, NaNAndEmptyCellsAreNamedAndTheirPointsSkipped) {
   expect_contains(result.err, "nan.csv:16: point skipped: no gap value");
   expect_contains(result.err, "2 points skipped");
 
-  bus::Client client(daemon.client_options());
   const auto steady = run_steady(client, std::stoull(result.out));
   EXPECT_EQ(steady.run().state(), v1::RUN_STATE_FINISHED);
   EXPECT_EQ(steady.run().points(), 1001u);
@@ -155,9 +152,8 @@ TEST(AcquisitionBadInputs, NaNAndEmptyCellsAreNamedAndTheirPointsSkipped) {
 }
 
 TEST(AcquisitionBadInputs, ColumnsReorderedMidBlockGoIntoANewBlockWithEveryPoint) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   // Interval 3 swaps its Normal Force and Gap columns at line 481: still every channel.
   write_file(dir.path() / "reordered.csv",
              with_columns_changed_mid_block(
@@ -167,7 +163,6 @@ TEST(AcquisitionBadInputs, ColumnsReorderedMidBlockGoIntoANewBlockWithEveryPoint
   expect_contains(result.err, "reordered.csv:481:1: error:");
   expect_contains(result.err, "the columns change here; the rows below go into a new block");
 
-  bus::Client client(daemon.client_options());
   const auto steady = run_steady(client, std::stoull(result.out));
   EXPECT_EQ(steady.run().points(), 1003u);
   EXPECT_EQ(count(daemon.db_path(), "SELECT COUNT(DISTINCT seq) FROM raw_samples"), 1003);
@@ -185,9 +180,8 @@ TEST(AcquisitionBadInputs, ColumnsReorderedMidBlockGoIntoANewBlockWithEveryPoint
 }
 
 TEST(AcquisitionBadInputs, AFollowedFileThatGoesBadLeavesAnAbortedRunWithoutSamples) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const auto lines = log_lines();
   // The first two intervals now; interval 3 (line 420 on) later, with an unknown torque unit.
   const std::vector<std::string> first(lines.begin(), lines.begin() + 419);
@@ -218,7 +212,6 @@ TEST(AcquisitionBadInputs, AFollowedFileThatGoesBadLeavesAnAbortedRunWithoutSamp
   expect_contains(result.err, "growing.csv:423:4:");
   expect_contains(result.err, "unknown unit 'furlong'");
   EXPECT_FALSE(std::filesystem::exists(path + ".outbox"));
-  bus::Client client(daemon.client_options());
   v1::Request list;
   list.mutable_list_runs();
   const v1::Reply runs = client.call(list);

@@ -44,10 +44,8 @@ std::uint64_t acquired_run(const Daemon& daemon, const std::filesystem::path& fi
 }
 
 TEST(AcquisitionLayouts, OtherLayoutsThroughTheDaemonGiveTheTruthsSteadyStates) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const auto truth = truth_steps();
   const auto original = run_steady(client, acquired_run(daemon, example_log()));
   ASSERT_EQ(original.blocks_size(), static_cast<int>(truth.size()));

@@ -1,10 +1,7 @@
 // Accuracy-targeted scenes through the CLI and the daemon: `submit --quote --json` needs no
 // daemon and names the chosen knobs; a submitted targeted job runs the quoted configuration and
 // its stored result says whether the target was met.
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
-
-#include <fstream>
 
 #include "daemon_harness.hpp"
 #include "meniscus/v1/accuracy.pb.h"
@@ -13,20 +10,15 @@
 namespace meniscus::testing {
 namespace {
 
-// dry-accuracy.json with a loose target: the quote picks a sub-second configuration.
-std::string write_scene(const TempDir& dir) {
-  std::string scene = read_text(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-accuracy.json");
-  const std::string from = "\"mu_eff_abs\": 0.01";
-  scene.replace(scene.find(from), from.size(), "\"mu_eff_abs\": 0.03");
-  const auto path = (dir.path() / "targeted.json").string();
-  std::ofstream(path) << scene;
-  return path;
+// loosely_targeted_scene() as a file in the test's directory.
+std::string write_targeted_scene(const TempDir& dir) {
+  return write_scene(dir.path() / "targeted.json", loosely_targeted_scene());
 }
 
 TEST(AccuracyJobs, QuoteNeedsNoDaemonAndNamesTheChosenKnobs) {
   TempDir dir;
-  const CommandResult quoted =
-      run_cli({"submit", write_scene(dir), "--quote", "--json", "--api", "tcp://127.0.0.1:1"});
+  const CommandResult quoted = run_cli(
+      {"submit", write_targeted_scene(dir), "--quote", "--json", "--api", "tcp://127.0.0.1:1"});
   ASSERT_EQ(quoted.exit_code, 0) << quoted.err;
   for (const char* key : {"\"particles\"", "\"strain\"", "\"timestep_fraction\"",
                           "\"stiffness_level\"", "\"predicted_cpu_s\"", "\"predicted_mu_eff_err\""})
@@ -34,16 +26,15 @@ TEST(AccuracyJobs, QuoteNeedsNoDaemonAndNamesTheChosenKnobs) {
   const auto quote = parse<v1::Quote>(quoted.out);
   EXPECT_TRUE(quote.feasible());
   EXPECT_LE(quote.predicted_mu_eff_err(), 0.03);
-  const CommandResult text = run_cli({"submit", write_scene(dir), "--quote"});
+  const CommandResult text = run_cli({"submit", write_targeted_scene(dir), "--quote"});
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("predicted"), std::string::npos) << text.out;
 }
 
 TEST(AccuracyJobs, ATargetedJobRunsTheQuotedConfigurationAndReportsTheOutcome) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  const std::string scene = write_scene(dir);
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
+  const std::string scene = write_targeted_scene(dir);
   const auto quote = parse<v1::Quote>(run_cli({"submit", scene, "--quote", "--json"}).out);
   const CommandResult submitted =
       run_cli({"submit", scene, "--watch", "--api", daemon.api(), "--events", daemon.events()});

@@ -9,7 +9,6 @@
 
 #include "daemon_harness.hpp"
 #include "meniscus/accuracy/model.hpp"
-#include "meniscus/scene/scene_io.hpp"
 #include "meniscus/v1/accuracy.pb.h"
 #include "meniscus/v1/result.pb.h"
 
@@ -21,14 +20,6 @@ namespace fs = std::filesystem;
 std::string write(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
   return path.string();
-}
-
-// dry-accuracy.json with a loose target: the shipped model picks a sub-second configuration.
-v1::Scene targeted_scene() {
-  v1::Scene scene =
-      scene::load_scene_file(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-accuracy.json");
-  scene.mutable_accuracy()->set_mu_eff_abs(0.03);
-  return scene;
 }
 
 // Far from the shipped model: ten times the CPU cost, twice the mu_eff fluctuations (so another,
@@ -56,12 +47,9 @@ v1::SubmitJob submit_of(const v1::Scene& scene) {
 }
 
 TEST(AccuracyModels, TargetedJobsFollowThePushedModelTheyWereSubmittedWith) {
-  TempDir dir;
-  Daemon daemon(dir.path());  // one worker (the harness)
-  daemon.start();
-  bus::Client client(daemon.client_options());
-  const std::string scene =
-      write(dir.path() / "targeted.json", scene::scene_to_json(targeted_scene()));
+  StartedDaemon started;  // one worker (the harness)
+  auto& [dir, daemon, client] = started;
+  const std::string scene = write_scene(dir.path() / "targeted.json", loosely_targeted_scene());
   const std::string ten = write(dir.path() / "ten.json", accuracy::model_to_json(costly_model(10)));
   const std::string hundred =
       write(dir.path() / "hundred.json", accuracy::model_to_json(costly_model(100)));
@@ -80,7 +68,7 @@ TEST(AccuracyModels, TargetedJobsFollowThePushedModelTheyWereSubmittedWith) {
 
   // One worker, busy with a long job: the targeted jobs wait in the queue while models change.
   const std::uint64_t blocker = client.submit_job(submit_of(tiny_scene(50.0))).job().id();
-  const v1::Job by_default = client.submit_job(submit_of(targeted_scene())).job();
+  const v1::Job by_default = client.submit_job(submit_of(loosely_targeted_scene())).job();
   EXPECT_EQ(by_default.accuracy_model(), "shipped default");
   EXPECT_EQ(by_default.accuracy_model_id(), 0u);
   EXPECT_EQ(by_default.particles(), shipped.particles());
@@ -90,7 +78,7 @@ TEST(AccuracyModels, TargetedJobsFollowThePushedModelTheyWereSubmittedWith) {
   ASSERT_EQ(pushed.exit_code, 0) << pushed.err << daemon.log();
   EXPECT_EQ(pushed.out, "1\n");
   EXPECT_NE(pushed.err.find("model 1 (ten times) stored"), std::string::npos) << pushed.err;
-  const v1::Job by_ten = client.submit_job(submit_of(targeted_scene())).job();
+  const v1::Job by_ten = client.submit_job(submit_of(loosely_targeted_scene())).job();
   EXPECT_EQ(by_ten.accuracy_model_id(), 1u);
   EXPECT_EQ(by_ten.accuracy_model(), "model 1 (ten times)");
   EXPECT_EQ(by_ten.particles(), ten_quote.particles());
@@ -150,9 +138,8 @@ TEST(AccuracyModels, TargetedJobsFollowThePushedModelTheyWereSubmittedWith) {
 }
 
 TEST(AccuracyModels, ABadModelFileIsRefusedNamingTheFileAndTheField) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   v1::CostAndErrorModel zero_margin = accuracy::default_model();
   zero_margin.set_margin(0);
   const std::string bad =
@@ -176,7 +163,6 @@ TEST(AccuracyModels, ABadModelFileIsRefusedNamingTheFileAndTheField) {
   EXPECT_NE(missing.err.find("none.json: cannot open"), std::string::npos) << missing.err;
 
   // The daemon checks too (another client could send anything): the field is named.
-  bus::Client client(daemon.client_options());
   v1::Request request;
   *request.mutable_put_accuracy_model()->mutable_model() = accuracy::default_model();
   request.mutable_put_accuracy_model()->mutable_model()->mutable_mu_eff()->set_statistics(-1);
@@ -207,15 +193,14 @@ TEST(AccuracyModels, AStoredModelOutlivesARestart) {
   daemon.start();
   bus::Client client(daemon.client_options());
   v1::Request request;
-  *request.mutable_quote_scene()->mutable_scene() = targeted_scene();
+  *request.mutable_quote_scene()->mutable_scene() = loosely_targeted_scene();
   const v1::Reply reply = client.call(request);
   ASSERT_TRUE(reply.has_quote_scene()) << reply.DebugString();
   EXPECT_EQ(reply.quote_scene().accuracy_model_id(), 1u);
   EXPECT_EQ(reply.quote_scene().accuracy_model(), "model 1 (" + model + ")");  // named by its path
-  EXPECT_DOUBLE_EQ(
-      reply.quote_scene().quote().predicted_cpu_s(),
-      quote_with(write(dir.path() / "s.json", scene::scene_to_json(targeted_scene())), model)
-          .predicted_cpu_s());
+  EXPECT_DOUBLE_EQ(reply.quote_scene().quote().predicted_cpu_s(),
+                   quote_with(write_scene(dir.path() / "s.json", loosely_targeted_scene()), model)
+                       .predicted_cpu_s());
   EXPECT_EQ(daemon.terminate(), 0);
 }
 

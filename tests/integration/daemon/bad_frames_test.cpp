@@ -75,9 +75,8 @@ void send_tcp_noise(int port, std::mt19937& random) {
 }
 
 TEST(BadFrames, AThousandBadMessagesAreAnsweredOrDroppedAndTheDaemonStillServes) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const int api_port = std::stoi(daemon.api().substr(daemon.api().rfind(':') + 1));
 
   zmq::context_t context(1);
@@ -112,7 +111,6 @@ TEST(BadFrames, AThousandBadMessagesAreAnsweredOrDroppedAndTheDaemonStillServes)
   EXPECT_EQ(silent, 0) << "every message with a routing id can be answered";
   ASSERT_TRUE(daemon.running()) << daemon.log();
 
-  bus::Client client(daemon.client_options());
   EXPECT_EQ(client.ping().workers(), 1u);
   v1::SubmitJob submit;
   *submit.mutable_scene() = tiny_scene();
@@ -121,9 +119,8 @@ TEST(BadFrames, AThousandBadMessagesAreAnsweredOrDroppedAndTheDaemonStillServes)
 }
 
 TEST(BadFrames, AnOversizedMessageCostsOnlyItsSenderTheConnection) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   zmq::context_t context(1);
   zmq::socket_t socket(context, zmq::socket_type::dealer);
   socket.set(zmq::sockopt::linger, 0);
@@ -133,7 +130,6 @@ TEST(BadFrames, AnOversizedMessageCostsOnlyItsSenderTheConnection) {
   zmq::send_multipart(socket, frames);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ASSERT_TRUE(daemon.running());
-  bus::Client client(daemon.client_options());
   EXPECT_NO_THROW(client.ping());
   EXPECT_EQ(daemon.terminate(), 0);
 }

@@ -21,10 +21,8 @@ bool is_running(const v1::Job& job) {
 }
 
 TEST(Cancel, ARunningJobStopsWithinASecondAndIsMarkedCancelled) {
-  TempDir dir;
-  Daemon daemon(dir.path(), {"--progress-store-interval", "0.1"});
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started({"--progress-store-interval", "0.1"});
+  auto& [dir, daemon, client] = started;
   const std::uint64_t job_id = submit_long_job(client);
   // In the sheared run, past the preparation.
   const v1::Job running = wait_for_job(
@@ -51,10 +49,8 @@ TEST(Cancel, ARunningJobStopsWithinASecondAndIsMarkedCancelled) {
 }
 
 TEST(Cancel, QueuedJobsRunByPriorityThenInOrderAndACancelledOneNeverRuns) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const std::uint64_t first = submit_long_job(client);
   ASSERT_TRUE(is_running(wait_for_job(client, first, is_running)));
   const std::uint64_t low = submit_long_job(client, 0);

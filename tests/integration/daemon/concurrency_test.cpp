@@ -13,9 +13,8 @@ namespace {
 
 TEST(Concurrency, TwentyClientsAtOnceAreAllAnsweredAndNoJobIsLost) {
   constexpr int kClients = 20;
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
 
   const v1::Scene scene = tiny_scene(50.0);  // long: they queue behind the one that runs
   std::latch start(kClients);
@@ -59,7 +58,6 @@ TEST(Concurrency, TwentyClientsAtOnceAreAllAnsweredAndNoJobIsLost) {
   for (int i = 0; i < kClients; ++i) EXPECT_EQ(failures[i], "") << "client " << i;
   EXPECT_EQ(answered, 6 * kClients);
 
-  bus::Client client(daemon.client_options());
   const auto jobs = client.list_jobs();
   EXPECT_EQ(jobs.size(), static_cast<std::size_t>(kClients));
   std::set<std::uint64_t> distinct(job_ids.begin(), job_ids.end());

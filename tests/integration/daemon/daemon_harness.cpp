@@ -161,6 +161,11 @@ bus::ClientOptions Daemon::client_options(const std::string& client_name) const 
   return options;
 }
 
+StartedDaemon::StartedDaemon(std::vector<std::string> extra_args)
+    : daemon(dir.path(), std::move(extra_args)), client(daemon.client_options()) {
+  daemon.start();
+}
+
 std::string tiny_scene_path() {
   return std::string(MENISCUS_TEST_DATA_DIR) + "/tiny-dry.json";
 }
@@ -169,6 +174,21 @@ v1::Scene tiny_scene(std::optional<double> strain) {
   v1::Scene scene = scene::load_scene_file(tiny_scene_path());
   if (strain) scene.mutable_run()->set_strain(*strain);
   return scene;
+}
+
+v1::Scene example_scene(const std::string& file_name) {
+  return scene::load_scene_file(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/" + file_name);
+}
+
+v1::Scene loosely_targeted_scene() {
+  v1::Scene scene = example_scene("dry-accuracy.json");
+  scene.mutable_accuracy()->set_mu_eff_abs(0.03);
+  return scene;
+}
+
+std::string write_scene(const std::filesystem::path& path, const v1::Scene& scene) {
+  std::ofstream(path) << scene::scene_to_json(scene);
+  return path.string();
 }
 
 runner::RunResult run_locally(const v1::Scene& scene) {

@@ -67,9 +67,25 @@ class Daemon {
   pid_t pid_ = -1;
 };
 
+// What most tests begin with: meniscusd started on a fresh directory, and a client of it. A test
+// names the parts with `auto& [dir, daemon, client] = started;`.
+struct StartedDaemon {
+  explicit StartedDaemon(std::vector<std::string> extra_args = {});
+  TempDir dir;
+  Daemon daemon;
+  bus::Client client;
+};
+
 // The tiny dry scene of data/tiny-dry.json (a few seconds of work), optionally with more strain.
 v1::Scene tiny_scene(std::optional<double> strain = std::nullopt);
 std::string tiny_scene_path();
+// A scene of examples/scenes/ ("dry-accuracy.json").
+v1::Scene example_scene(const std::string& file_name);
+// dry-accuracy.json with a loose target (mu_eff within 0.03): the shipped model picks a sub-second
+// configuration.
+v1::Scene loosely_targeted_scene();
+// Writes `scene` as protobuf JSON (what `meniscus submit` reads) to `path`; returns the path.
+std::string write_scene(const std::filesystem::path& path, const v1::Scene& scene);
 
 // The whole file as bytes; empty when it cannot be read (the test's expectation then fails).
 std::string read_text(const std::filesystem::path& path);

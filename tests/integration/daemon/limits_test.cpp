@@ -22,10 +22,8 @@ v1::Error submit_error(bus::Client& client, const v1::Scene& scene) {
 }
 
 TEST(Limits, ParticlesAndStepsOverTheLimitsAreRefusedByName) {
-  TempDir dir;
-  Daemon daemon(dir.path(), {"--max-particles", "80", "--max-steps", "100000"});
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started({"--max-particles", "80", "--max-steps", "100000"});
+  auto& [dir, daemon, client] = started;
 
   const v1::Error particles = submit_error(client, tiny_scene());  // 100 grains
   EXPECT_EQ(particles.code(), v1::Error::LIMIT_EXCEEDED);
@@ -63,10 +61,8 @@ TEST(Limits, QueuedJobsPerClientComeFromTheConfigFile) {
 }
 
 TEST(Limits, AnInvalidSceneIsRefusedWithItsFieldNamed) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   v1::Scene scene = tiny_scene();
   scene.mutable_run()->set_strain(-1);
   const v1::Error error = submit_error(client, scene);

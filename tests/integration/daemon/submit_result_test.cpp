@@ -23,9 +23,8 @@ v1::Summary parse_summary(const std::string& json) {
 }
 
 TEST(SubmitWatchResult, TheStoredResultEqualsALocalRunOfTheSameScene) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
 
   const CommandResult submitted = run_cli(
       {"submit", tiny_scene_path(), "--api", daemon.api(), "--name", "tiny", "--tag", "test"});
@@ -70,10 +69,8 @@ TEST(SubmitWatchResult, TheStoredResultEqualsALocalRunOfTheSameScene) {
 }
 
 TEST(SubmitWatchResult, AResultIsRefusedWithOneLineWhileTheJobRuns) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   v1::SubmitJob submit;
   *submit.mutable_scene() = tiny_scene(50.0);
   const std::uint64_t job_id = client.submit_job(submit).job().id();
@@ -91,9 +88,8 @@ TEST(SubmitWatchResult, AResultIsRefusedWithOneLineWhileTheJobRuns) {
 }
 
 TEST(SubmitWatchResult, WatchFallsBackToPollingWhenNoEventsArrive) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const std::string nowhere = "tcp://127.0.0.1:" + std::to_string(free_port());
   const CommandResult watched =
       run_cli({"submit", tiny_scene_path(), "--watch", "--api", daemon.api(), "--events", nowhere});

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -13,7 +12,6 @@
 
 #include "../daemon/daemon_harness.hpp"
 #include "meniscus/accuracy/model.hpp"
-#include "meniscus/scene/scene_io.hpp"
 
 namespace meniscus {
 namespace {
@@ -51,11 +49,9 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
 class StudyAccuracy : public ::testing::Test {
  protected:
   void SetUp() override {
-    v1::Scene scene =
-        scene::load_scene_file(std::string(MENISCUS_EXAMPLES_DIR) + "/scenes/dry-quick.json");
+    v1::Scene scene = testing::example_scene("dry-quick.json");
     scene.mutable_run()->set_strain(1.5);
-    scene_path_ = dir_.path() / "dry-short.json";
-    std::ofstream(scene_path_) << scene::scene_to_json(scene);
+    scene_path_ = testing::write_scene(dir_.path() / "dry-short.json", scene);
     out_ = dir_.path() / "study";
   }
   testing::CommandResult study(std::vector<std::string> extra = {}) {

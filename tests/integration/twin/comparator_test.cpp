@@ -121,10 +121,8 @@ std::vector<v1::Comparison> stored_comparisons(bus::Client& client, std::uint64_
 }
 
 TEST(Comparator, QuickSimulationAndReplayedLogGiveTheRecomputedComparisonWithin50ms) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const CommandResult submitted =
       run_cli({"submit", data("wet-quick-i0.0114.json"), "--api", daemon.api()});
   ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
@@ -168,10 +166,8 @@ TEST(Comparator, QuickSimulationAndReplayedLogGiveTheRecomputedComparisonWithin5
 }
 
 TEST(Comparator, AutoSimulateSubmitsExactlyOneSimulationThenCompares) {
-  TempDir dir;
-  Daemon daemon(dir.path(), {"--auto-simulate", "quick"});
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started({"--auto-simulate", "quick"});
+  auto& [dir, daemon, client] = started;
   bus::EventSubscriber events(daemon.events());
   events.subscribe("compare/");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -205,10 +201,8 @@ TEST(Comparator, AutoSimulateSubmitsExactlyOneSimulationThenCompares) {
 }
 
 TEST(Comparator, SteadyStateQueriesFilterBySourceAndState) {
-  TempDir dir;
-  Daemon daemon(dir.path());
-  daemon.start();
-  bus::Client client(daemon.client_options());
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
   const CommandResult acquired = replay(daemon, dir.path());
   ASSERT_EQ(acquired.exit_code, 0) << acquired.err;
   v1::Request request;

@@ -10,6 +10,7 @@
 
 #include "../daemon/daemon_harness.hpp"
 #include "meniscus/rheology/fits.hpp"
+#include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/schema.hpp"
 #include "meniscus/storage/twin_store.hpp"
@@ -24,6 +25,23 @@ using testing::read_text;
 const char* kFigures[] = {"mu_eff_vs_inertial_number", "solid_fraction_vs_inertial_number",
                           "quasistatic_friction_vs_inverse_reduced_pressure",
                           "cohesion_vs_liquid_content", "predicted_vs_measured_friction"};
+
+// A stored job's scene: 400 of the lab's beads, with the lab's liquid or dry.
+v1::Scene lab_beads_scene(bool wet) {
+  v1::Scene scene;
+  scene.set_name(wet ? "wet" : "dry");
+  auto& grains = *scene.mutable_grains();
+  grains.set_count(400);
+  grains.set_diameter_m(0.0005);
+  grains.set_density_kg_m3(1050);
+  scene.mutable_material()->set_friction(0.09);
+  if (wet) {
+    auto& capillary = *scene.mutable_effects()->mutable_capillary();
+    capillary.set_surface_tension_n_m(0.0206);
+    capillary.set_liquid_content(0.03);
+  }
+  return scene;
+}
 
 double mu_law(double i, double p_star) {
   return rheology::jop_friction(i, 0.25 + 0.3 / p_star, 0.7, 0.3);
@@ -51,20 +69,13 @@ void fill_database(const fs::path& path) {
           .run();
     }
   }
-  const std::string wet_scene =
-      R"({"name":"wet","grains":{"count":400,"diameter_m":0.0005,"density_kg_m3":1050},)"
-      R"("material":{"friction":0.09},"effects":{"capillary":{"surface_tension_n_m":0.0206,)"
-      R"("liquid_content":0.03}}})";
-  const std::string dry_scene =
-      R"({"name":"dry","grains":{"count":400,"diameter_m":0.0005,"density_kg_m3":1050},)"
-      R"("material":{"friction":0.09}})";
   int request = 0;
   for (const bool wet : {true, false}) {
     for (double i : {1e-3, 1e-2, 1e-1}) {
       storage::NewJob job;
       job.request_id = "r" + std::to_string(++request);
       job.client = "test";
-      job.scene_json = wet ? wet_scene : dry_scene;
+      job.scene_json = scene::scene_to_json(lab_beads_scene(wet));
       const auto id = storage::JobStore(db).insert_job(job).job_id;
       v1::Summary s;
       s.set_status("ok");
