@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "meniscus/common/csv_writer.hpp"
+
 namespace meniscus::runner {
 
 namespace {
@@ -45,10 +47,11 @@ std::string series_csv_header() {
 
 void write_series_csv(std::ostream& out, const std::vector<SeriesRow>& series) {
   out << series_csv_header() << "\n" << std::setprecision(10);
+  CsvWriter csv(out);
   for (const SeriesRow& r : series) {
-    out << r.strain << ',' << r.time_s << ',' << r.mu_eff << ',' << r.solid_fraction << ','
-        << r.coordination << ',' << r.normal_stress_pa << ',' << r.shear_stress_pa << ','
-        << r.cell_height_m << ',' << r.kinetic_energy_j << ',' << r.max_overlap_over_d << "\n";
+    csv.cell(r.strain).cell(r.time_s).cell(r.mu_eff).cell(r.solid_fraction).cell(r.coordination);
+    csv.cell(r.normal_stress_pa).cell(r.shear_stress_pa).cell(r.cell_height_m);
+    csv.cell(r.kinetic_energy_j).cell(r.max_overlap_over_d).end_record();
   }
 }
 
