@@ -28,7 +28,7 @@ target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::accuracy menis
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment meniscus_cli_outbox)
 # The twin's commands: report (and compare).
-target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp)
+target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp gnuplot.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 # Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
 target_sources(meniscus PRIVATE cmd_study.cpp)

@@ -116,10 +116,20 @@ std::multiset<std::string> csv_rows(const std::string& csv) {
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     // series,kind,x,y,y_err -> "x y y_err"
-    std::vector<std::string> cells;
-    std::stringstream cell_stream(line);
-    std::string cell;
-    while (std::getline(cell_stream, cell, ',')) cells.push_back(cell);
+    // Cells by RFC 4180: a quoted cell (a label holding a comma) may hold commas and "" quotes.
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const char c = line[k];
+      if (c == '"' && quoted && k + 1 < line.size() && line[k + 1] == '"')
+        cells.back() += line[++k];
+      else if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += c;
+    }
     if (cells.size() == 5) rows.insert(cells[2] + " " + cells[3] + " " + cells[4]);
   }
   return rows;
