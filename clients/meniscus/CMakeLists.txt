@@ -31,6 +31,7 @@ target_link_libraries(meniscus PRIVATE meniscus::experiment meniscus_cli_outbox)
 target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp gnuplot.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 # Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
-target_sources(meniscus PRIVATE cmd_study.cpp)
+target_sources(meniscus PRIVATE cmd_study.cpp study_row.cpp study_runs.cpp study_table.cpp
+  study_figures.cpp study_model.cpp)
 # Cost and error models in the daemon (`model push`, `model list`; study --store-model).
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)

@@ -3,10 +3,11 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
+#include "meniscus/common/atomic_file.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/output.hpp"
 #include "meniscus/runner/runner.hpp"
@@ -28,9 +29,10 @@ struct RunArgs {
 
 void write_outputs(const std::filesystem::path& dir, const runner::RunResult& result) {
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "summary.json") << runner::summary_to_json(result.summary) << "\n";
-  std::ofstream csv(dir / "timeseries.csv");
+  write_file_atomically(dir / "summary.json", runner::summary_to_json(result.summary) + "\n");
+  std::ostringstream csv;
   runner::write_series_csv(csv, result.series);
+  write_file_atomically(dir / "timeseries.csv", csv.str());
 }
 
 int run(const RunArgs& args) {
@@ -60,8 +62,8 @@ int run(const RunArgs& args) {
     v1::Summary failed;
     failed.set_status(std::string("numerical failure: ") + e.what());
     std::filesystem::create_directories(args.out);
-    std::ofstream(std::filesystem::path(args.out) / "summary.json")
-        << runner::summary_to_json(failed) << "\n";
+    write_file_atomically(std::filesystem::path(args.out) / "summary.json",
+                          runner::summary_to_json(failed) + "\n");
     return 3;
   }
 }
