@@ -21,6 +21,9 @@ add_executable(meniscus
   cmd_inspect.cpp
   export_input.cpp
   cmd_acquire.cpp
+  sample_maker.cpp
+  sample_sender.cpp
+  pacer.cpp
   cmd_runs.cpp
   cmd_steady.cpp
 )
