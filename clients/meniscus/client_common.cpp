@@ -59,6 +59,35 @@ int run_client_command(const std::string& name, const std::function<int()>& body
   }
 }
 
+void set_client_callback(CLI::App& command, Context& context, const std::string& name,
+                         std::function<int()> body) {
+  command.callback([&context, name, body = std::move(body)] {
+    context.exit_code = run_client_command(name, body);
+  });
+}
+
+void set_daemon_callback(CLI::App& command, Context& context, ApiOptions& api,
+                         const std::string& name, std::function<int()> body, bool with_events) {
+  add_api_options(command, api, with_events);
+  set_client_callback(command, context, name, std::move(body));
+}
+
+v1::Reply call_daemon(bus::Client& client, v1::Request request) {
+  v1::Reply reply = client.call(std::move(request));
+  if (reply.has_error()) throw bus::RequestError(reply.error());
+  return reply;
+}
+
+v1::Reply call_daemon(const ApiOptions& api, v1::Request request) {
+  bus::Client client = make_client(api);
+  return call_daemon(client, std::move(request));
+}
+
+bool is_final(v1::JobState state) {
+  return state == v1::JOB_STATE_DONE || state == v1::JOB_STATE_FAILED ||
+         state == v1::JOB_STATE_CANCELLED;
+}
+
 std::string local_time(std::int64_t unix_ms) {
   if (unix_ms <= 0) return "-";
   const std::time_t seconds = unix_ms / 1000;

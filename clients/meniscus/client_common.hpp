@@ -8,6 +8,7 @@
 
 #include "meniscus/bus/client.hpp"
 #include "meniscus/runner/runner.hpp"
+#include "subcommands.hpp"
 
 namespace meniscus::cli {
 
@@ -26,6 +27,22 @@ std::string events_endpoint(const ApiOptions& options);
 // Runs `body` and turns what it throws into one line on stderr ("meniscus NAME: ...") and an exit
 // code: 2 for bad input (a scene, an invalid argument), 1 for anything else.
 int run_client_command(const std::string& name, const std::function<int()>& body);
+
+// Makes `body`, run by run_client_command, the callback of `command`; its exit code goes to
+// `context`.
+void set_client_callback(CLI::App& command, Context& context, const std::string& name,
+                         std::function<int()> body);
+// The same for a command that talks to meniscusd: adds its --api options first.
+void set_daemon_callback(CLI::App& command, Context& context, ApiOptions& api,
+                         const std::string& name, std::function<int()> body,
+                         bool with_events = false);
+
+// Sends `request` and returns the reply; throws bus::RequestError when the daemon answers with
+// an Error.
+v1::Reply call_daemon(bus::Client& client, v1::Request request);
+v1::Reply call_daemon(const ApiOptions& api, v1::Request request);
+
+bool is_final(v1::JobState state);  // done, failed or cancelled
 
 // "2026-12-13 17:07:00" in local time; "-" for 0 (not yet).
 std::string local_time(std::int64_t unix_ms);

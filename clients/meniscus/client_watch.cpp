@@ -29,11 +29,6 @@ runner::Progress from_event(const v1::JobProgress& event) {
   return progress;
 }
 
-bool is_final(v1::JobState state) {
-  return state == v1::JOB_STATE_DONE || state == v1::JOB_STATE_FAILED ||
-         state == v1::JOB_STATE_CANCELLED;
-}
-
 int report_outcome(bus::Client& client, const v1::Job& job) {
   if (job.state() == v1::JOB_STATE_DONE) {
     const v1::Summary summary = client.get_result(job.id()).summary();

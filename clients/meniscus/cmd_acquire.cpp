@@ -216,10 +216,7 @@ void register_acquire(CLI::App& app, Context& context) {
   cmd->add_option("--retry-for", args->retry_for_s,
                   "seconds to keep retrying while the daemon is unreachable")
       ->capture_default_str();
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("acquire", [&] { return run_acquire(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "acquire", [args] { return run_acquire(*args); });
 }
 
 }  // namespace meniscus::cli

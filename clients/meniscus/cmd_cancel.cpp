@@ -43,10 +43,7 @@ void register_cancel(CLI::App& app, Context& context) {
   cmd->add_option("job", args->job_id, "job id")->required();
   cmd->add_option("--wait", args->wait_s, "seconds to wait for a running job to stop")
       ->capture_default_str();
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("cancel", [&] { return cancel(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "cancel", [args] { return cancel(*args); });
 }
 
 }  // namespace meniscus::cli

@@ -61,11 +61,9 @@ std::string table_row(const v1::Comparison& c) {
 }
 
 int list(const CompareArgs& args) {
-  bus::Client client = make_client(args.api);
   v1::Request request;
   request.mutable_list_comparisons()->set_run_id(args.run_id);
-  const v1::Reply reply = client.call(request);
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(args.api, std::move(request));
   const auto& comparisons = reply.list_comparisons().comparisons();
   if (args.json) {
     std::cout << "[";
@@ -113,11 +111,9 @@ void register_compare(CLI::App& app, Context& context) {
   cmd->add_option("--idle-timeout", args->idle_timeout_s,
                   "--follow: stop after this many seconds without a comparison (0 = never)")
       ->needs(follow_flag);
-  add_api_options(*cmd, args->api, /*with_events=*/true);
-  cmd->callback([args, &context] {
-    context.exit_code =
-        run_client_command("compare", [&] { return args->follow ? follow(*args) : list(*args); });
-  });
+  set_daemon_callback(
+      *cmd, context, args->api, "compare",
+      [args] { return args->follow ? follow(*args) : list(*args); }, /*with_events=*/true);
 }
 
 }  // namespace meniscus::cli

@@ -181,9 +181,7 @@ void register_inspect(CLI::App& app, Context& context) {
   cmd->add_option("--sample", args->sample_path, "sample file (JSON)");
   cmd->add_flag("--json", args->json, "print the report as JSON");
   add_export_input_options(*cmd, args->input);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("inspect", [&] { return run_inspect(*args); });
-  });
+  set_client_callback(*cmd, context, "inspect", [args] { return run_inspect(*args); });
 }
 
 }  // namespace meniscus::cli

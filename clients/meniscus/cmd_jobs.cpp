@@ -61,10 +61,7 @@ void register_jobs(CLI::App& app, Context& context) {
   cmd->add_option("--state", args->states, "only jobs in this state (repeatable)");
   cmd->add_option("--tag", args->tag, "only jobs with this tag");
   cmd->add_option("--limit", args->limit, "at most this many jobs")->capture_default_str();
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("jobs", [&] { return list(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "jobs", [args] { return list(*args); });
 }
 
 }  // namespace meniscus::cli

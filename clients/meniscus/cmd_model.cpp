@@ -46,9 +46,7 @@ int push(const PushArgs& args) {
 int list(const ListArgs& args) {
   v1::Request request;
   request.mutable_list_accuracy_models()->set_limit(args.limit);
-  bus::Client client = make_client(args.api);
-  const v1::Reply reply = client.call(request);
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(args.api, std::move(request));
   const v1::ListAccuracyModelsReply& models = reply.list_accuracy_models();
   if (args.json) {
     google::protobuf::util::JsonPrintOptions options;
@@ -90,10 +88,8 @@ void register_model(CLI::App& app, Context& context) {
   push_cmd->add_option("--name", push_args->name, "a name to list it by (default: the path)");
   push_cmd->add_option("--fitted-on", push_args->fitted_on,
                        "a scene the model was fitted on (repeatable)");
-  add_api_options(*push_cmd, push_args->api);
-  push_cmd->callback([push_args, &context] {
-    context.exit_code = run_client_command("model push", [&] { return push(*push_args); });
-  });
+  set_daemon_callback(*push_cmd, context, push_args->api, "model push",
+                      [push_args] { return push(*push_args); });
 
   auto list_args = std::make_shared<ListArgs>();
   CLI::App* list_cmd =
@@ -101,10 +97,8 @@ void register_model(CLI::App& app, Context& context) {
   list_cmd->add_option("--limit", list_args->limit, "at most this many")->capture_default_str();
   list_cmd->add_flag("--json", list_args->json,
                      "the reply as protobuf JSON (models and the shipped default)");
-  add_api_options(*list_cmd, list_args->api);
-  list_cmd->callback([list_args, &context] {
-    context.exit_code = run_client_command("model list", [&] { return list(*list_args); });
-  });
+  set_daemon_callback(*list_cmd, context, list_args->api, "model list",
+                      [list_args] { return list(*list_args); });
 }
 
 }  // namespace meniscus::cli

@@ -100,9 +100,7 @@ void register_report(CLI::App& app, Context& context) {
   cmd->add_option("--liquid-content", args->liquid_content,
                   "only this liquid content (within 10 %; 0 = dry)");
   cmd->add_option("--gnuplot", args->gnuplot, "the gnuplot program")->capture_default_str();
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("report", [&] { return report(*args); });
-  });
+  set_client_callback(*cmd, context, "report", [args] { return report(*args); });
 }
 
 }  // namespace meniscus::cli

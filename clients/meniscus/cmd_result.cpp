@@ -66,10 +66,7 @@ void register_result(CLI::App& app, Context& context) {
   json->excludes(csv);
   cmd->add_option("--max-points", args->max_points, "--csv: thin the series to this many rows")
       ->needs(csv);
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("result", [&] { return show(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "result", [args] { return show(*args); });
 }
 
 }  // namespace meniscus::cli

@@ -34,9 +34,7 @@ std::string run_state_name(v1::RunState state) {
 int list(const RunsArgs& args) {
   v1::Request request;
   request.mutable_list_runs()->set_limit(args.limit);
-  bus::Client client = make_client(args.api);
-  const v1::Reply reply = client.call(request);
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(args.api, std::move(request));
   if (args.json) {
     // A JSON list of objects with numbers as numbers (protobuf prints uint64 as strings).
     google::protobuf::ListValue runs;
@@ -78,10 +76,7 @@ void register_runs(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("runs", "list the experiment runs of meniscusd, newest first");
   cmd->add_option("--limit", args->limit, "at most this many runs")->capture_default_str();
   cmd->add_flag("--json", args->json, "print a JSON list");
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("runs", [&] { return list(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "runs", [args] { return list(*args); });
 }
 
 }  // namespace meniscus::cli

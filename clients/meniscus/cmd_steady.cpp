@@ -22,9 +22,7 @@ struct SteadyArgs {
 int show(const SteadyArgs& args) {
   v1::Request request;
   request.mutable_get_run_steady()->set_run_id(args.run_id);
-  bus::Client client = make_client(args.api);
-  const v1::Reply reply = client.call(request);
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(args.api, std::move(request));
   const auto& steady = reply.get_run_steady();
   if (args.json) {
     // {"run": id, "blocks": [{"block", "name", "steady": {...} or null, "note"}]}
@@ -85,10 +83,7 @@ void register_steady(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("steady", "show the steady states of an experiment run");
   cmd->add_option("RUN", args->run_id, "run id")->required();
   cmd->add_flag("--json", args->json, "print JSON");
-  add_api_options(*cmd, args->api);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("steady", [&] { return show(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->api, "steady", [args] { return show(*args); });
 }
 
 }  // namespace meniscus::cli

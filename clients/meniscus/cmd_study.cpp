@@ -142,11 +142,9 @@ void register_study(CLI::App& app, Context& context) {
   cmd->add_option("--model-name", args->model_name,
                   "with --store-model: the name to list the model by (default: study <out>)")
       ->needs(store);
-  add_api_options(*cmd, args->run.api);
   // Bad input exits 2 with one line; an unreachable daemon 1.
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("study accuracy", [&] { return study(*args); });
-  });
+  set_daemon_callback(*cmd, context, args->run.api, "study accuracy",
+                      [args] { return study(*args); });
 }
 
 }  // namespace meniscus::cli

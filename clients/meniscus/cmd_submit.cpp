@@ -61,9 +61,7 @@ ModelQuote quote_locally(const SubmitArgs& args, const v1::Scene& scene) {
 ModelQuote quote_on_daemon(const SubmitArgs& args, const v1::Scene& scene) {
   v1::Request request;
   *request.mutable_quote_scene()->mutable_scene() = scene;
-  bus::Client client = make_client(args.api);
-  const v1::Reply reply = client.call(std::move(request));
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(args.api, std::move(request));
   return {reply.quote_scene().quote(), "meniscusd's " + reply.quote_scene().accuracy_model()};
 }
 
@@ -135,10 +133,8 @@ void register_submit(CLI::App& app, Context& context) {
   cmd->add_option("--name", args->name, "job name (default: the scene's name)");
   cmd->add_option("--priority", args->priority, "higher runs first")->capture_default_str();
   cmd->add_option("--tag", args->tags, "a tag to find the job by (repeatable)");
-  add_api_options(*cmd, args->api, /*with_events=*/true);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("submit", [&] { return submit(*args); });
-  });
+  set_daemon_callback(
+      *cmd, context, args->api, "submit", [args] { return submit(*args); }, /*with_events=*/true);
 }
 
 }  // namespace meniscus::cli

@@ -19,13 +19,13 @@ void register_watch(CLI::App& app, Context& context) {
   auto args = std::make_shared<WatchArgs>();
   CLI::App* cmd = app.add_subcommand("watch", "follow a job of meniscusd until it ends");
   cmd->add_option("job", args->job_id, "job id")->required();
-  add_api_options(*cmd, args->api, /*with_events=*/true);
-  cmd->callback([args, &context] {
-    context.exit_code = run_client_command("watch", [&] {
-      bus::Client client = make_client(args->api);
-      return watch_job(client, args->api, args->job_id);
-    });
-  });
+  set_daemon_callback(
+      *cmd, context, args->api, "watch",
+      [args] {
+        bus::Client client = make_client(args->api);
+        return watch_job(client, args->api, args->job_id);
+      },
+      /*with_events=*/true);
 }
 
 }  // namespace meniscus::cli

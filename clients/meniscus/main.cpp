@@ -18,20 +18,14 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
 
   meniscus::cli::Context context;
-  meniscus::cli::register_run(app, context);
-  meniscus::cli::register_submit(app, context);
-  meniscus::cli::register_watch(app, context);
-  meniscus::cli::register_jobs(app, context);
-  meniscus::cli::register_result(app, context);
-  meniscus::cli::register_cancel(app, context);
-  meniscus::cli::register_inspect(app, context);
-  meniscus::cli::register_acquire(app, context);
-  meniscus::cli::register_runs(app, context);
-  meniscus::cli::register_steady(app, context);
-  meniscus::cli::register_report(app, context);
-  meniscus::cli::register_compare(app, context);
-  meniscus::cli::register_study(app, context);
-  meniscus::cli::register_model(app, context);
+  namespace cli = meniscus::cli;
+  // In this order in --help.
+  for (cli::RegisterCommand* add :
+       {cli::register_run, cli::register_submit, cli::register_watch, cli::register_jobs,
+        cli::register_result, cli::register_cancel, cli::register_inspect, cli::register_acquire,
+        cli::register_runs, cli::register_steady, cli::register_report, cli::register_compare,
+        cli::register_study, cli::register_model})
+    add(app, context);
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,7 @@
 #include "model_push.hpp"
 
+#include "client_common.hpp"
+
 namespace meniscus::cli {
 
 v1::PutAccuracyModelReply push_model(bus::Client& client, const ModelToPush& model) {
@@ -10,8 +12,7 @@ v1::PutAccuracyModelReply push_model(bus::Client& client, const ModelToPush& mod
   put.set_origin(model.origin);
   for (const auto& scene : model.fitted_on) put.add_fitted_on(scene);
   // call() keeps one request_id over its attempts: a resend after a lost reply stores it once.
-  const v1::Reply reply = client.call(std::move(request));
-  if (reply.has_error()) throw bus::RequestError(reply.error());
+  const v1::Reply reply = call_daemon(client, std::move(request));
   if (!reply.has_put_accuracy_model())
     throw bus::BusError("unexpected reply to PutAccuracyModel from " + client.options().endpoint);
   return reply.put_accuracy_model();

@@ -108,11 +108,6 @@ void run_locally(StudyRow& row, const Pending& p, int threads) {
   finish_run(row.configuration, p, row.summary, series);
 }
 
-bool is_final(const v1::Job& job) {
-  return job.state() == v1::JOB_STATE_DONE || job.state() == v1::JOB_STATE_FAILED ||
-         job.state() == v1::JOB_STATE_CANCELLED;
-}
-
 // Submits every pending configuration at once (the daemon's workers share them out), then polls
 // until each job ends and fetches its summary and series.
 void run_via_daemon(std::vector<StudyRow>& rows, const std::vector<Pending>& pending,
@@ -133,7 +128,7 @@ void run_via_daemon(std::vector<StudyRow>& rows, const std::vector<Pending>& pen
     std::this_thread::sleep_for(std::chrono::seconds(1));
     for (auto job = jobs.begin(); job != jobs.end();) {
       const v1::Job state = client.get_job(job->second);
-      if (!is_final(state)) {
+      if (!is_final(state.state())) {
         ++job;
         continue;
       }

@@ -10,21 +10,11 @@ struct Context {
   int exit_code = 0;
 };
 
-void register_run(CLI::App& app, Context& context);
-void register_submit(CLI::App& app, Context& context);
-void register_watch(CLI::App& app, Context& context);
-void register_jobs(CLI::App& app, Context& context);
-void register_result(CLI::App& app, Context& context);
-void register_cancel(CLI::App& app, Context& context);
-void register_inspect(CLI::App& app, Context& context);
-void register_acquire(CLI::App& app, Context& context);
-void register_runs(CLI::App& app, Context& context);
-void register_steady(CLI::App& app, Context& context);
-void register_report(CLI::App& app, Context& context);
-void register_compare(CLI::App& app, Context& context);
-void register_study(CLI::App& app, Context& context);  // `study accuracy`
-void register_model(CLI::App& app, Context& context);  // `model push`, `model list`
-// Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
-// compare, report, study) declare their register_* function here.
+// Adds one subcommand (or a group: `study accuracy`; `model push`, `model list`) to the app.
+using RegisterCommand = void(CLI::App& app, Context& context);
+
+RegisterCommand register_run, register_submit, register_watch, register_jobs, register_result,
+    register_cancel, register_inspect, register_acquire, register_runs, register_steady,
+    register_report, register_compare, register_study, register_model;
 
 }  // namespace meniscus::cli
