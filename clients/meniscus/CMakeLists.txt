@@ -21,6 +21,9 @@ add_executable(meniscus
   cmd_inspect.cpp
   export_input.cpp
   cmd_acquire.cpp
+  sample_maker.cpp
+  sample_sender.cpp
+  pacer.cpp
   cmd_runs.cpp
   cmd_steady.cpp
 )
@@ -28,10 +31,11 @@ target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::accuracy menis
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment meniscus_cli_outbox)
 # The twin's commands: report (and compare).
-target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp)
+target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp gnuplot.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 # Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
-target_sources(meniscus PRIVATE cmd_study.cpp)
+target_sources(meniscus PRIVATE cmd_study.cpp study_row.cpp study_runs.cpp study_table.cpp
+  study_figures.cpp study_model.cpp)
 # Cost and error models in the daemon (`model push`, `model list`; study --store-model).
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
 # Scenes by the project's rules (`scene auto`: the twin's auto-simulation scene for a state).

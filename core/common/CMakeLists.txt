@@ -1,2 +1,5 @@
-# Small header-only vocabulary shared by every library: constants, error types.
-meniscus_add_library(meniscus_common INTERFACE ALIAS meniscus::common INCLUDE include)
+# The vocabulary shared by every library: constants, error types, and the file formats every
+# output uses (CSV records, whole-file atomic writes). Standard library only, so that core/dem
+# may depend on it.
+meniscus_add_library(meniscus_common STATIC ALIAS meniscus::common INCLUDE include
+  SOURCES src/csv_writer.cpp src/atomic_file.cpp)
