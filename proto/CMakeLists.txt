@@ -12,9 +12,11 @@ endif()
 
 add_library(meniscus_proto STATIC)
 add_library(meniscus::proto ALIAS meniscus_proto)
-target_sources(meniscus_proto PRIVATE ${MENISCUS_PROTOS})
+# src/json.cpp: the one JSON mapping (options) every reader and writer of these messages uses.
+target_sources(meniscus_proto PRIVATE ${MENISCUS_PROTOS} src/json.cpp)
 target_link_libraries(meniscus_proto PUBLIC protobuf::libprotobuf)
-target_include_directories(meniscus_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(meniscus_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/include)
 protobuf_generate(TARGET meniscus_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

@@ -2,13 +2,13 @@
 // the simulations (all runs without RUN). --json prints a list of meniscus.v1.Comparison objects
 // (protobuf JSON); --follow prints the comparisons published on compare/<run_id> as they come.
 #include <fmt/format.h>
-#include <google/protobuf/util/json_util.h>
 
 #include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "client_common.hpp"
+#include "meniscus/proto/json.hpp"
 #include "subcommands.hpp"
 
 namespace meniscus::cli {
@@ -21,16 +21,6 @@ struct CompareArgs {
   bool follow = false;
   double idle_timeout_s = 0;  // --follow: stop after this long without a comparison (0 = never)
 };
-
-std::string to_json(const v1::Comparison& comparison) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(comparison, &json, options);
-  if (!status.ok()) throw std::runtime_error("comparison to JSON: " + status.ToString());
-  return json;
-}
 
 std::string table_header() {
   return fmt::format("{:>4} {:>12} {:>9} {:>6}  {:>17} {:>17} {:>7}  {:>15} {:>15} {:>7}  {}",
@@ -70,7 +60,7 @@ int list(const CompareArgs& args) {
   if (args.json) {
     std::cout << "[";
     for (int k = 0; k < comparisons.size(); ++k)
-      std::cout << (k == 0 ? "\n  " : ",\n  ") << to_json(comparisons[k]);
+      std::cout << (k == 0 ? "\n  " : ",\n  ") << proto::to_json(comparisons[k]);
     std::cout << (comparisons.empty() ? "]\n" : "\n]\n");
     return 0;
   }
@@ -95,7 +85,7 @@ int follow(const CompareArgs& args) {
     if (!event || !event->event.has_comparison()) continue;
     last = std::chrono::steady_clock::now();
     const auto& c = event->event.comparison();
-    std::cout << (args.json ? to_json(c) : table_row(c)) << "\n" << std::flush;
+    std::cout << (args.json ? proto::to_json(c) : table_row(c)) << "\n" << std::flush;
   }
   return 0;
 }

@@ -3,7 +3,6 @@
 // and a sample, each block's steady state, by the same code the daemon runs. No daemon needed.
 #include <fmt/format.h>
 #include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 
 #include <iostream>
 #include <memory>
@@ -14,6 +13,7 @@
 #include "meniscus/common/error.hpp"
 #include "meniscus/experiment/block_steady_state.hpp"
 #include "meniscus/experiment/lab_files.hpp"
+#include "meniscus/proto/json.hpp"
 #include "subcommands.hpp"
 
 namespace meniscus::cli {
@@ -97,7 +97,7 @@ v1::Inspection inspect(const InspectArgs& args) {
 std::string to_json_with_nulls(const v1::Inspection& inspection) {
   google::protobuf::Struct tree;
   const std::string json = experiment::to_json(inspection, false);
-  if (!google::protobuf::util::JsonStringToMessage(json, &tree).ok()) {
+  if (!proto::from_json(json, tree, proto::UnknownFields::kRejected).ok()) {
     throw std::runtime_error("internal: cannot re-read the inspection JSON");
   }
   auto& blocks = *(*tree.mutable_fields())["blocks"].mutable_list_value();

@@ -3,7 +3,6 @@
 // accuracy-targeted scenes with it; prints the model's id.
 // `meniscus model list [--json]`: the stored models, newest (active) first.
 #include <fmt/format.h>
-#include <google/protobuf/util/json_util.h>
 
 #include <filesystem>
 #include <iostream>
@@ -11,6 +10,7 @@
 
 #include "client_common.hpp"
 #include "meniscus/accuracy/model.hpp"
+#include "meniscus/proto/json.hpp"
 #include "model_push.hpp"
 #include "subcommands.hpp"
 
@@ -51,13 +51,7 @@ int list(const ListArgs& args) {
   if (reply.has_error()) throw bus::RequestError(reply.error());
   const v1::ListAccuracyModelsReply& models = reply.list_accuracy_models();
   if (args.json) {
-    google::protobuf::util::JsonPrintOptions options;
-    options.preserve_proto_field_names = true;
-    options.always_print_primitive_fields = true;
-    options.add_whitespace = true;
-    std::string json;
-    (void)google::protobuf::util::MessageToJsonString(models, &json, options);
-    std::cout << json;
+    std::cout << proto::to_json(models, {.indented = true});
     return 0;
   }
   if (models.models().empty()) {

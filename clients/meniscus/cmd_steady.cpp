@@ -1,13 +1,13 @@
 // `meniscus steady RUN [--json]`: a run's steady states per block, the fields of `inspect`.
 #include <fmt/format.h>
 #include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 
 #include <iostream>
 #include <memory>
 
 #include "client_common.hpp"
 #include "meniscus/experiment/lab_files.hpp"
+#include "meniscus/proto/json.hpp"
 #include "subcommands.hpp"
 
 namespace meniscus::cli {
@@ -43,8 +43,8 @@ int show(const SteadyArgs& args) {
         continue;
       }
       google::protobuf::Struct values;
-      if (!google::protobuf::util::JsonStringToMessage(experiment::to_json(block.steady(), false),
-                                                       &values)
+      if (!proto::from_json(experiment::to_json(block.steady(), false), values,
+                            proto::UnknownFields::kRejected)
                .ok()) {
         throw std::runtime_error("internal: cannot re-read a steady state");
       }

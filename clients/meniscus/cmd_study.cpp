@@ -9,7 +9,6 @@
 // interrupted study resumes. --store-model pushes the fitted model into meniscusd (--api) once
 // every configuration has finished.
 #include <fmt/format.h>
-#include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -29,6 +28,7 @@
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/accuracy/study.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/runner/output.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/derive.hpp"
@@ -97,10 +97,7 @@ std::optional<v1::Summary> reusable_summary(const fs::path& dir, const v1::Scene
     return std::nullopt;
   }
   v1::Summary summary;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;
-  if (!google::protobuf::util::JsonStringToMessage(read_text(dir / "summary.json"), &summary,
-                                                   options)
+  if (!proto::from_json(read_text(dir / "summary.json"), summary, proto::UnknownFields::kIgnored)
            .ok() ||
       summary.status() != "ok")
     return std::nullopt;

@@ -1,12 +1,12 @@
 #include "twin_comparator.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <set>
 
+#include "meniscus/proto/json.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/run_store.hpp"
 #include "meniscus/storage/twin_store.hpp"
@@ -40,7 +40,8 @@ twin::SteadyPoint experiment_point(const v1::BlockSteadyState& block, const v1::
 // The state an auto-simulation job was submitted for, read back from its scene.
 std::optional<twin::SteadyPoint> target_of(const std::string& scene_json) {
   v1::Scene scene;
-  if (!google::protobuf::util::JsonStringToMessage(scene_json, &scene).ok()) return std::nullopt;
+  if (!proto::from_json(scene_json, scene, proto::UnknownFields::kRejected).ok())
+    return std::nullopt;
   twin::SteadyPoint point;
   point.material = twin::material_of(scene);
   point.inertial_number = scene.shear().inertial_number();

@@ -1,7 +1,5 @@
 #include "meniscus/accuracy/model.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,6 +7,7 @@
 #include <utility>
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/scene/derive.hpp"
 
 namespace meniscus::accuracy {
@@ -105,9 +104,7 @@ std::optional<ModelProblem> check_model(const v1::CostAndErrorModel& model) {
 
 v1::CostAndErrorModel model_from_json(const std::string& json, const std::string& origin) {
   v1::CostAndErrorModel model;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &model, options);
+  const auto status = proto::from_json(json, model, proto::UnknownFields::kRejected);
   if (!status.ok()) throw InputError(origin, std::string(status.message()));
   if (const auto problem = check_model(model))
     throw InputError(origin, problem->field + " " + problem->message);
@@ -122,25 +119,12 @@ v1::CostAndErrorModel load_model(const std::string& path) {
   return model_from_json(bytes.str(), path);
 }
 
-namespace {
-// Protobuf's JSON mapping with the field names of the .proto and every number shown.
-std::string to_json(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions print;
-  print.always_print_primitive_fields = true;
-  print.preserve_proto_field_names = true;
-  print.add_whitespace = true;
-  std::string json;
-  (void)google::protobuf::util::MessageToJsonString(message, &json, print);
-  return json;
-}
-}  // namespace
-
 std::string model_to_json(const v1::CostAndErrorModel& model) {
-  return to_json(model);
+  return proto::to_json(model, {.indented = true});
 }
 
 std::string quote_to_json(const v1::Quote& quote) {
-  std::string json = to_json(quote);
+  std::string json = proto::to_json(quote, {.indented = true});
   // The real stiffness is an explicit null, not a missing key.
   if (!quote.has_stiffness_level()) json.insert(1, "\n \"stiffness_level\": null,");
   return json;

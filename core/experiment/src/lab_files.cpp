@@ -1,23 +1,19 @@
 #include "meniscus/experiment/lab_files.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "meniscus/common/constants.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 
 namespace meniscus::experiment {
 namespace {
 
 void parse_json(std::string_view json, google::protobuf::Message& message,
                 const std::string& source, const char* what) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  const auto status = google::protobuf::util::JsonStringToMessage(
-      google::protobuf::StringPiece(json.data(), json.size()), &message, options);
+  const auto status = proto::from_json(json, message, proto::UnknownFields::kRejected);
   if (!status.ok()) {
     // protobuf names the field it could not map ("Cannot find field: xyz"): pass it on.
     throw InputError(
@@ -107,13 +103,7 @@ rheology::GranularSample to_granular_sample(const v1::Sample& sample) {
 }
 
 std::string to_json(const google::protobuf::Message& message, bool pretty) {
-  std::string json;
-  google::protobuf::util::JsonPrintOptions options;
-  options.add_whitespace = pretty;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  (void)google::protobuf::util::MessageToJsonString(message, &json, options);
-  return json;
+  return proto::to_json(message, {.indented = pretty});
 }
 
 }  // namespace meniscus::experiment

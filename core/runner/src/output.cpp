@@ -1,9 +1,9 @@
 #include "meniscus/runner/output.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <iomanip>
 #include <stdexcept>
+
+#include "meniscus/proto/json.hpp"
 
 namespace meniscus::runner {
 
@@ -14,13 +14,7 @@ constexpr const char* kNullable[] = {"reduced_pressure", "bridges_per_particle",
 }  // namespace
 
 std::string summary_to_json(const meniscus::v1::Summary& summary) {
-  google::protobuf::util::JsonPrintOptions print;
-  print.always_print_primitive_fields = true;
-  print.preserve_proto_field_names = true;
-  print.add_whitespace = true;
-  std::string json;
-  if (!google::protobuf::util::MessageToJsonString(summary, &json, print).ok())
-    throw std::runtime_error("cannot print the summary as JSON");
+  std::string json = proto::to_json(summary, {.indented = true});
   // Absent optional fields are left out by protobuf; users read them as explicit nulls.
   const auto reflection = summary.GetReflection();
   const auto descriptor = summary.GetDescriptor();

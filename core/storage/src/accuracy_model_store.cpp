@@ -1,11 +1,11 @@
 #include "meniscus/storage/accuracy_model_store.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
 #include <sstream>
 
 #include "meniscus/storage/job_store.hpp"
+#include "stored_json.hpp"
 
 namespace meniscus::storage {
 namespace {
@@ -13,25 +13,6 @@ namespace {
 constexpr std::string_view kSelect =
     "SELECT model_id, name, origin, fitted_on, client, created_unix_ms, model_json, "
     "model_id = (SELECT max(model_id) FROM accuracy_models) FROM accuracy_models ";
-
-std::string model_to_json(const v1::CostAndErrorModel& model) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(model, &json, options);
-  if (!status.ok()) throw StorageError(SQLITE_ERROR, "model to JSON: " + status.ToString());
-  return json;
-}
-
-v1::CostAndErrorModel model_from_json(const std::string& json) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;  // written by a newer build: keep what we know
-  v1::CostAndErrorModel model;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &model, options);
-  if (!status.ok()) throw StorageError(SQLITE_CORRUPT, "stored model: " + status.ToString());
-  return model;
-}
 
 // Scene paths hold no newline (the daemon refuses control characters), so one per line is safe.
 std::string join_lines(const std::vector<std::string>& lines) {
@@ -49,7 +30,7 @@ v1::StoredAccuracyModel read_model(const Statement& row) {
   for (std::string line; std::getline(fitted_on, line);) m.add_fitted_on(line);
   m.set_client(row.column_text(4));
   m.set_created_unix_ms(row.column_int(5));
-  *m.mutable_model() = model_from_json(row.column_text(6));
+  *m.mutable_model() = stored_message<v1::CostAndErrorModel>(row.column_text(6), "stored model");
   m.set_active(row.column_int(7) != 0);
   return m;
 }
@@ -64,7 +45,7 @@ SavedAccuracyModel AccuracyModelStore::save(const NewAccuracyModel& model) {
          "INSERT INTO accuracy_models (request_id, name, origin, fitted_on, client, model_json, "
          "created_unix_ms) VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT (request_id) DO NOTHING")
       .bind_all(request_id, model.name, model.origin, join_lines(model.fitted_on), model.client,
-                model_to_json(model.model), now_unix_ms())
+                proto::to_json(model.model), now_unix_ms())
       .run();
   SavedAccuracyModel saved;
   std::optional<v1::StoredAccuracyModel> row;

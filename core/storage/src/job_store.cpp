@@ -1,10 +1,11 @@
 #include "meniscus/storage/job_store.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
 #include <chrono>
 #include <cmath>
+
+#include "stored_json.hpp"
 
 namespace meniscus::storage {
 namespace {
@@ -21,25 +22,6 @@ std::string select_jobs(std::string_view rest) {
   sql += " FROM jobs ";
   sql += rest;
   return sql;
-}
-
-std::string summary_to_json(const v1::Summary& summary) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(summary, &json, options);
-  if (!status.ok()) throw StorageError(SQLITE_ERROR, "summary to JSON: " + status.ToString());
-  return json;
-}
-
-v1::Summary summary_from_json(const std::string& json) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;  // written by a newer build: keep what we know
-  v1::Summary summary;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &summary, options);
-  if (!status.ok()) throw StorageError(SQLITE_CORRUPT, "stored summary: " + status.ToString());
-  return summary;
 }
 
 // Indices of at most max_points rows out of total, evenly spread, first and last included.
@@ -273,7 +255,7 @@ void JobStore::store_result(std::uint64_t job_id, const v1::Summary& summary,
           summary.has_reduced_pressure() ? std::optional(summary.reduced_pressure()) : std::nullopt,
           summary.normal_stress_pa(), summary.shear_rate_per_s(), summary.particles(),
           summary.steps(), summary.strain(), summary.steady_from_strain(), summary.wall_s(),
-          summary.seed(), summary.engine_version(), summary_to_json(summary), now_unix_ms())
+          summary.seed(), summary.engine_version(), proto::to_json(summary), now_unix_ms())
       .run();
   Statement insert = db_.prepare(
       "INSERT OR REPLACE INTO simulation_samples (job_id, seq, strain, time_s, mu_eff, "
@@ -300,7 +282,7 @@ std::optional<v1::Summary> JobStore::result_summary(std::uint64_t job_id) {
   Statement statement = db_.prepare("SELECT summary_json FROM simulation_results WHERE job_id = ?");
   statement.bind(1, job_id);
   if (!statement.step()) return std::nullopt;
-  return summary_from_json(statement.column_text(0));
+  return stored_message<v1::Summary>(statement.column_text(0), "stored summary");
 }
 
 SeriesPage JobStore::series(std::uint64_t job_id, std::uint32_t max_points) {

@@ -1,6 +1,5 @@
 #include "meniscus/storage/run_store.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
 #include <fmt/compile.h>
@@ -10,28 +9,14 @@
 #include <limits>
 
 #include "meniscus/storage/job_store.hpp"
+#include "stored_json.hpp"
 
 namespace meniscus::storage {
 namespace {
 
+// Only the fields that are set: sample_json and cell_json are handed back as they were stored.
 std::string message_to_json(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(message, &json, options);
-  if (!status.ok()) throw StorageError(SQLITE_ERROR, "to JSON: " + status.ToString());
-  return json;
-}
-
-template <class Message>
-Message message_from_json(const std::string& json, const char* what) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;  // written by a newer build: keep what we know
-  Message message;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &message, options);
-  if (!status.ok())
-    throw StorageError(SQLITE_CORRUPT, std::string(what) + ": " + status.ToString());
-  return message;
+  return proto::to_json(message, {.unset_fields_shown = false});
 }
 
 std::optional<double> finite_or_null(double value) {
@@ -90,10 +75,10 @@ v1::ExperimentRun read_run(Statement& row) {
   run.set_encoding(row.column_text(12));
   run.set_message(row.column_text(13));
   if (const auto json = row.column_text(14); !json.empty()) {
-    *run.mutable_sample() = message_from_json<v1::Sample>(json, "stored sample");
+    *run.mutable_sample() = stored_message<v1::Sample>(json, "stored sample");
   }
   if (const auto json = row.column_text(15); !json.empty()) {
-    *run.mutable_cell() = message_from_json<v1::Cell>(json, "stored cell");
+    *run.mutable_cell() = stored_message<v1::Cell>(json, "stored cell");
   }
   run.set_steady_states(static_cast<std::uint32_t>(row.column_int(16)));
   return run;
@@ -431,7 +416,7 @@ std::vector<v1::BlockSteadyState> RunStore::block_steady_states(std::uint64_t ru
     if (!row.column_is_null(3)) {
       block.set_steady_state_id(static_cast<std::uint64_t>(row.column_int(3)));
       *block.mutable_steady() =
-          message_from_json<v1::SteadyState>(row.column_text(4), "stored steady state");
+          stored_message<v1::SteadyState>(row.column_text(4), "stored steady state");
     }
     out.push_back(std::move(block));
   }

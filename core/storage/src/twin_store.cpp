@@ -1,9 +1,9 @@
 #include "meniscus/storage/twin_store.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
 #include "meniscus/storage/job_store.hpp"
+#include "stored_json.hpp"
 
 namespace meniscus::storage {
 namespace {
@@ -40,25 +40,6 @@ StoredSteadyState read_steady(const Statement& row) {
   s.material_json = row.column_text(14);
   s.block_name = row.column_text(15);
   return s;
-}
-
-std::string comparison_to_json(const v1::Comparison& comparison) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(comparison, &json, options);
-  if (!status.ok()) throw StorageError(SQLITE_ERROR, "comparison to JSON: " + status.ToString());
-  return json;
-}
-
-v1::Comparison comparison_from_json(const std::string& json) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;
-  v1::Comparison comparison;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &comparison, options);
-  if (!status.ok()) throw StorageError(SQLITE_CORRUPT, "stored comparison: " + status.ToString());
-  return comparison;
 }
 
 }  // namespace
@@ -145,7 +126,7 @@ std::uint64_t TwinStore::insert_comparison(const v1::Comparison& c) {
   stored.set_comparison_id(id);
   stored.set_compared_unix_ms(compared);
   db_.prepare("UPDATE comparisons SET comparison_json = ? WHERE comparison_id = ?")
-      .bind_all(comparison_to_json(stored), id)
+      .bind_all(proto::to_json(stored), id)
       .run();
   transaction.commit();
   return id;
@@ -157,7 +138,8 @@ std::vector<v1::Comparison> TwinStore::comparisons(std::uint64_t run_id, std::ui
       "ORDER BY comparison_id LIMIT ?2");
   statement.bind_all(run_id, limit);
   std::vector<v1::Comparison> rows;
-  while (statement.step()) rows.push_back(comparison_from_json(statement.column_text(0)));
+  while (statement.step())
+    rows.push_back(stored_message<v1::Comparison>(statement.column_text(0), "stored comparison"));
   return rows;
 }
 

@@ -1,19 +1,15 @@
 #include "meniscus/twin/stored_points.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 
 namespace meniscus::twin {
 namespace {
 
 template <class Message>
 std::optional<Message> parse_json(std::string_view json) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;  // stored by another build: keep what we know
   Message message;
-  if (!google::protobuf::util::JsonStringToMessage(std::string(json), &message, options).ok())
-    return std::nullopt;
+  if (!proto::from_json(json, message, proto::UnknownFields::kIgnored).ok()) return std::nullopt;
   return message;
 }
 
@@ -36,10 +32,8 @@ SampleDescription sample_description(const v1::Sample& sample) {
 }
 
 v1::Sample parse_sample_json(std::string_view json) {
-  google::protobuf::util::JsonParseOptions options;
   v1::Sample sample;
-  const auto status =
-      google::protobuf::util::JsonStringToMessage(std::string(json), &sample, options);
+  const auto status = proto::from_json(json, sample, proto::UnknownFields::kRejected);
   if (!status.ok()) throw InputError("sample", std::string(status.message()));
   return sample;
 }

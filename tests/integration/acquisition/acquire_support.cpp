@@ -1,11 +1,11 @@
 #include "acquire_support.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "meniscus/experiment/lab_files.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/storage/database.hpp"
 
 namespace meniscus::testing {
@@ -27,7 +27,7 @@ std::string example_sample() {
 
 google::protobuf::Struct parse_json(const std::string& json) {
   google::protobuf::Struct tree;
-  EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &tree).ok()) << json;
+  EXPECT_TRUE(proto::from_json(json, tree, proto::UnknownFields::kRejected).ok()) << json;
   return tree;
 }
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include "meniscus/bus/client.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/v1/scene.pb.h"
 
@@ -78,9 +78,7 @@ std::string read_text(const std::filesystem::path& path);
 template <typename Message>
 Message parse(const std::string& json) {
   Message message;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &message, options).ok()) << json;
+  EXPECT_TRUE(proto::from_json(json, message, proto::UnknownFields::kRejected).ok()) << json;
   return message;
 }
 

@@ -1,5 +1,4 @@
 // Through the CLI: submit, watch, result; the stored result is what a local run gives.
-#include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
@@ -8,6 +7,7 @@
 #include <sstream>
 
 #include "daemon_harness.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/runner/output.hpp"
 
 namespace meniscus::testing {
@@ -15,9 +15,7 @@ namespace {
 
 v1::Summary parse_summary(const std::string& json) {
   v1::Summary summary;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &summary, options);
+  const auto status = proto::from_json(json, summary, proto::UnknownFields::kRejected);
   EXPECT_TRUE(status.ok()) << status.ToString() << "\n" << json;
   return summary;
 }

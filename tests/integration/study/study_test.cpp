@@ -1,7 +1,6 @@
 // `meniscus study accuracy` on dry-quick with two grain counts and a short strain: the CSV rows,
 // the figures (PNG and SVG, non-empty), the Pareto column, model.json, and a second call that
 // reuses the finished runs instead of running them again.
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +12,7 @@
 
 #include "../daemon/daemon_harness.hpp"
 #include "meniscus/accuracy/model.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/scene/scene_io.hpp"
 
 namespace meniscus {
@@ -171,7 +171,8 @@ TEST_F(StudyAccuracy, ViaDaemonSubmitsEachConfiguration) {
   const auto listed = testing::run_cli({"model", "list", "--json", "--api", daemon.api()});
   ASSERT_EQ(listed.exit_code, 0) << listed.err;
   v1::ListAccuracyModelsReply models;
-  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(listed.out, &models).ok()) << listed.out;
+  ASSERT_TRUE(proto::from_json(listed.out, models, proto::UnknownFields::kRejected).ok())
+      << listed.out;
   ASSERT_EQ(models.models_size(), 1);
   const v1::StoredAccuracyModel& stored = models.models(0);
   EXPECT_EQ(stored.name(), "tiny study");
