@@ -69,19 +69,4 @@ std::string local_time(std::int64_t unix_ms) {
   return text;
 }
 
-runner::SeriesRow series_row(const v1::SeriesPoint& point) {
-  runner::SeriesRow row;
-  row.strain = point.strain();
-  row.time_s = point.time_s();
-  row.mu_eff = point.mu_eff();
-  row.solid_fraction = point.solid_fraction();
-  row.coordination = point.coordination();
-  row.normal_stress_pa = point.normal_stress_pa();
-  row.shear_stress_pa = point.shear_stress_pa();
-  row.cell_height_m = point.cell_height_m();
-  row.kinetic_energy_j = point.kinetic_energy_j();
-  row.max_overlap_over_d = point.max_overlap_over_d();
-  return row;
-}
-
 }  // namespace meniscus::cli

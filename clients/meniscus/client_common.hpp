@@ -30,7 +30,4 @@ int run_client_command(const std::string& name, const std::function<int()>& body
 // "2026-12-13 17:07:00" in local time; "-" for 0 (not yet).
 std::string local_time(std::int64_t unix_ms);
 
-// A stored result's series point as the runner's row (for timeseries.csv).
-runner::SeriesRow series_row(const v1::SeriesPoint& point);
-
 }  // namespace meniscus::cli

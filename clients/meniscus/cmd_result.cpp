@@ -7,6 +7,7 @@
 
 #include "client_common.hpp"
 #include "meniscus/runner/output.hpp"
+#include "meniscus/runner/series.hpp"
 #include "subcommands.hpp"
 
 namespace meniscus::cli {
@@ -47,7 +48,7 @@ int show(const ResultArgs& args) {
   } else if (args.csv) {
     std::vector<runner::SeriesRow> rows;
     rows.reserve(result.series_size());
-    for (const auto& point : result.series()) rows.push_back(series_row(point));
+    for (const auto& point : result.series()) rows.push_back(runner::series_row(point));
     runner::write_series_csv(std::cout, rows);
   } else {
     print_table(result.job(), result.summary());

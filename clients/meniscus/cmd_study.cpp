@@ -31,6 +31,7 @@
 #include "meniscus/proto/json.hpp"
 #include "meniscus/runner/output.hpp"
 #include "meniscus/runner/runner.hpp"
+#include "meniscus/runner/series.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "model_push.hpp"
@@ -193,7 +194,7 @@ void run_via_daemon(std::vector<StudyRow>& rows, const std::vector<Pending>& pen
       if (state.state() == v1::JOB_STATE_DONE) {
         const v1::GetResultReply result = client.get_result(job->second, true);
         row.summary = result.summary();
-        for (const auto& point : result.series()) series.push_back(series_row(point));
+        for (const auto& point : result.series()) series.push_back(runner::series_row(point));
       } else {
         row.summary.set_status(fmt::format("job {} {}: {}", job->second,
                                            v1::JobState_Name(state.state()), state.message()));

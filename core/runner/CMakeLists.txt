@@ -3,6 +3,7 @@ add_library(meniscus_runner STATIC
   src/runner.cpp
   src/run_state.cpp
   src/output.cpp
+  src/series.cpp
 )
 add_library(meniscus::runner ALIAS meniscus_runner)
 target_include_directories(meniscus_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

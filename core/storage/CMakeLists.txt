@@ -4,6 +4,7 @@ add_library(meniscus_storage STATIC
   src/database.cpp
   src/schema.cpp
   src/job_store.cpp
+  src/message_row.cpp
   src/twin_store.cpp
   src/writer.cpp
   src/run_store.cpp

@@ -7,6 +7,7 @@
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/runner.hpp"
+#include "meniscus/runner/series.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
@@ -15,22 +16,6 @@ namespace meniscus::daemon {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-v1::SeriesPoint to_point(const runner::SeriesRow& row, std::uint32_t seq) {
-  v1::SeriesPoint point;
-  point.set_seq(seq);
-  point.set_strain(row.strain);
-  point.set_time_s(row.time_s);
-  point.set_mu_eff(row.mu_eff);
-  point.set_solid_fraction(row.solid_fraction);
-  point.set_coordination(row.coordination);
-  point.set_normal_stress_pa(row.normal_stress_pa);
-  point.set_shear_stress_pa(row.shear_stress_pa);
-  point.set_cell_height_m(row.cell_height_m);
-  point.set_kinetic_energy_j(row.kinetic_energy_j);
-  point.set_max_overlap_over_d(row.max_overlap_over_d);
-  return point;
-}
 
 v1::Event progress_event(std::uint64_t job_id, const runner::Progress& progress) {
   v1::Event event;
@@ -182,7 +167,7 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
     std::vector<v1::SeriesPoint> series;
     series.reserve(result.series.size());
     for (std::size_t i = 0; i < result.series.size(); ++i) {
-      series.push_back(to_point(result.series[i], static_cast<std::uint32_t>(i)));
+      series.push_back(runner::to_series_point(result.series[i], static_cast<std::uint32_t>(i)));
     }
     writer_.run([&](storage::Database& db) {
       storage::JobStore(db).store_result(job_id, result.summary, series);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "meniscus/proto/json.hpp"
+#include "meniscus/runner/series.hpp"
 
 namespace meniscus::runner {
 
@@ -33,16 +34,18 @@ std::string summary_to_json(const meniscus::v1::Summary& summary) {
 }
 
 std::string series_csv_header() {
-  return "strain,time_s,mu_eff,solid_fraction,coordination,normal_stress_pa,shear_stress_pa,"
-         "cell_height_m,kinetic_energy_j,max_overlap_over_d";
+  std::string header;
+  for (const SeriesColumn& column : kSeriesColumns)
+    (header += header.empty() ? "" : ",") += column.name;
+  return header;
 }
 
 void write_series_csv(std::ostream& out, const std::vector<SeriesRow>& series) {
   out << series_csv_header() << "\n" << std::setprecision(10);
-  for (const SeriesRow& r : series) {
-    out << r.strain << ',' << r.time_s << ',' << r.mu_eff << ',' << r.solid_fraction << ','
-        << r.coordination << ',' << r.normal_stress_pa << ',' << r.shear_stress_pa << ','
-        << r.cell_height_m << ',' << r.kinetic_energy_j << ',' << r.max_overlap_over_d << "\n";
+  for (const SeriesRow& row : series) {
+    for (std::size_t k = 0; k < kSeriesColumns.size(); ++k)
+      out << (k == 0 ? "" : ",") << row.*kSeriesColumns[k].value;
+    out << "\n";
   }
 }
 

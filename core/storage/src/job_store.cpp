@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "message_row.hpp"
 #include "stored_json.hpp"
 
 namespace meniscus::storage {
@@ -257,18 +258,17 @@ void JobStore::store_result(std::uint64_t job_id, const v1::Summary& summary,
           summary.steps(), summary.strain(), summary.steady_from_strain(), summary.wall_s(),
           summary.seed(), summary.engine_version(), proto::to_json(summary), now_unix_ms())
       .run();
-  Statement insert = db_.prepare(
-      "INSERT OR REPLACE INTO simulation_samples (job_id, seq, strain, time_s, mu_eff, "
-      "solid_fraction, coordination, normal_stress_pa, shear_stress_pa, cell_height_m, "
-      "kinetic_energy_j, max_overlap_over_d) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  // simulation_samples: job_id, then SeriesPoint's fields as columns of the same names.
+  const google::protobuf::Descriptor& point_fields = *v1::SeriesPoint::descriptor();
+  std::string placeholders = "?";
+  for (int i = 0; i < point_fields.field_count(); ++i) placeholders += ", ?";
+  Statement insert = db_.prepare("INSERT OR REPLACE INTO simulation_samples (job_id, " +
+                                 field_names(point_fields) + ") VALUES (" + placeholders + ")");
   for (const auto& point : series) {
     insert.reset();
-    insert
-        .bind_all(job_id, point.seq(), point.strain(), point.time_s(), point.mu_eff(),
-                  point.solid_fraction(), point.coordination(), point.normal_stress_pa(),
-                  point.shear_stress_pa(), point.cell_height_m(), point.kinetic_energy_j(),
-                  point.max_overlap_over_d())
-        .run();
+    insert.bind(1, job_id);
+    bind_fields(insert, 2, point);
+    insert.run();
   }
   db_.prepare(
          "UPDATE jobs SET status = 'done', status_message = '', progress_fraction = 1, "
@@ -286,26 +286,11 @@ std::optional<v1::Summary> JobStore::result_summary(std::uint64_t job_id) {
 }
 
 SeriesPage JobStore::series(std::uint64_t job_id, std::uint32_t max_points) {
-  Statement statement = db_.prepare(
-      "SELECT seq, strain, time_s, mu_eff, solid_fraction, coordination, normal_stress_pa, "
-      "shear_stress_pa, cell_height_m, kinetic_energy_j, max_overlap_over_d "
-      "FROM simulation_samples WHERE job_id = ? ORDER BY seq");
+  Statement statement = db_.prepare("SELECT " + field_names(*v1::SeriesPoint::descriptor()) +
+                                    " FROM simulation_samples WHERE job_id = ? ORDER BY seq");
   statement.bind(1, job_id);
   std::vector<v1::SeriesPoint> all;
-  while (statement.step()) {
-    v1::SeriesPoint& point = all.emplace_back();
-    point.set_seq(static_cast<std::uint32_t>(statement.column_int(0)));
-    point.set_strain(statement.column_double(1));
-    point.set_time_s(statement.column_double(2));
-    point.set_mu_eff(statement.column_double(3));
-    point.set_solid_fraction(statement.column_double(4));
-    point.set_coordination(statement.column_double(5));
-    point.set_normal_stress_pa(statement.column_double(6));
-    point.set_shear_stress_pa(statement.column_double(7));
-    point.set_cell_height_m(statement.column_double(8));
-    point.set_kinetic_energy_j(statement.column_double(9));
-    point.set_max_overlap_over_d(statement.column_double(10));
-  }
+  while (statement.step()) read_fields(statement, 0, all.emplace_back());
   SeriesPage page;
   page.total_points = static_cast<std::uint32_t>(all.size());
   for (const std::size_t index : thinned_indices(all.size(), max_points)) {

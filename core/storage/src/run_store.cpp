@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "meniscus/storage/job_store.hpp"
+#include "message_row.hpp"
 #include "stored_json.hpp"
 
 namespace meniscus::storage {
@@ -433,6 +434,7 @@ std::vector<v1::RunSeriesPoint> RunStore::series(std::uint64_t run_id, std::uint
   const std::uint64_t stride = max_points == 0 || total_points <= max_points
                                    ? 1
                                    : (total_points + max_points - 1) / max_points;
+  // The columns of RunSeriesPoint's fields, in its order (read_fields).
   Statement row = db_.prepare(
       "SELECT seq, block_index, time_s, shear_stress_pa, normal_stress_pa, shear_rate_per_s, "
       "strain, solid_fraction, mu_eff, inertial_number, reduced_pressure FROM derived_samples "
@@ -441,19 +443,7 @@ std::vector<v1::RunSeriesPoint> RunStore::series(std::uint64_t run_id, std::uint
   std::vector<v1::RunSeriesPoint> points;
   for (std::uint64_t i = 0; row.step(); ++i) {
     if (i % stride != 0 && i + 1 != total_points) continue;
-    v1::RunSeriesPoint p;
-    p.set_seq(static_cast<std::uint64_t>(row.column_int(0)));
-    p.set_block(static_cast<std::uint32_t>(row.column_int(1)));
-    p.set_time_s(row.column_double(2));
-    p.set_shear_stress_pa(row.column_double(3));
-    p.set_normal_stress_pa(row.column_double(4));
-    p.set_shear_rate_per_s(row.column_double(5));
-    p.set_strain(row.column_double(6));
-    p.set_solid_fraction(row.column_double(7));
-    p.set_mu_eff(row.column_double(8));
-    p.set_inertial_number(row.column_double(9));
-    if (!row.column_is_null(10)) p.set_reduced_pressure(row.column_double(10));
-    points.push_back(std::move(p));
+    read_fields(row, 0, points.emplace_back());
   }
   return points;
 }

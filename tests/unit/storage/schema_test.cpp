@@ -1,7 +1,11 @@
 // Schema creation and forward migrations by PRAGMA user_version.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "meniscus/storage/schema.hpp"
+#include "meniscus/v1/bus.pb.h"
 #include "temp_database.hpp"
 
 namespace meniscus::storage {
@@ -26,6 +30,25 @@ TEST(Schema, EmptyFileIsMigratedToTheLatestVersion) {
                             "simulation_samples", "steady_states", "comparisons"}) {
     EXPECT_TRUE(table_exists(db, table)) << table;
   }
+}
+
+std::vector<std::string> column_names(Database& db, const std::string& table) {
+  Statement statement = db.prepare("SELECT name FROM pragma_table_info(?) ORDER BY cid");
+  statement.bind(1, table);
+  std::vector<std::string> names;
+  while (statement.step()) names.push_back(statement.column_text(0));
+  return names;
+}
+
+// The job store reads and writes simulation_samples by SeriesPoint's field names and order; the
+// migrations keep the columns as they were created, so the message has to match them.
+TEST(Schema, SimulationSamplesHoldsTheSeriesPointFieldsInTheirOrder) {
+  testing::TempDatabase temp;
+  Database db = open_and_migrate(temp.path());
+  std::vector<std::string> expected = {"job_id"};
+  const auto& point = *v1::SeriesPoint::descriptor();
+  for (int i = 0; i < point.field_count(); ++i) expected.push_back(point.field(i)->name());
+  EXPECT_EQ(column_names(db, "simulation_samples"), expected);
 }
 
 TEST(Schema, MigratingAnUpToDateFileChangesNothing) {
