@@ -107,6 +107,10 @@ class ShearEngine final : public Engine {
   void load(const std::string& bytes) override;
 
  private:
+  // The state a checkpoint holds after its tag and effects, in file order (save and load).
+  template <class Self, class Visit>
+  static void for_each_checkpoint_field(Self& self, Visit&& visit);
+
   static constexpr std::size_t kChunk = 32;  // rows per reduction chunk (fixed: determinism)
   static constexpr std::uint64_t kRebalanceSteps = 32;  // see advance_in_team
 
@@ -480,14 +484,7 @@ void ShearEngine<E>::rebuild() {
     auto copy = v;
     for (std::size_t i = 0; i < order.size(); ++i) v[i] = copy[order[i]];
   };
-  permute(grains_.position);
-  permute(grains_.velocity);
-  permute(grains_.angular_velocity);
-  permute(grains_.force);
-  permute(grains_.torque);
-  permute(grains_.radius);
-  permute(grains_.mass);
-  permute(grains_.id);
+  for_each_grain_array(grains_, permute);
   cache_inverses();
 
   // Each pair at its own range (r_i + r_j + gap range): the cells are sized for the largest.
@@ -908,37 +905,36 @@ EnergyReport ShearEngine<E>::energy() const {
 }
 
 template <EffectSet E>
+template <class Self, class Visit>
+void ShearEngine<E>::for_each_checkpoint_field(Self& self, Visit&& visit) {
+  visit(self.clock_);
+  visit(self.phase_);
+  visit(self.shear_rate_);
+  visit(self.box_);
+  for_each_grain_array(self.grains_, visit);
+  visit(self.list_.row_start);
+  visit(self.list_.neighbor);
+  visit(self.list_.incoming_start);
+  visit(self.list_.incoming_pair);
+  visit(self.history_);
+  visit(self.displacement_);
+  visit(self.max_displacement_);
+  visit(self.affine_since_build_);
+  visit(self.controller_.approach_done);
+  visit(self.step_stress_);
+  visit(self.stress_sum_);
+  visit(self.steps_averaged_);
+  visit(self.max_overlap_);
+  visit(self.boundary_work_j_);
+  visit(self.dissipated_j_);
+}
+
+template <EffectSet E>
 std::string ShearEngine<E>::save() const {
   BinaryWriter w;
   w.put_string("meniscus-engine-checkpoint-v1");
   w.put(E);
-  w.put(clock_);
-  w.put(phase_);
-  w.put(shear_rate_);
-  w.put(box_);
-  w.put_vector(grains_.position);
-  w.put_vector(grains_.velocity);
-  w.put_vector(grains_.angular_velocity);
-  w.put_vector(grains_.force);
-  w.put_vector(grains_.torque);
-  w.put_vector(grains_.radius);
-  w.put_vector(grains_.mass);
-  w.put_vector(grains_.id);
-  w.put_vector(list_.row_start);
-  w.put_vector(list_.neighbor);
-  w.put_vector(list_.incoming_start);
-  w.put_vector(list_.incoming_pair);
-  w.put_vector(history_);
-  w.put_vector(displacement_);
-  w.put(max_displacement_);
-  w.put(affine_since_build_);
-  w.put(controller_.approach_done);
-  w.put(step_stress_);
-  w.put(stress_sum_);
-  w.put(steps_averaged_);
-  w.put(max_overlap_);
-  w.put(boundary_work_j_);
-  w.put(dissipated_j_);
+  for_each_checkpoint_field(*this, [&w](const auto& field) { w.put_field(field); });
   return w.take();
 }
 
@@ -949,33 +945,7 @@ void ShearEngine<E>::load(const std::string& bytes) {
     throw InputError("checkpoint", "not an engine checkpoint of this version");
   if (!(r.get<EffectSet>() == E))
     throw InputError("checkpoint", "the checkpoint was written with other effects");
-  clock_ = r.get<Clock>();
-  phase_ = r.get<Phase>();
-  shear_rate_ = r.get<double>();
-  box_ = r.get<ShearBox>();
-  r.get_vector(grains_.position);
-  r.get_vector(grains_.velocity);
-  r.get_vector(grains_.angular_velocity);
-  r.get_vector(grains_.force);
-  r.get_vector(grains_.torque);
-  r.get_vector(grains_.radius);
-  r.get_vector(grains_.mass);
-  r.get_vector(grains_.id);
-  r.get_vector(list_.row_start);
-  r.get_vector(list_.neighbor);
-  r.get_vector(list_.incoming_start);
-  r.get_vector(list_.incoming_pair);
-  r.get_vector(history_);
-  r.get_vector(displacement_);
-  max_displacement_ = r.get<double>();
-  affine_since_build_ = r.get<double>();
-  controller_.approach_done = r.get<bool>();
-  step_stress_ = r.get<Tensor3>();
-  stress_sum_ = r.get<Tensor3>();
-  steps_averaged_ = r.get<std::uint64_t>();
-  max_overlap_ = r.get<double>();
-  boundary_work_j_ = r.get<double>();
-  dissipated_j_ = r.get<double>();
+  for_each_checkpoint_field(*this, [&r](auto& field) { r.get_field(field); });
   if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   if (grains_.size() != params_.grains.count || list_.grains() != grains_.size())
     throw InputError("checkpoint", "the checkpoint does not match the scene (grain count)");

@@ -11,6 +11,17 @@ namespace {
 // v2 adds the (possibly extended) target of sheared steps; v1 checkpoints still load.
 constexpr const char* kMagic = "meniscus-run-checkpoint-v2";
 constexpr const char* kMagicV1 = "meniscus-run-checkpoint-v1";
+
+// The run's fields in file order (between the scene and the engine), each with the format
+// version that added it.
+template <class State, class Visit>
+void for_each_field(State& s, Visit&& visit) {
+  const auto since_v1 = [&visit](auto&... fields) { (visit(fields, 1), ...); };
+  since_v1(s.shearing, s.prep_steps, s.shear_steps, s.prep_wall_s, s.shear_wall_s, s.cpu_s,
+           s.preparation_solid_fraction, s.max_overlap_over_d, s.stored_energy_at_shear_start_j);
+  visit(s.target_shear_steps, 2);
+  since_v1(s.series, s.extras);
+}
 }  // namespace
 
 std::string save_run_state(const std::string& scene_bytes, const RunState& s,
@@ -18,18 +29,7 @@ std::string save_run_state(const std::string& scene_bytes, const RunState& s,
   dem::BinaryWriter w;
   w.put_string(kMagic);
   w.put_string(scene_bytes);
-  w.put(s.shearing);
-  w.put(s.prep_steps);
-  w.put(s.shear_steps);
-  w.put(s.prep_wall_s);
-  w.put(s.shear_wall_s);
-  w.put(s.cpu_s);
-  w.put(s.preparation_solid_fraction);
-  w.put(s.max_overlap_over_d);
-  w.put(s.stored_energy_at_shear_start_j);
-  w.put(s.target_shear_steps);
-  w.put_vector(s.series);
-  w.put_vector(s.extras);
+  for_each_field(s, [&w](const auto& field, int) { w.put_field(field); });
   w.put_string(engine_bytes);
   return w.take();
 }
@@ -43,18 +43,13 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
       throw InputError("checkpoint", "not a run checkpoint");
     if (r.get_string() != scene_bytes)
       throw InputError("checkpoint", "the checkpoint belongs to another scene");
-    s.shearing = r.get<bool>();
-    s.prep_steps = r.get<std::uint64_t>();
-    s.shear_steps = r.get<std::uint64_t>();
-    s.prep_wall_s = r.get<double>();
-    s.shear_wall_s = r.get<double>();
-    s.cpu_s = r.get<double>();
-    s.preparation_solid_fraction = r.get<double>();
-    s.max_overlap_over_d = r.get<double>();
-    s.stored_energy_at_shear_start_j = r.get<double>();
-    s.target_shear_steps = magic == kMagic ? r.get<std::uint64_t>() : 0;
-    r.get_vector(s.series);
-    r.get_vector(s.extras);
+    const int version = magic == kMagic ? 2 : 1;
+    for_each_field(s, [&r, version](auto& field, int since) {
+      if (since <= version)
+        r.get_field(field);
+      else
+        field = {};  // target_shear_steps 0 in v1: the plan's
+    });
     engine_bytes = r.get_string();
     if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   } catch (const std::runtime_error& e) {

@@ -29,6 +29,15 @@ class BinaryWriter {
     put<std::uint64_t>(v.size());
     bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
+  // One field of a checkpoint: a plain value or a vector of them.
+  template <typename T>
+  void put_field(const T& value) {
+    put(value);
+  }
+  template <typename T>
+  void put_field(const std::vector<T>& values) {
+    put_vector(values);
+  }
   void put_string(const std::string& s) {
     put<std::uint64_t>(s.size());
     bytes_.append(s);
@@ -61,6 +70,15 @@ class BinaryReader {
     need(n * sizeof(T));
     std::memcpy(static_cast<void*>(v.data()), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
+  }
+  // One field of a checkpoint, as put_field wrote it.
+  template <typename T>
+  void get_field(T& value) {
+    value = get<T>();
+  }
+  template <typename T>
+  void get_field(std::vector<T>& values) {
+    get_vector(values);
   }
   std::string get_string() {
     const auto n = get<std::uint64_t>();

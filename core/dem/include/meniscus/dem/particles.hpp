@@ -1,6 +1,7 @@
 #pragma once
 // Grain state, stored as structure of arrays for the pair loop.
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "meniscus/dem/types.hpp"
@@ -22,16 +23,33 @@ struct Particles {
   // Solid sphere: I = 2/5 m R^2.
   double inverse_inertia(std::size_t i) const { return 2.5 / (mass[i] * radius[i] * radius[i]); }
 
-  void resize(std::size_t n) {
-    position.resize(n);
-    velocity.assign(n, Vec3::Zero());
-    angular_velocity.assign(n, Vec3::Zero());
-    force.assign(n, Vec3::Zero());
-    torque.assign(n, Vec3::Zero());
-    radius.resize(n);
-    mass.resize(n);
-    id.resize(n);
-  }
+  // n grains, every value zero, for the caller to fill.
+  void resize(std::size_t n);
 };
+
+// Every per-grain array, in checkpoint order: resizing, reordering for locality, saving and
+// loading all visit this one list, so that no array is left out of one of them.
+template <class Grains, class Visit>
+requires std::is_same_v<std::remove_const_t<Grains>, Particles>
+void for_each_grain_array(Grains& grains, Visit&& visit) {
+  visit(grains.position);
+  visit(grains.velocity);
+  visit(grains.angular_velocity);
+  visit(grains.force);
+  visit(grains.torque);
+  visit(grains.radius);
+  visit(grains.mass);
+  visit(grains.id);
+}
+
+inline void Particles::resize(std::size_t n) {
+  for_each_grain_array(*this, [n](auto& values) {
+    using Value = typename std::remove_reference_t<decltype(values)>::value_type;
+    if constexpr (std::is_arithmetic_v<Value>)
+      values.assign(n, Value{0});
+    else
+      values.assign(n, Value::Zero());
+  });
+}
 
 }  // namespace meniscus::dem
