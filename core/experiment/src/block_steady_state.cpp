@@ -6,6 +6,37 @@
 #include "meniscus/rheology/steady_state.hpp"
 
 namespace meniscus::experiment {
+namespace {
+
+using Steady = v1::SteadyState;
+using Setter = void (Steady::*)(double);
+
+// A series averaged over the steady window and the SteadyState fields of its mean, standard
+// error (none for the torque) and standard deviation.
+struct WindowField {
+  const std::vector<double> DerivedSeries::*values;
+  Setter mean, error, deviation;
+};
+
+constexpr WindowField kWindowFields[] = {
+    {&DerivedSeries::mu_eff, &Steady::set_mu_eff, &Steady::set_mu_eff_err, &Steady::set_mu_eff_std},
+    {&DerivedSeries::solid_fraction, &Steady::set_solid_fraction, &Steady::set_solid_fraction_err,
+     &Steady::set_solid_fraction_std},
+    {&DerivedSeries::inertial_number, &Steady::set_inertial_number,
+     &Steady::set_inertial_number_err, &Steady::set_inertial_number_std},
+    {&DerivedSeries::reduced_pressure, &Steady::set_reduced_pressure,
+     &Steady::set_reduced_pressure_err, &Steady::set_reduced_pressure_std},
+    {&DerivedSeries::shear_rate_per_s, &Steady::set_shear_rate_per_s,
+     &Steady::set_shear_rate_err_per_s, &Steady::set_shear_rate_std_per_s},
+    {&DerivedSeries::normal_stress_pa, &Steady::set_normal_stress_pa,
+     &Steady::set_normal_stress_err_pa, &Steady::set_normal_stress_std_pa},
+    {&DerivedSeries::shear_stress_pa, &Steady::set_shear_stress_pa,
+     &Steady::set_shear_stress_err_pa, &Steady::set_shear_stress_std_pa},
+    {&DerivedSeries::gap_m, &Steady::set_gap_m, &Steady::set_gap_err_m, &Steady::set_gap_std_m},
+    {&DerivedSeries::torque_nm, &Steady::set_torque_nm, nullptr, &Steady::set_torque_std_nm},
+};
+
+}  // namespace
 
 void DerivedSeries::push(double time, double gap, double torque,
                          const rheology::DerivedReading& derived) {
@@ -48,48 +79,16 @@ BlockSteadyState analyse_block(const DerivedSeries& series, bool dry) {
     out.note = "no steady window: mu_eff or the solid fraction drifts until the end of the block";
     return out;
   }
-  auto stat = [&](const std::vector<double>& values) {
-    return rheology::window_statistic(values, *window, options.blocks);
-  };
   v1::SteadyState s;
-  const auto mu = stat(series.mu_eff);
-  const auto phi = stat(series.solid_fraction);
-  const auto inertial = stat(series.inertial_number);
-  const auto rate = stat(series.shear_rate_per_s);
-  const auto sigma = stat(series.normal_stress_pa);
-  const auto tau = stat(series.shear_stress_pa);
-  const auto gap = stat(series.gap_m);
-  const auto torque = stat(series.torque_nm);
-  s.set_mu_eff(mu.mean);
-  s.set_mu_eff_err(mu.standard_error);
-  s.set_mu_eff_std(mu.standard_deviation);
-  s.set_solid_fraction(phi.mean);
-  s.set_solid_fraction_err(phi.standard_error);
-  s.set_solid_fraction_std(phi.standard_deviation);
-  s.set_inertial_number(inertial.mean);
-  s.set_inertial_number_err(inertial.standard_error);
-  s.set_inertial_number_std(inertial.standard_deviation);
-  s.set_dry(dry);
-  if (!dry) {
-    const auto pstar = stat(series.reduced_pressure);
-    s.set_reduced_pressure(pstar.mean);
-    s.set_reduced_pressure_err(pstar.standard_error);
-    s.set_reduced_pressure_std(pstar.standard_deviation);
+  for (const WindowField& field : kWindowFields) {
+    if (dry && field.values == &DerivedSeries::reduced_pressure) continue;  // null when dry
+    const rheology::Statistic stat =
+        rheology::window_statistic(series.*field.values, *window, options.blocks);
+    (s.*field.mean)(stat.mean);
+    if (field.error) (s.*field.error)(stat.standard_error);
+    (s.*field.deviation)(stat.standard_deviation);
   }
-  s.set_shear_rate_per_s(rate.mean);
-  s.set_shear_rate_err_per_s(rate.standard_error);
-  s.set_shear_rate_std_per_s(rate.standard_deviation);
-  s.set_normal_stress_pa(sigma.mean);
-  s.set_normal_stress_err_pa(sigma.standard_error);
-  s.set_normal_stress_std_pa(sigma.standard_deviation);
-  s.set_shear_stress_pa(tau.mean);
-  s.set_shear_stress_err_pa(tau.standard_error);
-  s.set_shear_stress_std_pa(tau.standard_deviation);
-  s.set_gap_m(gap.mean);
-  s.set_gap_err_m(gap.standard_error);
-  s.set_gap_std_m(gap.standard_deviation);
-  s.set_torque_nm(torque.mean);
-  s.set_torque_std_nm(torque.standard_deviation);
+  s.set_dry(dry);
   s.mutable_strain_window()->set_from_strain(window->from_strain);
   s.mutable_strain_window()->set_to_strain(window->to_strain);
   s.set_from_time_s(series.time_s[window->first]);
