@@ -47,7 +47,4 @@ bool is_final(v1::JobState state);  // done, failed or cancelled
 // "2026-12-13 17:07:00" in local time; "-" for 0 (not yet).
 std::string local_time(std::int64_t unix_ms);
 
-// A stored result's series point as the runner's row (for timeseries.csv).
-runner::SeriesRow series_row(const v1::SeriesPoint& point);
-
 }  // namespace meniscus::cli

@@ -1,7 +1,6 @@
 #include "study_runs.hpp"
 
 #include <fmt/format.h>
-#include <google/protobuf/util/json_util.h>
 #include <google/protobuf/util/message_differencer.h>
 
 #include <chrono>
@@ -14,8 +13,10 @@
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/atomic_file.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/runner/output.hpp"
 #include "meniscus/runner/runner.hpp"
+#include "meniscus/runner/series.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
 
@@ -41,10 +42,7 @@ std::optional<v1::Summary> reusable_summary(const fs::path& dir, const v1::Scene
     return std::nullopt;
   }
   v1::Summary summary;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;
-  if (!google::protobuf::util::JsonStringToMessage(read_text(dir / "summary.json"), &summary,
-                                                   options)
+  if (!proto::from_json(read_text(dir / "summary.json"), summary, proto::UnknownFields::kIgnored)
            .ok() ||
       summary.status() != "ok")
     return std::nullopt;
@@ -137,7 +135,7 @@ void run_via_daemon(std::vector<StudyRow>& rows, const std::vector<Pending>& pen
       if (state.state() == v1::JOB_STATE_DONE) {
         const v1::GetResultReply result = client.get_result(job->second, true);
         row.summary = result.summary();
-        for (const auto& point : result.series()) series.push_back(series_row(point));
+        for (const auto& point : result.series()) series.push_back(runner::series_row(point));
       } else {
         row.summary.set_status(fmt::format("job {} {}: {}", job->second,
                                            v1::JobState_Name(state.state()), state.message()));

@@ -5,6 +5,7 @@ meniscus_add_library(meniscus_storage STATIC ALIAS meniscus::storage INCLUDE inc
     src/database.cpp
     src/schema.cpp
     src/job_store.cpp
+    src/message_row.cpp
     src/twin_store.cpp
     src/writer.cpp
     src/run_store.cpp

@@ -1,6 +1,5 @@
 #include "meniscus/accuracy/calibration.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <fstream>
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/proto/json.hpp"
 
 namespace meniscus::accuracy {
 namespace {
@@ -91,9 +91,7 @@ void fold_in_job(v1::CostCalibration& calibration, const CostEffects& effects,
 
 v1::CostCalibration calibration_from_json(const std::string& json, const std::string& origin) {
   v1::CostCalibration calibration;
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = false;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &calibration, options);
+  const auto status = proto::from_json(json, calibration, proto::UnknownFields::kRejected);
   if (!status.ok()) throw InputError(origin, std::string(status.message()));
   for (const double c :
        {calibration.cpu_s_per_particle_step(), calibration.capillary_cost_factor(),
@@ -105,13 +103,7 @@ v1::CostCalibration calibration_from_json(const std::string& json, const std::st
 }
 
 std::string calibration_to_json(const v1::CostCalibration& calibration) {
-  google::protobuf::util::JsonPrintOptions print;
-  print.always_print_primitive_fields = true;
-  print.preserve_proto_field_names = true;
-  print.add_whitespace = true;
-  std::string json;
-  (void)google::protobuf::util::MessageToJsonString(calibration, &json, print);
-  return json;
+  return proto::to_json(calibration, {.indented = true});
 }
 
 }  // namespace meniscus::accuracy

@@ -1,11 +1,11 @@
 #include "meniscus/runner/output.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <iomanip>
 #include <stdexcept>
 
 #include "meniscus/common/csv_writer.hpp"
+#include "meniscus/proto/json.hpp"
+#include "meniscus/runner/series.hpp"
 
 namespace meniscus::runner {
 
@@ -16,13 +16,7 @@ constexpr const char* kNullable[] = {"reduced_pressure", "bridges_per_particle",
 }  // namespace
 
 std::string summary_to_json(const meniscus::v1::Summary& summary) {
-  google::protobuf::util::JsonPrintOptions print;
-  print.always_print_primitive_fields = true;
-  print.preserve_proto_field_names = true;
-  print.add_whitespace = true;
-  std::string json;
-  if (!google::protobuf::util::MessageToJsonString(summary, &json, print).ok())
-    throw std::runtime_error("cannot print the summary as JSON");
+  std::string json = proto::to_json(summary, {.indented = true});
   // Absent optional fields are left out by protobuf; users read them as explicit nulls.
   const auto reflection = summary.GetReflection();
   const auto descriptor = summary.GetDescriptor();
@@ -41,17 +35,18 @@ std::string summary_to_json(const meniscus::v1::Summary& summary) {
 }
 
 std::string series_csv_header() {
-  return "strain,time_s,mu_eff,solid_fraction,coordination,normal_stress_pa,shear_stress_pa,"
-         "cell_height_m,kinetic_energy_j,max_overlap_over_d";
+  std::string header;
+  for (const SeriesColumn& column : kSeriesColumns)
+    (header += header.empty() ? "" : ",") += column.name;
+  return header;
 }
 
 void write_series_csv(std::ostream& out, const std::vector<SeriesRow>& series) {
   out << series_csv_header() << "\n" << std::setprecision(10);
   CsvWriter csv(out);
-  for (const SeriesRow& r : series) {
-    csv.cell(r.strain).cell(r.time_s).cell(r.mu_eff).cell(r.solid_fraction).cell(r.coordination);
-    csv.cell(r.normal_stress_pa).cell(r.shear_stress_pa).cell(r.cell_height_m);
-    csv.cell(r.kinetic_energy_j).cell(r.max_overlap_over_d).end_record();
+  for (const SeriesRow& row : series) {
+    for (const SeriesColumn& column : kSeriesColumns) csv.cell(row.*column.value);
+    csv.end_record();
   }
 }
 

@@ -1,6 +1,5 @@
 #include "meniscus/storage/run_store.hpp"
 
-#include <google/protobuf/util/json_util.h>
 #include <sqlite3.h>
 
 #include <fmt/compile.h>
@@ -10,28 +9,15 @@
 #include <limits>
 
 #include "meniscus/storage/job_store.hpp"
+#include "message_row.hpp"
+#include "stored_json.hpp"
 
 namespace meniscus::storage {
 namespace {
 
+// Only the fields that are set: sample_json and cell_json are handed back as they were stored.
 std::string message_to_json(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(message, &json, options);
-  if (!status.ok()) throw StorageError(SQLITE_ERROR, "to JSON: " + status.ToString());
-  return json;
-}
-
-template <class Message>
-Message message_from_json(const std::string& json, const char* what) {
-  google::protobuf::util::JsonParseOptions options;
-  options.ignore_unknown_fields = true;  // written by a newer build: keep what we know
-  Message message;
-  const auto status = google::protobuf::util::JsonStringToMessage(json, &message, options);
-  if (!status.ok())
-    throw StorageError(SQLITE_CORRUPT, std::string(what) + ": " + status.ToString());
-  return message;
+  return proto::to_json(message, {.unset_fields_shown = false});
 }
 
 std::optional<double> finite_or_null(double value) {
@@ -90,10 +76,10 @@ v1::ExperimentRun read_run(Statement& row) {
   run.set_encoding(row.column_text(12));
   run.set_message(row.column_text(13));
   if (const auto json = row.column_text(14); !json.empty()) {
-    *run.mutable_sample() = message_from_json<v1::Sample>(json, "stored sample");
+    *run.mutable_sample() = stored_message<v1::Sample>(json, "stored sample");
   }
   if (const auto json = row.column_text(15); !json.empty()) {
-    *run.mutable_cell() = message_from_json<v1::Cell>(json, "stored cell");
+    *run.mutable_cell() = stored_message<v1::Cell>(json, "stored cell");
   }
   run.set_steady_states(static_cast<std::uint32_t>(row.column_int(16)));
   return run;
@@ -431,7 +417,7 @@ std::vector<v1::BlockSteadyState> RunStore::block_steady_states(std::uint64_t ru
     if (!row.column_is_null(3)) {
       block.set_steady_state_id(static_cast<std::uint64_t>(row.column_int(3)));
       *block.mutable_steady() =
-          message_from_json<v1::SteadyState>(row.column_text(4), "stored steady state");
+          stored_message<v1::SteadyState>(row.column_text(4), "stored steady state");
     }
     out.push_back(std::move(block));
   }
@@ -448,6 +434,7 @@ std::vector<v1::RunSeriesPoint> RunStore::series(std::uint64_t run_id, std::uint
   const std::uint64_t stride = max_points == 0 || total_points <= max_points
                                    ? 1
                                    : (total_points + max_points - 1) / max_points;
+  // The columns of RunSeriesPoint's fields, in its order (read_fields).
   Statement row = db_.prepare(
       "SELECT seq, block_index, time_s, shear_stress_pa, normal_stress_pa, shear_rate_per_s, "
       "strain, solid_fraction, mu_eff, inertial_number, reduced_pressure FROM derived_samples "
@@ -456,19 +443,7 @@ std::vector<v1::RunSeriesPoint> RunStore::series(std::uint64_t run_id, std::uint
   std::vector<v1::RunSeriesPoint> points;
   for (std::uint64_t i = 0; row.step(); ++i) {
     if (i % stride != 0 && i + 1 != total_points) continue;
-    v1::RunSeriesPoint p;
-    p.set_seq(static_cast<std::uint64_t>(row.column_int(0)));
-    p.set_block(static_cast<std::uint32_t>(row.column_int(1)));
-    p.set_time_s(row.column_double(2));
-    p.set_shear_stress_pa(row.column_double(3));
-    p.set_normal_stress_pa(row.column_double(4));
-    p.set_shear_rate_per_s(row.column_double(5));
-    p.set_strain(row.column_double(6));
-    p.set_solid_fraction(row.column_double(7));
-    p.set_mu_eff(row.column_double(8));
-    p.set_inertial_number(row.column_double(9));
-    if (!row.column_is_null(10)) p.set_reduced_pressure(row.column_double(10));
-    points.push_back(std::move(p));
+    read_fields(row, 0, points.emplace_back());
   }
   return points;
 }
