@@ -10,12 +10,18 @@
 namespace meniscus::runner {
 namespace {
 
+// 1000 grains sheared over strain 0.4 at I = 0.02: about a second of CPU per dry run on a current
+// core, long enough for the sheared run to outweigh the preparation.
+constexpr unsigned kParticles = 1000;
+constexpr double kStrain = 0.4;
+constexpr double kInertialNumber = 0.02;
+
 // The quick scenes' polystyrene beads in silicone oil (examples/scenes/wet-quick.json).
-v1::Scene base_scene(const CalibrationOptions& options) {
+v1::Scene base_scene() {
   v1::Scene scene;
   scene.set_name("cost calibration");
   auto& grains = *scene.mutable_grains();
-  grains.set_count(options.particles);
+  grains.set_count(kParticles);
   grains.set_diameter_m(0.0005);
   grains.set_polydispersity(0.05);
   grains.set_density_kg_m3(1050);
@@ -25,13 +31,13 @@ v1::Scene base_scene(const CalibrationOptions& options) {
   material.set_friction(0.09);
   material.set_restitution(0.5);
   material.set_stiffness_level(1e4);
-  scene.mutable_shear()->set_inertial_number(options.inertial_number);
+  scene.mutable_shear()->set_inertial_number(kInertialNumber);
   scene.mutable_shear()->set_normal_stress_pa(129.4);
   auto& run = *scene.mutable_run();
-  run.set_strain(options.strain);
+  run.set_strain(kStrain);
   run.set_timestep_fraction(0.05);
   run.set_seed(1);
-  run.set_sample_every_strain(options.strain / 10);
+  run.set_sample_every_strain(kStrain / 10);
   return scene;
 }
 
@@ -56,9 +62,9 @@ double measured_cpu_s(const v1::Scene& scene) {
 
 }  // namespace
 
-std::vector<CalibrationScene> calibration_scenes(const CalibrationOptions& options) {
+std::vector<CalibrationScene> calibration_scenes() {
   std::vector<CalibrationScene> scenes;
-  v1::Scene dry = base_scene(options);
+  v1::Scene dry = base_scene();
   scenes.push_back({"dry", dry});
   v1::Scene wet = dry;
   make_wet(wet);
@@ -103,12 +109,12 @@ v1::CostCalibration calibration_from_measurements(const v1::CostAndErrorModel& r
 }
 
 v1::CostCalibration measure_cost_calibration(const v1::CostAndErrorModel& reference,
-                                             const CalibrationOptions& options) {
-  const auto scenes = calibration_scenes(options);
+                                             const CalibrationProgress& on_run) {
+  const auto scenes = calibration_scenes();
   std::vector<double> measured;
   for (const auto& [label, scene] : scenes) {
     measured.push_back(measured_cpu_s(scene));
-    if (options.on_run) options.on_run(label, measured.back());
+    if (on_run) on_run(label, measured.back());
   }
   return calibration_from_measurements(reference, scenes, measured);
 }

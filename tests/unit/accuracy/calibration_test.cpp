@@ -13,9 +13,8 @@ namespace meniscus {
 namespace {
 
 v1::CostCalibration calibration_of(const std::vector<double>& measured) {
-  runner::CalibrationOptions options;
   return runner::calibration_from_measurements(accuracy::default_model(),
-                                               runner::calibration_scenes(options), measured);
+                                               runner::calibration_scenes(), measured);
 }
 
 TEST(CostCalibration, CalibratedModelPredictsEachBenchmarkRun) {
@@ -23,7 +22,7 @@ TEST(CostCalibration, CalibratedModelPredictsEachBenchmarkRun) {
   const std::vector<double> measured = {3.1, 9.7, 10.9, 8.2};
   const auto calibration = calibration_of(measured);
   const auto model = accuracy::calibrated(accuracy::default_model(), calibration);
-  const auto scenes = runner::calibration_scenes({});
+  const auto scenes = runner::calibration_scenes();
   ASSERT_EQ(scenes.size(), measured.size());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     EXPECT_NEAR(accuracy::predict(scenes[i].scene, model).cpu_s, measured[i], 1e-12 * measured[i])

@@ -13,21 +13,15 @@
 
 namespace meniscus::runner {
 
-struct CalibrationOptions {
-  // 1000 grains sheared over strain 0.4 at I = 0.02: about a second of CPU per dry run on a
-  // current core, long enough for the sheared run to outweigh the preparation.
-  unsigned particles = 1000;
-  double strain = 0.4;
-  double inertial_number = 0.02;
-  std::function<void(const std::string& label, double cpu_s)> on_run;  // after each run
-};
+// Told after each benchmark run: its label and its CPU time.
+using CalibrationProgress = std::function<void(const std::string& label, double cpu_s)>;
 
 // The four benchmark scenes, in the order measured: dry, capillary, capillary + viscous, rolling.
 struct CalibrationScene {
   std::string label;
   meniscus::v1::Scene scene;
 };
-std::vector<CalibrationScene> calibration_scenes(const CalibrationOptions& options);
+std::vector<CalibrationScene> calibration_scenes();
 
 // The calibration that makes the reference model, with its CPU coefficients scaled, predict each
 // scene's measured CPU time (`measured_cpu_s` in the scenes' order).
@@ -37,6 +31,6 @@ meniscus::v1::CostCalibration calibration_from_measurements(
 
 // Runs the benchmark here; `reference` supplies the error terms and the coefficients scaled.
 meniscus::v1::CostCalibration measure_cost_calibration(
-    const meniscus::v1::CostAndErrorModel& reference, const CalibrationOptions& options = {});
+    const meniscus::v1::CostAndErrorModel& reference, const CalibrationProgress& on_run = {});
 
 }  // namespace meniscus::runner
