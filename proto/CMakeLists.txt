@@ -7,7 +7,8 @@ set(MENISCUS_PROTOS
   ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/accuracy.proto
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto)
-  list(APPEND MENISCUS_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto)
+  list(APPEND MENISCUS_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto
+    ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/executor.proto)
 endif()
 
 add_library(meniscus_proto STATIC)

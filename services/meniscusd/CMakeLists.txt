@@ -16,6 +16,13 @@ add_library(meniscusd_core STATIC
   twin_comparator.cpp
   twin_queries.cpp
   accuracy_models.cpp
+  child_process.cpp
+  slurm_commands.cpp
+  job_finisher.cpp
+  job_folder.cpp
+  job_messages.cpp
+  slurm_executor.cpp
+  worker_mode.cpp
 )
 target_include_directories(meniscusd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meniscusd_core

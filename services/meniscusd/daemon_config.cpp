@@ -52,6 +52,42 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
                  "limit: queued jobs of one client")
       ->capture_default_str();
 
+  app.add_option("--executor", config.executor,
+                 "where jobs run: local (this machine's workers) or slurm (sbatch)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"local", "slurm"}));
+  app.add_option("--spool", config.spool,
+                 "folder of the jobs' files (slurm: on a filesystem the compute nodes share; "
+                 "default: the database path + .spool)");
+  app.add_option("--slurm-partition", config.slurm.partition, "sbatch --partition");
+  app.add_option("--slurm-account", config.slurm.account, "sbatch --account");
+  app.add_option("--slurm-cpus-per-job", config.slurm.cpus_per_job,
+                 "sbatch --cpus-per-task, and the job's threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--slurm-time-margin", config.slurm.time_limit_margin,
+                 "time limit = quoted CPU time / cpus x this margin")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
+  app.add_option("--slurm-min-time", config.slurm.min_time_limit_min,
+                 "the shortest time limit asked for, minutes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 525600));
+  app.add_option("--slurm-sbatch-line", config.slurm.extra_sbatch_lines,
+                 "an extra line for every batch script, e.g. \"#SBATCH --qos=short\" (repeat)");
+  app.add_option("--slurm-bin-dir", config.slurm.command_prefix,
+                 "folder of sbatch, squeue, scontrol and scancel (default: from PATH)");
+  app.add_option("--slurm-max-attempts", config.slurm_max_attempts,
+                 "submissions of a job that Slurm stopped before it finished")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  app.add_option("--slurm-poll-interval", config.slurm_poll_interval_s,
+                 "seconds between two looks at the spool and the queue")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
+  app.add_option("--worker-command", config.worker_command,
+                 "the meniscusd that compute nodes run (default: this one)");
+
   // The twin. Both spellings, so that a config file may say auto_simulate = "quick".
   app.add_option("--auto-simulate,--auto_simulate", config.auto_simulate,
                  "simulate an experiment state no simulation covers: quick, standard or off")

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "slurm_commands.hpp"
+
 namespace meniscus::daemon {
 
 struct DaemonConfig {
@@ -24,6 +26,15 @@ struct DaemonConfig {
   std::uint32_t max_particles = 100000;
   std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
   std::uint32_t max_queued_per_client = 100;
+
+  // Where jobs run: "local" (the worker pool) or "slurm" (each job an sbatch job whose worker
+  // reads and writes its folder on the spool).
+  std::string executor = "local";
+  std::string spool;  // default: the database's path + ".spool"
+  SlurmSettings slurm;
+  int slurm_max_attempts = 5;  // submissions of one job that stopped without an outcome
+  double slurm_poll_interval_s = 1.0;
+  std::string worker_command;  // the program the batch script runs; default: this meniscusd
 
   // The twin's comparator: auto-simulation preset and the matching tolerances.
   std::string auto_simulate = "off";  // "quick", "standard" or "off"

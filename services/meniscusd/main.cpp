@@ -5,19 +5,23 @@
 #include <google/protobuf/stubs/logging.h>
 
 #include <cstring>
+#include <optional>
 #include <zmq.hpp>
 
 #include "api_server.hpp"
 #include "daemon_config.hpp"
 #include "event_publisher.hpp"
+#include "job_finisher.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "request_handler.hpp"
 #include "run_ingest.hpp"
 #include "scheduler.hpp"
 #include "shutdown_signal.hpp"
+#include "slurm_executor.hpp"
 #include "twin_comparator.hpp"
 #include "twin_queries.hpp"
+#include "worker_mode.hpp"
 #include "worker_pool.hpp"
 
 namespace {
@@ -57,21 +61,36 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   runs.add_observer(&comparator);
   daemon::ApiServer api(context, config.api_endpoint, handler);
   requeue_unfinished_jobs(config.db_path, scheduler);
-  daemon::WorkerPool workers(config, scheduler, writer, events);
-  workers.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
+  daemon::JobFinisher finisher(writer, events);
+  finisher.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
     comparator.on_simulation_result(job_id, summary);
   });
-  workers.start();
+  std::optional<daemon::WorkerPool> workers;
+  std::optional<daemon::SlurmExecutor> slurm;
+  if (config.executor == "slurm") {
+    slurm.emplace(config, scheduler, writer, events, finisher);
+    slurm->start();
+  } else {
+    workers.emplace(config, scheduler, writer, events, finisher);
+    workers->start();
+  }
   api.start();
-  spdlog::info("meniscusd serving {} (events {}), {} workers, database {}", config.api_endpoint,
-               config.events_endpoint, config.workers, config.db_path);
+  if (slurm) {
+    spdlog::info("meniscusd serving {} (events {}), jobs on Slurm (spool {}), database {}",
+                 config.api_endpoint, config.events_endpoint, daemon::spool_folder(config),
+                 config.db_path);
+  } else {
+    spdlog::info("meniscusd serving {} (events {}), {} workers, database {}", config.api_endpoint,
+                 config.events_endpoint, config.workers, config.db_path);
+  }
 
   const int signal = shutdown.wait();
   spdlog::info("{}: stopping; no new requests, {} running jobs checkpoint", strsignal(signal),
                scheduler.running_count());
   api.stop();
   scheduler.shutdown();
-  workers.join();
+  if (workers) workers->join();
+  if (slurm) slurm->join();  // Slurm's jobs run on; the next start follows them again
   events.stop();
   writer.stop();  // after the workers: their last checkpoints are committed first
   spdlog::info("stopped");
@@ -84,6 +103,10 @@ int main(int argc, char** argv) {
   CLI::App app{"meniscusd: the Meniscus simulation job service"};
   daemon::DaemonConfig config;
   daemon::add_daemon_options(app, config);
+  std::string job_dir;
+  CLI::App* worker = app.add_subcommand(
+      "worker", "run one job from its folder on the spool (what a Slurm batch job runs)");
+  worker->add_option("--job-dir", job_dir, "the job's folder")->required();
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("meniscusd");
@@ -100,6 +123,7 @@ int main(int argc, char** argv) {
       });
 
   try {
+    if (*worker) return daemon::run_worker(job_dir);
     daemon::ShutdownSignal shutdown;  // before any thread starts
     return serve(config, shutdown);
   } catch (const std::exception& e) {

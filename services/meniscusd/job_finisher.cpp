@@ -1,0 +1,53 @@
+#include "job_finisher.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "meniscus/bus/framing.hpp"
+#include "meniscus/storage/job_store.hpp"
+
+namespace meniscus::daemon {
+
+void JobFinisher::done(std::uint64_t job_id, const v1::Summary& summary,
+                       const std::vector<v1::SeriesPoint>& series) {
+  writer_.run(
+      [&](storage::Database& db) { storage::JobStore(db).store_result(job_id, summary, series); });
+  spdlog::info("job {} done: mu_eff {:.4f} +- {:.4f}, phi {:.4f} +- {:.4f}, {:.1f} s", job_id,
+               summary.mu_eff(), summary.mu_eff_err(), summary.solid_fraction(),
+               summary.solid_fraction_err(), summary.wall_s());
+  publish_done(job_id, v1::JOB_STATE_DONE, "", &summary);
+  if (!result_observer_) return;
+  try {
+    result_observer_(job_id, summary);
+  } catch (const std::exception& e) {
+    spdlog::error("job {}: result observer: {}", job_id, e.what());
+  }
+}
+
+void JobFinisher::failed(std::uint64_t job_id, const std::string& message) {
+  writer_.run([&](storage::Database& db) {
+    return storage::JobStore(db).finish_job(job_id, v1::JOB_STATE_FAILED, message);
+  });
+  spdlog::warn("job {} failed: {}", job_id, message);
+  publish_done(job_id, v1::JOB_STATE_FAILED, message, nullptr);
+}
+
+void JobFinisher::cancelled(std::uint64_t job_id, const std::string& message) {
+  writer_.run([&](storage::Database& db) {
+    return storage::JobStore(db).finish_job(job_id, v1::JOB_STATE_CANCELLED, message);
+  });
+  spdlog::info("job {} cancelled: {}", job_id, message);
+  publish_done(job_id, v1::JOB_STATE_CANCELLED, message, nullptr);
+}
+
+void JobFinisher::publish_done(std::uint64_t job_id, v1::JobState state, const std::string& message,
+                               const v1::Summary* summary) {
+  v1::Event event;
+  v1::JobDone& done = *event.mutable_job_done();
+  done.set_job_id(job_id);
+  done.set_state(state);
+  done.set_message(message);
+  if (summary != nullptr) *done.mutable_summary() = *summary;
+  events_.publish(bus::job_done_topic(job_id), std::move(event));
+}
+
+}  // namespace meniscus::daemon

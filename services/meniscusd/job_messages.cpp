@@ -1,0 +1,42 @@
+#include "job_messages.hpp"
+
+namespace meniscus::daemon {
+
+v1::JobProgress job_progress(std::uint64_t job_id, const runner::Progress& progress) {
+  v1::JobProgress body;
+  body.set_job_id(job_id);
+  body.set_phase(progress.phase);
+  body.set_step(progress.step);
+  body.set_strain(progress.strain);
+  body.set_target_strain(progress.target_strain);
+  body.set_steps_per_s(progress.steps_per_s);
+  body.set_eta_s(progress.eta_s);
+  body.set_mu_eff(progress.mu_eff);
+  body.set_solid_fraction(progress.solid_fraction);
+  body.set_progress_fraction(progress.target_strain > 0 ? progress.strain / progress.target_strain
+                                                        : 0.0);
+  return body;
+}
+
+std::vector<v1::SeriesPoint> series_points(const std::vector<runner::SeriesRow>& rows) {
+  std::vector<v1::SeriesPoint> points;
+  points.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const runner::SeriesRow& row = rows[i];
+    v1::SeriesPoint& point = points.emplace_back();
+    point.set_seq(static_cast<std::uint32_t>(i));
+    point.set_strain(row.strain);
+    point.set_time_s(row.time_s);
+    point.set_mu_eff(row.mu_eff);
+    point.set_solid_fraction(row.solid_fraction);
+    point.set_coordination(row.coordination);
+    point.set_normal_stress_pa(row.normal_stress_pa);
+    point.set_shear_stress_pa(row.shear_stress_pa);
+    point.set_cell_height_m(row.cell_height_m);
+    point.set_kinetic_energy_j(row.kinetic_energy_j);
+    point.set_max_overlap_over_d(row.max_overlap_over_d);
+  }
+  return points;
+}
+
+}  // namespace meniscus::daemon

@@ -1,0 +1,309 @@
+#include "slurm_executor.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "background_write.hpp"
+#include "meniscus/accuracy/choose.hpp"
+#include "meniscus/accuracy/model.hpp"
+#include "meniscus/bus/framing.hpp"
+#include "meniscus/common/atomic_file.hpp"
+#include "meniscus/scene/scene_io.hpp"
+#include "meniscus/storage/accuracy_model_store.hpp"
+#include "meniscus/storage/job_store.hpp"
+
+namespace meniscus::daemon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr const char* kSlurmIdFile = "slurm.id";
+
+std::string job_name(std::uint64_t job_id) {
+  return "meniscus-" + std::to_string(job_id);
+}
+
+std::optional<std::uint64_t> read_slurm_id(const JobFolder& folder) {
+  std::ifstream in(folder.file(kSlurmIdFile));
+  std::string text;
+  if (!(in >> text)) return std::nullopt;
+  return parse_sbatch_id(text);
+}
+
+// What the job will cost, for its time limit: the quote of an accuracy target, or the
+// prediction of a scene whose knobs are all given.
+double predicted_cpu_s(const v1::Scene& scene, const v1::CostAndErrorModel& model) {
+  if (scene.has_accuracy()) return accuracy::quote_scene(scene, model).predicted_cpu_s();
+  return accuracy::predict(scene, model).cpu_s;
+}
+
+}  // namespace
+
+std::string spool_folder(const DaemonConfig& config) {
+  const std::string spool = config.spool.empty() ? config.db_path + ".spool" : config.spool;
+  // Absolute: the batch script runs in another working folder, on another machine.
+  return std::filesystem::absolute(spool).lexically_normal().string();
+}
+
+SlurmExecutor::SlurmExecutor(const DaemonConfig& config, Scheduler& scheduler,
+                             storage::Writer& writer, EventPublisher& events, JobFinisher& finisher)
+    : config_(config),
+      scheduler_(scheduler),
+      writer_(writer),
+      events_(events),
+      finisher_(finisher),
+      slurm_(config.slurm),
+      spool_(spool_folder(config)) {
+  std::error_code error;
+  std::filesystem::create_directories(spool_, error);
+  if (error) throw std::runtime_error("cannot create the spool " + spool_ + ": " + error.message());
+}
+
+SlurmExecutor::~SlurmExecutor() {
+  join();
+}
+
+void SlurmExecutor::start() {
+  dispatcher_ = std::thread([this] { dispatch(); });
+  poller_ = std::thread([this] { poll(); });
+}
+
+void SlurmExecutor::join() {
+  if (dispatcher_.joinable()) dispatcher_.join();  // ends once the scheduler shuts down
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (poller_.joinable()) poller_.join();
+}
+
+std::vector<std::string> SlurmExecutor::worker_argv(const JobFolder& folder) const {
+  std::string program = config_.worker_command;
+  if (program.empty()) program = std::filesystem::read_symlink("/proc/self/exe").string();
+  return {program, "worker", "--job-dir", folder.path().string()};
+}
+
+void SlurmExecutor::dispatch() {
+  storage::Database reader = storage::Database::open(config_.db_path);
+  while (auto assignment = scheduler_.take()) {
+    try {
+      take_over(*assignment, reader);
+    } catch (const std::exception& e) {
+      finisher_.failed(assignment->job_id, std::string("not submitted to Slurm: ") + e.what());
+      scheduler_.release(assignment->job_id);
+    }
+  }
+}
+
+void SlurmExecutor::take_over(const Assignment& assignment, storage::Database& reader) {
+  const std::uint64_t job_id = assignment.job_id;
+  if (!writer_.run(
+          [&](storage::Database& db) { return storage::JobStore(db).mark_running(job_id); })) {
+    scheduler_.release(job_id);  // cancelled between queue and start
+    return;
+  }
+  storage::JobStore reads(reader);
+  const auto scene_json = reads.scene_json(job_id);
+  const auto job = reads.find_job(job_id);
+  if (!scene_json || !job) {
+    scheduler_.release(job_id);
+    return;
+  }
+  v1::WorkerRequest request;
+  request.set_job_id(job_id);
+  request.set_scene_json(*scene_json);
+  request.set_threads(static_cast<std::uint32_t>(config_.slurm.cpus_per_job));
+  request.set_checkpoint_interval_s(config_.checkpoint_interval_s);
+  request.set_progress_interval_s(config_.progress_interval_s);
+  v1::CostAndErrorModel model = accuracy::default_model();
+  if (job->accuracy_model_id() != 0) {
+    auto stored = storage::AccuracyModelStore(reader).find(job->accuracy_model_id());
+    if (!stored) throw std::runtime_error("its " + job->accuracy_model() + " is not stored");
+    model = stored->model();
+    *request.mutable_accuracy_model() = model;
+  }
+
+  Tracked tracked;
+  tracked.job_id = job_id;
+  tracked.control = assignment.control;
+  tracked.predicted_cpu_s =
+      predicted_cpu_s(scene::parse_scene_json(*scene_json, "job scene"), model);
+  const JobFolder folder(spool_, job_id);
+  folder.create();
+
+  // A job this daemon (or its previous run) already submitted: follow it, do not submit again.
+  if (const auto slurm_id = read_slurm_id(folder)) {
+    tracked.slurm_id = *slurm_id;
+    spdlog::info("job {}: following Slurm job {} again", job_id, *slurm_id);
+  } else {
+    if (!folder.read_checkpoint()) {
+      // Interrupted under the local executor: its checkpoint moves to the spool.
+      if (const auto checkpoint = reads.checkpoint(job_id)) folder.write_checkpoint(*checkpoint);
+    }
+    folder.write_request(request);
+    submit(tracked, folder);
+  }
+  {
+    std::lock_guard lock(mutex_);
+    tracked_[job_id] = std::move(tracked);
+  }
+  wake_.notify_all();
+}
+
+bool SlurmExecutor::submit(Tracked& job, const JobFolder& folder) {
+  BatchJob batch;
+  batch.job_id = job.job_id;
+  batch.job_dir = folder.path().string();
+  batch.worker_argv = worker_argv(folder);
+  batch.time_limit_min = time_limit_minutes(job.predicted_cpu_s, job.attempt, config_.slurm);
+  folder.write_batch_script(batch_script(batch, config_.slurm));
+  job.slurm_id = slurm_.submit(folder.file("job.sh").string());
+  write_file_atomically(folder.file(kSlurmIdFile), std::to_string(job.slurm_id) + "\n");
+  job.slurm_state.clear();
+  spdlog::info("job {} submitted to Slurm as {} (attempt {}, time limit {} min)", job.job_id,
+               job.slurm_id, job.attempt, batch.time_limit_min);
+  return true;
+}
+
+void SlurmExecutor::poll() {
+  std::unique_lock lock(mutex_);
+  const auto interval = std::chrono::duration<double>(config_.slurm_poll_interval_s);
+  while (!stopping_) {
+    wake_.wait_for(lock, interval, [this] { return stopping_; });
+    if (stopping_) break;
+    lock.unlock();
+    try {
+      poll_once();
+    } catch (const std::exception& e) {
+      spdlog::warn("Slurm executor: {}", e.what());
+    }
+    lock.lock();
+  }
+}
+
+void SlurmExecutor::poll_once() {
+  std::vector<std::uint64_t> job_ids;
+  std::vector<std::uint64_t> slurm_ids;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, job] : tracked_) {
+      job_ids.push_back(id);
+      if (job.slurm_id != 0) slurm_ids.push_back(job.slurm_id);
+    }
+  }
+  if (job_ids.empty()) return;
+  std::optional<std::map<std::uint64_t, SlurmQueueEntry>> queue;
+  try {
+    queue = slurm_.queue(slurm_ids);
+  } catch (const std::exception& e) {
+    // The controller may be restarting: outcomes are still collected, states wait.
+    spdlog::warn("Slurm's queue unreadable: {}", e.what());
+  }
+  for (const auto id : job_ids) {
+    std::unique_lock lock(mutex_);
+    auto it = tracked_.find(id);
+    if (it == tracked_.end()) continue;
+    Tracked job = it->second;
+    lock.unlock();
+    bool ended = false;
+    try {
+      ended = follow(job, queue);
+    } catch (const std::exception& e) {
+      spdlog::warn("job {} under Slurm: {}", id, e.what());
+    }
+    lock.lock();
+    if (ended)
+      tracked_.erase(id);
+    else
+      tracked_[id] = std::move(job);
+  }
+}
+
+bool SlurmExecutor::follow(Tracked& job,
+                           const std::optional<std::map<std::uint64_t, SlurmQueueEntry>>& queue) {
+  const JobFolder folder(spool_, job.job_id);
+  if (finish_from_outcome(job, folder)) return true;
+  publish_progress(job, folder);
+  const bool cancel = job.control->control.load() == runner::Control::kCancel;
+  if (cancel && !job.cancel_sent) {
+    slurm_.cancel(job.slurm_id);
+    job.cancel_sent = true;
+    spdlog::info("job {}: scancel {}", job.job_id, job.slurm_id);
+  }
+  if (!queue) return false;
+
+  std::string state;
+  const auto entry = queue->find(job.slurm_id);
+  // Slurm numbers jobs afresh when its state is lost: the name tells ours from another's.
+  if (entry != queue->end() && entry->second.name == job_name(job.job_id))
+    state = entry->second.state;
+  if (!state.empty() && slurm_state_is_active(state)) {
+    if (state != job.slurm_state) spdlog::info("job {}: Slurm {}", job.job_id, state);
+    job.slurm_state = state;
+    return false;
+  }
+  // It left Slurm: an outcome written just before it did is still the result.
+  if (finish_from_outcome(job, folder)) return true;
+  if (job.cancel_sent || cancel) {
+    finisher_.cancelled(job.job_id, "cancelled while running");
+    end(job, folder);
+    return true;
+  }
+  const std::string how = state.empty() ? "left Slurm's records" : "ended " + state;
+  if (job.attempt >= config_.slurm_max_attempts) {
+    finisher_.failed(job.job_id, "stopped by Slurm " + std::to_string(job.attempt) +
+                                     " times without finishing (the last " + how + ")");
+    end(job, folder);
+    return true;
+  }
+  spdlog::warn("job {}: Slurm job {} {} without a result; submitting again from its checkpoint",
+               job.job_id, job.slurm_id, how);
+  ++job.attempt;
+  submit(job, folder);
+  return false;
+}
+
+void SlurmExecutor::publish_progress(Tracked& job, const JobFolder& folder) {
+  const auto progress = folder.read_progress();
+  if (!progress) return;
+  std::string bytes = progress->SerializeAsString();
+  if (bytes == job.last_progress) return;
+  job.last_progress = std::move(bytes);
+  v1::Event event;
+  *event.mutable_job_progress() = *progress;
+  events_.publish(bus::job_progress_topic(job.job_id), std::move(event));
+  const auto now = Clock::now();
+  if (now - job.progress_stored < std::chrono::duration<double>(config_.progress_store_interval_s))
+    return;
+  job.progress_stored = now;
+  const std::uint64_t id = job.job_id;
+  write_in_background(writer_, id, "progress", [id, p = *progress](storage::Database& db) {
+    storage::JobStore(db).update_progress(id, p.progress_fraction(), p.strain());
+  });
+}
+
+bool SlurmExecutor::finish_from_outcome(Tracked& job, const JobFolder& folder) {
+  const auto outcome = folder.read_outcome();
+  if (!outcome) return false;
+  if (outcome->status() == "ok") {
+    const std::vector<v1::SeriesPoint> series(outcome->series().begin(), outcome->series().end());
+    finisher_.done(job.job_id, outcome->summary(), series);
+  } else {
+    finisher_.failed(job.job_id, outcome->message());
+  }
+  end(job, folder);
+  return true;
+}
+
+void SlurmExecutor::end(Tracked& job, const JobFolder& folder) {
+  try {
+    folder.remove();  // the result is in the database now
+  } catch (const std::exception& e) {
+    spdlog::warn("job {}: {}", job.job_id, e.what());
+  }
+  scheduler_.release(job.job_id);
+}
+
+}  // namespace meniscus::daemon

@@ -1,0 +1,102 @@
+#include "worker_mode.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "job_folder.hpp"
+#include "job_messages.hpp"
+#include "meniscus/common/error.hpp"
+#include "meniscus/runner/runner.hpp"
+#include "meniscus/scene/scene_io.hpp"
+#include "shutdown_signal.hpp"
+
+namespace meniscus::daemon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+v1::WorkerOutcome failed_outcome(std::uint64_t job_id, const std::string& message) {
+  v1::WorkerOutcome outcome;
+  outcome.set_job_id(job_id);
+  outcome.set_status("failed");
+  outcome.set_message(message);
+  return outcome;
+}
+
+}  // namespace
+
+int run_worker(const std::filesystem::path& job_dir) {
+  ShutdownSignal signals;  // before any thread: SIGTERM is taken by the thread below only
+  std::atomic<bool> stop{false};
+  std::thread([&signals, &stop] {
+    const int signal = signals.wait();
+    spdlog::info("signal {}: checkpointing and stopping", signal);
+    stop = true;
+  }).detach();
+
+  const JobFolder folder(job_dir);
+  const v1::WorkerRequest request = folder.read_request();
+  const std::uint64_t job_id = request.job_id();
+
+  runner::RunOptions options;
+  options.threads = static_cast<int>(std::max(request.threads(), 1u));
+  if (request.has_accuracy_model()) options.accuracy_model = request.accuracy_model();
+  options.checkpoint_interval_s = request.checkpoint_interval_s();
+  options.progress_interval_s = request.progress_interval_s();
+  options.resume_from = folder.read_checkpoint();
+  spdlog::info("job {} {} in {}", job_id,
+               options.resume_from ? "resumes from its checkpoint" : "starts", job_dir.string());
+
+  Clock::time_point last_written{};
+  const auto write_interval = std::chrono::duration<double>(request.progress_interval_s());
+  options.on_progress = [&](const runner::Progress& progress) {
+    const auto now = Clock::now();
+    if (now - last_written < write_interval) return;
+    last_written = now;
+    try {
+      folder.write_progress(job_progress(job_id, progress));
+    } catch (const std::exception& e) {
+      spdlog::warn("job {}: progress not written: {}", job_id, e.what());
+    }
+  };
+  // A checkpoint that cannot be written stops the job: going on would lose its work at the next
+  // interruption without anyone knowing.
+  options.on_checkpoint = [&](const std::string& bytes) { folder.write_checkpoint(bytes); };
+  options.poll_control = [&stop] {
+    return stop.load() ? runner::Control::kSuspend : runner::Control::kContinue;
+  };
+
+  runner::RunResult result;
+  try {
+    const v1::Scene scene = scene::parse_scene_json(request.scene_json(), "job scene");
+    result = runner::run_scene(scene, options);
+  } catch (const InputError& e) {
+    folder.write_outcome(failed_outcome(job_id, std::string("invalid scene: ") + e.what()));
+    return 0;
+  } catch (const NumericalError& e) {
+    folder.write_outcome(failed_outcome(job_id, std::string("numerical failure: ") + e.what()));
+    return 0;
+  }
+  const std::string& status = result.summary.status();
+  if (status == "suspended") {
+    spdlog::info("job {} stopped after its checkpoint", job_id);
+    return kWorkerStopped;
+  }
+  if (status != "ok") {
+    folder.write_outcome(failed_outcome(job_id, status.empty() ? "no status" : status));
+    return 0;
+  }
+  v1::WorkerOutcome outcome;
+  outcome.set_job_id(job_id);
+  outcome.set_status("ok");
+  *outcome.mutable_summary() = result.summary;
+  for (auto& point : series_points(result.series)) *outcome.add_series() = std::move(point);
+  folder.write_outcome(outcome);
+  spdlog::info("job {} done", job_id);
+  return 0;
+}
+
+}  // namespace meniscus::daemon

@@ -1,0 +1,208 @@
+// meniscusd with `--executor slurm` against a real single-node Slurm (deploy/slurm-local.sh,
+// started once for these tests and stopped after them): results equal to local runs, a cancel
+// that reaches Slurm, a job killed under Slurm that resumes from its checkpoint, and a daemon
+// restart that loses no job.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+
+#include "daemon_harness.hpp"
+
+namespace meniscus::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Runs deploy/slurm-local.sh; returns its standard output.
+std::string slurm_local(const std::string& verb) {
+  const std::string command = "bash '" MENISCUS_SLURM_LOCAL "' " + verb + " 2>&1";
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    const int status = pclose(pipe);
+    if (status != 0) throw std::runtime_error("slurm-local.sh " + verb + " failed:\n" + out);
+  }
+  return out;
+}
+
+std::string shell_output(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = popen((command + " 2>&1").c_str(), "r")) {
+    char buffer[4096];
+    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    pclose(pipe);
+  }
+  return out;
+}
+
+// One local cluster for the whole suite; its SLURM_CONF is inherited by the daemons.
+class LocalSlurm : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "a local Slurm needs root";
+    setenv("MENISCUS_SLURM_DIR", (state_.path() / "slurm").c_str(), 1);
+    const std::string out = slurm_local("start");
+    const auto at = out.find("SLURM_CONF=");
+    ASSERT_NE(at, std::string::npos) << out;
+    std::string conf = out.substr(at + 11, out.find('\n', at) - at - 11);
+    if (!conf.empty() && conf.front() == '\'') conf = conf.substr(1, conf.size() - 2);
+    setenv("SLURM_CONF", conf.c_str(), 1);
+    started_ = true;
+  }
+  void TearDown() override {
+    if (started_) slurm_local("stop");
+  }
+
+ private:
+  TempDir state_;
+  bool started_ = false;
+};
+
+const auto* const kSlurm = ::testing::AddGlobalTestEnvironment(new LocalSlurm);
+
+std::vector<std::string> slurm_args(const std::filesystem::path& spool) {
+  return {"--executor",
+          "slurm",
+          "--spool",
+          spool.string(),
+          "--slurm-poll-interval",
+          "0.2",
+          "--progress-store-interval",
+          "0.1",
+          "--checkpoint-interval",
+          "0.5",
+          "--slurm-min-time",
+          "10"};
+}
+
+std::uint64_t submit(bus::Client& client, const v1::Scene& scene) {
+  v1::SubmitJob request;
+  *request.mutable_scene() = scene;
+  return client.submit_job(request).job().id();
+}
+
+std::optional<std::uint64_t> slurm_id_of(const std::filesystem::path& spool, std::uint64_t job) {
+  std::ifstream in(spool / ("job-" + std::to_string(job)) / "slurm.id");
+  std::uint64_t id = 0;
+  if (in >> id) return id;
+  return std::nullopt;
+}
+
+// Waits until the job's folder names its Slurm job and Slurm runs it.
+std::uint64_t wait_until_running_under_slurm(bus::Client& client,
+                                             const std::filesystem::path& spool,
+                                             std::uint64_t job_id) {
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (const auto id = slurm_id_of(spool, job_id)) {
+      const std::string state = shell_output("squeue -h -o %T -j " + std::to_string(*id));
+      if (state.find("RUNNING") != std::string::npos && client.get_job(job_id).strain() > 0)
+        return *id;
+    }
+    std::this_thread::sleep_for(100ms);
+  }
+  ADD_FAILURE() << "job " << job_id << " never ran under Slurm";
+  return 0;
+}
+
+void expect_same_physics(const v1::Summary& remote, const v1::Scene& scene) {
+  const runner::RunResult local = run_locally(scene);
+  EXPECT_EQ(without_timings(remote).SerializeAsString(),
+            without_timings(local.summary).SerializeAsString())
+      << "mu_eff " << remote.mu_eff() << " vs " << local.summary.mu_eff();
+}
+
+TEST(SlurmExecutor, FourJobsEndWithTheResultsOfLocalRuns) {
+  TempDir dir;
+  Daemon daemon(dir.path(), slurm_args(dir.path() / "spool"));
+  daemon.start();
+  bus::Client client(daemon.client_options());
+  std::vector<v1::Scene> scenes;
+  std::vector<std::uint64_t> ids;
+  for (int i = 0; i < 4; ++i) {
+    v1::Scene scene = tiny_scene(0.6 + 0.2 * i);
+    scene.mutable_run()->set_seed(static_cast<std::uint32_t>(1 + i));
+    scenes.push_back(scene);
+    ids.push_back(submit(client, scene));
+  }
+  for (int i = 0; i < 4; ++i) {
+    const v1::Job job = wait_for_job(client, ids[i], is_final, 180s);
+    ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
+    expect_same_physics(client.get_result(ids[i]).summary(), scenes[i]);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "spool" / "job-1")) << "spool kept";
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
+TEST(SlurmExecutor, CancelOfARunningJobReachesSlurm) {
+  TempDir dir;
+  const auto spool = dir.path() / "spool";
+  Daemon daemon(dir.path(), slurm_args(spool));
+  daemon.start();
+  bus::Client client(daemon.client_options());
+  const std::uint64_t job_id = submit(client, tiny_scene(100.0));
+  const std::uint64_t slurm_id = wait_until_running_under_slurm(client, spool, job_id);
+  ASSERT_NE(slurm_id, 0u);
+  client.cancel_job(job_id);
+  const v1::Job job = wait_for_job(client, job_id, is_final, 30s);
+  EXPECT_EQ(job.state(), v1::JOB_STATE_CANCELLED) << job.message();
+  const std::string queue = shell_output("squeue -h -o '%i %T' -j " + std::to_string(slurm_id));
+  EXPECT_EQ(queue.find("RUNNING"), std::string::npos) << queue;
+  EXPECT_EQ(queue.find("PENDING"), std::string::npos) << queue;
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
+TEST(SlurmExecutor, AJobKilledUnderSlurmResumesFromItsCheckpoint) {
+  TempDir dir;
+  const auto spool = dir.path() / "spool";
+  Daemon daemon(dir.path(), slurm_args(spool));
+  daemon.start();
+  bus::Client client(daemon.client_options());
+  const v1::Scene scene = tiny_scene(6.0);
+  const std::uint64_t job_id = submit(client, scene);
+  const std::uint64_t slurm_id = wait_until_running_under_slurm(client, spool, job_id);
+  ASSERT_NE(slurm_id, 0u);
+  const auto checkpoint = spool / ("job-" + std::to_string(job_id)) / "checkpoint.bin";
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!std::filesystem::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  // Killed from outside the daemon: Slurm ends it CANCELLED, and nobody asked for that.
+  shell_output("scancel --signal=KILL " + std::to_string(slurm_id));
+  const v1::Job job = wait_for_job(client, job_id, is_final, 180s);
+  ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
+  EXPECT_NE(daemon.log().find("submitting again from its checkpoint"), std::string::npos);
+  expect_same_physics(client.get_result(job_id).summary(), scene);
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
+TEST(SlurmExecutor, ADaemonRestartedWhileJobsRunLosesNone) {
+  TempDir dir;
+  const auto spool = dir.path() / "spool";
+  std::vector<v1::Scene> scenes = {tiny_scene(3.0), tiny_scene(3.5)};
+  std::vector<std::uint64_t> ids;
+  {
+    Daemon daemon(dir.path(), slurm_args(spool));
+    daemon.start();
+    bus::Client client(daemon.client_options());
+    for (const auto& scene : scenes) ids.push_back(submit(client, scene));
+    for (const auto id : ids) ASSERT_NE(wait_until_running_under_slurm(client, spool, id), 0u);
+    EXPECT_EQ(daemon.terminate(), 0);
+  }
+  Daemon daemon(dir.path(), slurm_args(spool));
+  daemon.start();
+  bus::Client client(daemon.client_options());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const v1::Job job = wait_for_job(client, ids[i], is_final, 180s);
+    ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
+    expect_same_physics(client.get_result(ids[i]).summary(), scenes[i]);
+  }
+  EXPECT_NE(daemon.log().find("following Slurm job"), std::string::npos) << daemon.log();
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
+}  // namespace
+}  // namespace meniscus::testing
