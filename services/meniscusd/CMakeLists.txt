@@ -17,6 +17,13 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     twin_comparator.cpp
     twin_queries.cpp
     accuracy_models.cpp
+    job_finisher.cpp
+    job_messages.cpp
+    job_folder.cpp
+    worker_mode.cpp
+    child_process.cpp
+    slurm_commands.cpp
+    slurm_executor.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
          meniscus::experiment meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
          meniscus::twin_store)
