@@ -9,6 +9,8 @@
 #include <string>
 #include <tuple>
 
+#include "meniscus/common/constants.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/packing.hpp"
 #include "meniscus/dem/restitution.hpp"
@@ -43,9 +45,9 @@ dem::EngineParams benchmark_params(const BoxSpec& spec) {
   p.integration.threads = spec.threads;
   if (spec.effects.capillary) {
     const double d = 0.0005;
-    p.effects.capillary = dem::CapillaryParams{0.0206, 3 * 3.14159265358979 / 180,
-                                               2 * 0.03 * (3.14159265358979 * d * d * d / 6) / 6,
-                                               dem::CapillaryLaw::kMaugis};
+    // The lab's silicone oil at 3 degrees, liquid content 0.03 shared by 6 bridges per grain.
+    p.effects.capillary = dem::CapillaryParams{
+        0.0206, 3 * kPi / 180, formulas::bridge_volume(0.03, d, 6), dem::CapillaryLaw::kMaugis};
   }
   if (spec.effects.viscous_bridge) p.effects.viscous_bridge = dem::ViscousBridgeParams{0.05, 5e-7};
   if (spec.effects.rolling_resistance) p.effects.rolling_resistance = dem::RollingParams{0.05};

@@ -1,15 +1,15 @@
 #pragma once
 // The capillary (and viscous) bridge between two bonded grains that are apart (0 < h).
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/effect_set.hpp"
 #include "meniscus/dem/viscous_bridge.hpp"
 
 namespace meniscus::dem {
 
-
 struct CapillaryPairForce {
   bool intact = false;
-  double normal = 0;  // along n (from j to i); negative = attraction
+  double normal = 0;               // along n (from j to i); negative = attraction
   double viscous_coefficient = 0;  // c in F_v = -c v_n
 };
 
@@ -23,7 +23,7 @@ inline CapillaryPairForce capillary_pair_force(const Constants& k, double r_star
   CapillaryPairForce f;
   if (gap > k.rupture_distance) return f;
   f.intact = true;
-  const double f0 = k.surface_tension_cos * 4.0 * kPi * r_star;  // 2 pi (2 R*) Gamma cos(theta)
+  const double f0 = formulas::pair_capillary_force_max(k.surface_tension_cos, r_star);
   f.normal = -capillary::bridge_force(k.law, f0, r_star, k.bridge_volume, gap);
   if constexpr (E.viscous_bridge) {
     const double c =

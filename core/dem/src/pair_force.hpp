@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "capillary_pair.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/viscous_bridge.hpp"
 #include "pair_state.hpp"
@@ -127,7 +128,7 @@ template <EffectSet E, typename V>
     if constexpr (E.energy_audit) {
       // Forming a bridge releases its binding energy (the hysteresis of the rheology).
       if (!history.bonded) {
-        const double f0 = k.surface_tension_cos * 4.0 * kPi * r_star;
+        const double f0 = formulas::pair_capillary_force_max(k.surface_tension_cos, r_star);
         tally.dissipated_j -=
             capillary::bridge_energy(k.law, f0, r_star, k.bridge_volume, 0.0, k.rupture_distance) +
             f0 * gap;
@@ -143,7 +144,8 @@ template <EffectSet E, typename V>
   const double damping = k.two_zeta * std::sqrt(m_star * k_n);
   double f_normal = f_hertz - damping * v_n;
   if constexpr (E.energy_audit) tally.dissipated_j += damping * v_n * v_n * k.dt;
-  if constexpr (E.capillary) f_normal -= k.surface_tension_cos * 4.0 * kPi * r_star;  // -F0
+  if constexpr (E.capillary)
+    f_normal -= formulas::pair_capillary_force_max(k.surface_tension_cos, r_star);
 
   // Tangential: incremental Mindlin spring carried with the contact, Coulomb cap on F_H.
   const Vec3 v_contact = v_rel - (g.radius_i * w_i + g.radius_j * w_j).cross(n);

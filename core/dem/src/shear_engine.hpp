@@ -892,7 +892,8 @@ EnergyReport ShearEngine<E>::energy() const {
         e.elastic_tangential_j += h.tangential_force.squaredNorm() / (2 * h.tangential_stiffness);
       if constexpr (E.capillary) {
         if (h.bonded && gap <= constants_.rupture_distance) {
-          const double f0 = constants_.surface_tension_cos * 4.0 * kPi * r_star;
+          const double f0 =
+              formulas::pair_capillary_force_max(constants_.surface_tension_cos, r_star);
           e.capillary_j +=
               capillary::bridge_energy(constants_.law, f0, r_star, constants_.bridge_volume,
                                        std::max(gap, 0.0), constants_.rupture_distance) +

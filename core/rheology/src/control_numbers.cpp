@@ -4,6 +4,7 @@
 
 #include "argument_checks.hpp"
 #include "meniscus/common/constants.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
 
 namespace meniscus::rheology {
@@ -18,7 +19,8 @@ double inertial_number(double shear_rate_per_s, double grain_diameter_m, double 
   require_positive("grain_diameter_m", grain_diameter_m);
   require_positive("normal_stress_pa", normal_stress_pa);
   require_positive("grain_density_kg_m3", grain_density_kg_m3);
-  return shear_rate_per_s * grain_diameter_m / std::sqrt(normal_stress_pa / grain_density_kg_m3);
+  return formulas::inertial_number(shear_rate_per_s, grain_diameter_m, normal_stress_pa,
+                                   grain_density_kg_m3);
 }
 
 double shear_rate_from_inertial_number(double inertial_number, double grain_diameter_m,
@@ -27,7 +29,8 @@ double shear_rate_from_inertial_number(double inertial_number, double grain_diam
   require_positive("grain_diameter_m", grain_diameter_m);
   require_positive("normal_stress_pa", normal_stress_pa);
   require_positive("grain_density_kg_m3", grain_density_kg_m3);
-  return inertial_number * std::sqrt(normal_stress_pa / grain_density_kg_m3) / grain_diameter_m;
+  return formulas::shear_rate_from_inertial_number(inertial_number, grain_diameter_m,
+                                                   normal_stress_pa, grain_density_kg_m3);
 }
 
 double capillary_force_max(double grain_diameter_m, double surface_tension_n_m,
@@ -38,7 +41,7 @@ double capillary_force_max(double grain_diameter_m, double surface_tension_n_m,
   // A wetting liquid (theta < pi/2) is needed for an attractive bridge.
   if (contact_angle_rad < 0.0 || contact_angle_rad >= kPi / 2.0)
     throw InputError("contact_angle_rad", "must be in [0, pi/2) for an attractive bridge");
-  return kPi * grain_diameter_m * surface_tension_n_m * std::cos(contact_angle_rad);
+  return formulas::capillary_force_max(grain_diameter_m, surface_tension_n_m, contact_angle_rad);
 }
 
 double reduced_pressure(double normal_stress_pa, double grain_diameter_m,
@@ -46,7 +49,7 @@ double reduced_pressure(double normal_stress_pa, double grain_diameter_m,
   require_positive("normal_stress_pa", normal_stress_pa);
   require_positive("grain_diameter_m", grain_diameter_m);
   require_positive("capillary_force_max_n", capillary_force_max_n);
-  return normal_stress_pa * grain_diameter_m * grain_diameter_m / capillary_force_max_n;
+  return formulas::reduced_pressure(normal_stress_pa, grain_diameter_m, capillary_force_max_n);
 }
 
 double normal_stress_from_reduced_pressure(double reduced_pressure, double grain_diameter_m,
@@ -54,7 +57,8 @@ double normal_stress_from_reduced_pressure(double reduced_pressure, double grain
   require_positive("reduced_pressure", reduced_pressure);
   require_positive("grain_diameter_m", grain_diameter_m);
   require_positive("capillary_force_max_n", capillary_force_max_n);
-  return reduced_pressure * capillary_force_max_n / (grain_diameter_m * grain_diameter_m);
+  return formulas::normal_stress_from_reduced_pressure(reduced_pressure, grain_diameter_m,
+                                                       capillary_force_max_n);
 }
 
 double stiffness_level(double young_modulus_pa, double poisson_ratio, double normal_stress_pa) {
@@ -63,8 +67,7 @@ double stiffness_level(double young_modulus_pa, double poisson_ratio, double nor
   if (poisson_ratio <= -1.0 || poisson_ratio > 0.5)
     throw InputError("poisson_ratio", "must be in (-1, 0.5]");
   require_positive("normal_stress_pa", normal_stress_pa);
-  const double reduced_modulus_pa = young_modulus_pa / (1.0 - poisson_ratio * poisson_ratio);
-  return std::pow(reduced_modulus_pa / normal_stress_pa, 2.0 / 3.0);
+  return formulas::stiffness_level(young_modulus_pa, poisson_ratio, normal_stress_pa);
 }
 
 }  // namespace meniscus::rheology

@@ -12,6 +12,7 @@
 
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/packing.hpp"
@@ -420,10 +421,13 @@ RunResult Run::finish(const std::string& status) {
   const double d = plan_.engine.grains.diameter_m;
   const double sigma = plan_.constant_volume ? sigma_yy : plan_.normal_stress_pa;
   s.set_normal_stress_pa(sigma);
-  s.set_inertial_number(sigma > 0 ? plan_.shear_rate_per_s * d /
-                                        std::sqrt(sigma / plan_.engine.grains.density_kg_m3)
+  // A measured stress may be <= 0 (a cohesive packing in tension): the formulas are evaluated
+  // unchecked, I is then reported as 0 and P* keeps the sign of the stress.
+  s.set_inertial_number(sigma > 0 ? formulas::inertial_number(plan_.shear_rate_per_s, d, sigma,
+                                                              plan_.engine.grains.density_kg_m3)
                                   : 0);
-  if (plan_.capillary_force_n) s.set_reduced_pressure(sigma * d * d / *plan_.capillary_force_n);
+  if (plan_.capillary_force_n)
+    s.set_reduced_pressure(formulas::reduced_pressure(sigma, d, *plan_.capillary_force_n));
   if (quote_) {
     bool met = true;
     if (quote_->has_target_mu_eff_abs()) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "meniscus/common/constants.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/restitution.hpp"
@@ -115,8 +116,7 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
       check_range(c.liquid_content(), 0.0, 0.2, "effects.capillary.liquid_content", true);
       const double z_ref = c.has_bridges_per_grain() ? c.bridges_per_grain() : 6.0;
       check_range(z_ref, 1.0, 14.0, "effects.capillary.bridges_per_grain");
-      // Each bridge holds V = 2 epsilon (pi d^3 / 6) / z_ref (physics.md section 3).
-      cap.bridge_volume_m3 = 2.0 * c.liquid_content() * (kPi * d * d * d / 6.0) / z_ref;
+      cap.bridge_volume_m3 = formulas::bridge_volume(c.liquid_content(), d, z_ref);
     }
     const std::string law = c.has_law() ? c.law() : "maugis";
     if (law == "maugis") {
@@ -128,7 +128,8 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
                        "must be \"maugis\" or \"willett\" (got \"" + law + "\")");
     }
     e.effects.capillary = cap;
-    plan.capillary_force_n = kPi * d * cap.surface_tension_n_m * std::cos(cap.contact_angle_rad);
+    plan.capillary_force_n =
+        formulas::capillary_force_max(d, cap.surface_tension_n_m, cap.contact_angle_rad);
     plan.rupture_distance_m =
         dem::capillary::rupture_distance(cap.bridge_volume_m3, cap.contact_angle_rad);
     if (*plan.rupture_distance_m > 0.5 * d)
@@ -178,7 +179,8 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
   }
   if (s.has_reduced_pressure()) {
     check_positive(s.reduced_pressure(), "shear.reduced_pressure");
-    plan.normal_stress_pa = s.reduced_pressure() * *plan.capillary_force_n / (d * d);
+    plan.normal_stress_pa = formulas::normal_stress_from_reduced_pressure(s.reduced_pressure(), d,
+                                                                    *plan.capillary_force_n);
   } else if (s.has_normal_stress_pa()) {
     check_positive(s.normal_stress_pa(), "shear.normal_stress_pa");
     plan.normal_stress_pa = s.normal_stress_pa();
@@ -193,22 +195,25 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
   }
   if (plan.normal_stress_pa < 1e-6)
     throw InputError("shear.normal_stress_pa", "the normal stress is too small (< 1 uPa)");
-  const double pressure_speed = std::sqrt(plan.normal_stress_pa / rho);
-  plan.inertial_time_s = d / pressure_speed;
+  plan.inertial_time_s = d / std::sqrt(plan.normal_stress_pa / rho);
   if (s.has_inertial_number()) {
     check_range(s.inertial_number(), 1e-6, 1.0, "shear.inertial_number");
     plan.inertial_number = s.inertial_number();
-    plan.shear_rate_per_s = plan.inertial_number * pressure_speed / d;
+    plan.shear_rate_per_s = formulas::shear_rate_from_inertial_number(
+        plan.inertial_number, d, plan.normal_stress_pa, rho);
   } else {
     check_positive(s.shear_rate_per_s(), "shear.shear_rate_per_s");
     plan.shear_rate_per_s = s.shear_rate_per_s();
-    plan.inertial_number = plan.shear_rate_per_s * d / pressure_speed;
+    plan.inertial_number =
+        formulas::inertial_number(plan.shear_rate_per_s, d, plan.normal_stress_pa, rho);
     if (plan.inertial_number > 1.0 || plan.inertial_number < 1e-6)
       throw InputError("shear.shear_rate_per_s",
                        "gives an inertial number of " + number(plan.inertial_number) +
                            ", outside [1e-6, 1]");
   }
-  if (wet) plan.reduced_pressure = plan.normal_stress_pa * d * d / *plan.capillary_force_n;
+  if (wet)
+    plan.reduced_pressure =
+        formulas::reduced_pressure(plan.normal_stress_pa, d, *plan.capillary_force_n);
   e.shear.mode = plan.constant_volume ? dem::CellMode::kVolume : dem::CellMode::kPressure;
   e.shear.shear_rate_per_s = plan.shear_rate_per_s;
   e.shear.normal_stress_pa = plan.normal_stress_pa;
@@ -217,11 +222,11 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
   // Stiffness: kappa = (E_tilde / sigma_n)^(2/3); stiffness_level lowers E to reach it.
   if (mat.has_stiffness_level()) {
     check_range(mat.stiffness_level(), 10.0, 1e9, "material.stiffness_level");
-    const double e_tilde = plan.normal_stress_pa * std::pow(mat.stiffness_level(), 1.5);
-    young = e_tilde * (1.0 - nu * nu);
+    young = formulas::young_modulus_from_stiffness_level(mat.stiffness_level(), nu,
+                                                         plan.normal_stress_pa);
   }
   e.contact.young_modulus_pa = young;
-  plan.kappa = std::pow(young / (1.0 - nu * nu) / plan.normal_stress_pa, 2.0 / 3.0);
+  plan.kappa = formulas::stiffness_level(young, nu, plan.normal_stress_pa);
 
   // Time step: dt = f sqrt(m_min / k_ref), k_ref the Hertz stiffness carrying F_ref.
   const v1::Run& run = scene.run();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem_test_support.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
@@ -90,13 +91,8 @@ struct WetPair {
   }
 };
 
-TEST(Capillary, ContactForceAndRuptureDistanceMatchTheirFormulas) {
-  const double r = 0.5 * kDiameter;
-  // F0 = pi d Gamma cos(theta) for equal grains (physics.md section 1).
-  EXPECT_NEAR(capillary::contact_force(kGamma, kTheta, r / 2),
-              kPi * kDiameter * kGamma * std::cos(kTheta), 1e-12 * f0_formula(r, r));
-  EXPECT_NEAR(capillary::contact_force(kGamma, kTheta, 0.12e-3), f0_formula(0.3e-3, 0.2e-3),
-              1e-12 * f0_formula(0.3e-3, 0.2e-3));
+// F0 of a pair is meniscus::formulas' (tests/unit/rheology/control_numbers_test.cpp).
+TEST(Capillary, RuptureDistanceMatchesItsFormula) {
   // D0 = (1 + theta/2) V^(1/3) (Lian et al. 1993).
   EXPECT_NEAR(capillary::rupture_distance(kVolume, kTheta), d0_formula(), 1e-12 * d0_formula());
 }
@@ -105,7 +101,7 @@ TEST(Capillary, ForceLawsMatchTheirFormulasAtTwentyGaps) {
   // Equal and unequal grains (the law uses R = 2 R*).
   for (auto [a, b] : {std::pair{0.25e-3, 0.25e-3}, std::pair{0.3e-3, 0.2e-3}}) {
     const double r_star = a * b / (a + b);
-    const double f0 = capillary::contact_force(kGamma, kTheta, r_star);
+    const double f0 = formulas::pair_capillary_force_max(kGamma * std::cos(kTheta), r_star);
     for (double h : twenty_gaps()) {
       const double maugis = maugis_formula(a, b, h), willett = willett_formula(a, b, h);
       EXPECT_NEAR(capillary::maugis_force(f0, r_star, kVolume, h), maugis, 1e-12 * maugis)

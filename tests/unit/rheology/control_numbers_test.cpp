@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "meniscus/common/constants.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/rheology/control_numbers.hpp"
 
@@ -20,6 +21,23 @@ TEST(ControlNumbers, CapillaryForceMaxIsPiDGammaCosTheta) {
   // cos(pi/3) = 1/2.
   EXPECT_NEAR(capillary_force_max(kGrainDiameter_m, kSiliconeOilTension_n_m, kPi / 3),
               0.5 * 3.2358404331974875e-5, 1e-12 * 3.24e-5);
+}
+
+TEST(ControlNumbers, PairCapillaryForceMaxIsTwoPiRGammaCosTheta) {
+  // F0 = 2 pi R Gamma cos(theta), R = 2 R*, for grains of radii a and b (physics.md section 3).
+  const double theta = 3.0 * kPi / 180.0;
+  auto f0_formula = [&](double a, double b) {
+    const double radius = 2 * a * b / (a + b);
+    return 2 * kPi * radius * kSiliconeOilTension_n_m * std::cos(theta);
+  };
+  const double gamma_cos = kSiliconeOilTension_n_m * std::cos(theta);
+  // Equal grains: the control number pi d Gamma cos(theta).
+  const double r = 0.5 * kGrainDiameter_m;
+  EXPECT_NEAR(formulas::pair_capillary_force_max(gamma_cos, r / 2),
+              capillary_force_max(kGrainDiameter_m, kSiliconeOilTension_n_m, theta),
+              1e-12 * f0_formula(r, r));
+  EXPECT_NEAR(formulas::pair_capillary_force_max(gamma_cos, 0.12e-3), f0_formula(0.3e-3, 0.2e-3),
+              1e-12 * f0_formula(0.3e-3, 0.2e-3));
 }
 
 TEST(ControlNumbers, ReducedPressureIsOneAt129Pa) {
@@ -56,6 +74,22 @@ TEST(ControlNumbers, StiffnessLevelOfPolystyreneNearOneHundredThousand) {
   // E = 3.4 GPa, nu = 0.34, sigma_n = 100 Pa: (3.4e9 / (1 - 0.1156) / 100)^(2/3) = 1.139e5,
   // physics.md: "real polystyrene beads at ~100 Pa: kappa ~ 1e5".
   EXPECT_NEAR(stiffness_level(3.4e9, 0.34, 100.0), 113907.7977414186, 1e-10 * 1.14e5);
+}
+
+TEST(ControlNumbers, YoungModulusFromStiffnessLevelInvertsIt) {
+  // sigma_n kappa^(3/2) (1 - nu^2) = 100 Pa 1e6 (1 - 0.1225) = 8.775e7 Pa.
+  EXPECT_NEAR(formulas::young_modulus_from_stiffness_level(1e4, 0.35, 100.0), 8.775e7,
+              1e-12 * 8.775e7);
+  for (double kappa : {10.0, 1e4, 1.14e5})
+    EXPECT_NEAR(stiffness_level(formulas::young_modulus_from_stiffness_level(kappa, 0.35, 129.4),
+                                0.35, 129.4),
+                kappa, 1e-12 * kappa);
+}
+
+TEST(ControlNumbers, BridgeVolumeSharesAGrainsLiquidAmongItsBridges) {
+  // physics.md section 3: V = 2 epsilon (pi d^3 / 6) / z; eps = 0.03, z = 6, d = 0.5 mm.
+  EXPECT_NEAR(formulas::bridge_volume(0.03, kGrainDiameter_m, 6.0), 6.544984694978737e-13,
+              1e-12 * 6.54e-13);
 }
 
 TEST(ControlNumbers, RejectsNonPhysicalArguments) {

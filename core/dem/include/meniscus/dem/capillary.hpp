@@ -1,7 +1,8 @@
 #pragma once
 // Capillary bridge in the pendular regime (physics.md section 3).
-// F0 = 2 pi R Gamma cos(theta) with R = 2 R* (= pi d Gamma cos(theta) for equal grains);
-// rupture distance D0 = (1 + theta/2) V^(1/3) (Lian, Thornton & Adams 1993, theta in radians).
+// F0 = 2 pi R Gamma cos(theta) with R = 2 R* (formulas::pair_capillary_force_max, the one
+// definition shared with core/rheology); rupture distance D0 = (1 + theta/2) V^(1/3) (Lian,
+// Thornton & Adams 1993, theta in radians).
 // Force-distance laws for a gap 0 < h <= D0, attractive, magnitude returned (>= 0):
 //  Maugis / Rabinovich (constant volume): F0 (1 - 1 / sqrt(1 + 2 V / (pi R h^2)))
 //  Willett et al. 2000 (approximate): F0 / (1 + 1.05 s + 2.5 s^2), s = h sqrt(R / V)
@@ -9,17 +10,13 @@
 #include <cmath>
 
 #include "meniscus/common/constants.hpp"
+#include "meniscus/common/control_formulas.hpp"
 #include "meniscus/dem/params.hpp"
 
 namespace meniscus::dem::capillary {
 
 inline double rupture_distance(double volume_m3, double contact_angle_rad) {
   return (1.0 + 0.5 * contact_angle_rad) * std::cbrt(volume_m3);
-}
-
-// Maximum (contact) force of a bridge between grains with effective radius R* (R = 2 R*).
-inline double contact_force(double surface_tension, double contact_angle_rad, double r_star) {
-  return 2.0 * kPi * (2.0 * r_star) * surface_tension * std::cos(contact_angle_rad);
 }
 
 inline double maugis_force(double f0, double r_star, double volume_m3, double gap_m) {

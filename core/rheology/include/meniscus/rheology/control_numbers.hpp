@@ -1,7 +1,9 @@
 #pragma once
 // Dimensionless control numbers of a sheared wet granular material (physics.md section 1) and
 // their inverses, so that a state given as (I, P*) can be turned into (gamma_dot, sigma_n) and
-// back. Every argument is checked (positive where the physics needs it) with InputError.
+// back. Every argument is checked (positive where the physics needs it) with InputError, then
+// the formula of meniscus/common/control_formulas.hpp is evaluated: the entry points for values
+// nobody has validated yet (lab files, rheometer readings).
 
 namespace meniscus::rheology {
 
