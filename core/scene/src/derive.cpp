@@ -21,7 +21,7 @@ std::string number(double v) {
   return s.str();
 }
 
-// A required, finite number within (lo, hi) or [lo, hi).
+// A required, finite number.
 double require(bool present, double value, const char* field, const char* what) {
   if (!present) throw InputError(field, std::string("is required (") + what + ")");
   if (!std::isfinite(value)) throw InputError(field, "must be a finite number");
@@ -29,6 +29,11 @@ double require(bool present, double value, const char* field, const char* what) 
 }
 void check_positive(double v, const char* field) {
   if (!(v > 0)) throw InputError(field, "must be > 0 (got " + number(v) + ")");
+}
+// A required number > 0.
+double require_positive(bool present, double value, const char* field, const char* what) {
+  check_positive(require(present, value, field, what), field);
+  return value;
 }
 void check_range(double v, double lo, double hi, const char* field, bool lo_open = false) {
   if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo))
@@ -41,123 +46,138 @@ void plan_grains(const v1::Grains& g, dem::GrainParams& out) {
       require(g.has_count(), g.count(), "grains.count", "number of grains"));
   if (out.count < 50 || out.count > 5'000'000)
     throw InputError("grains.count", "must be in [50, 5000000] (got " + number(out.count) + ")");
-  out.diameter_m = require(g.has_diameter_m(), g.diameter_m(), "grains.diameter_m", "metres");
-  check_positive(out.diameter_m, "grains.diameter_m");
+  out.diameter_m =
+      require_positive(g.has_diameter_m(), g.diameter_m(), "grains.diameter_m", "metres");
   out.polydispersity = g.has_polydispersity() ? g.polydispersity() : 0.0;
   check_range(out.polydispersity, 0.0, 0.5, "grains.polydispersity");
   out.density_kg_m3 =
-      require(g.has_density_kg_m3(), g.density_kg_m3(), "grains.density_kg_m3", "kg/m^3");
-  check_positive(out.density_kg_m3, "grains.density_kg_m3");
+      require_positive(g.has_density_kg_m3(), g.density_kg_m3(), "grains.density_kg_m3", "kg/m^3");
 }
 
-}  // namespace
-
-RunPlan plan_run(const v1::Scene& scene, int threads) {
-  RunPlan plan;
-  plan.name = scene.name();
-  dem::EngineParams& e = plan.engine;
-  if (!scene.has_grains()) throw InputError("grains", "is required");
-  if (!scene.has_material()) throw InputError("material", "is required");
-  if (!scene.has_shear()) throw InputError("shear", "is required");
-  if (!scene.has_run()) throw InputError("run", "is required");
-  if (scene.has_accuracy())
-    throw InputError("accuracy", "accuracy-targeted scenes are not supported yet; give "
-                                 "grains.count, run.strain and run.timestep_fraction instead");
-  plan_grains(scene.grains(), e.grains);
-  const double d = e.grains.diameter_m;
-  const double rho = e.grains.density_kg_m3;
-
-  // Material.
-  const v1::Material& mat = scene.material();
-  double young = require(mat.has_young_modulus_pa(), mat.young_modulus_pa(),
-                         "material.young_modulus_pa", "Pa");
-  check_positive(young, "material.young_modulus_pa");
-  const double nu =
+// The contact law; the Young modulus may still be replaced by a stiffness level (plan_stiffness).
+void plan_material(const v1::Material& mat, dem::ContactParams& out) {
+  out.young_modulus_pa = require_positive(mat.has_young_modulus_pa(), mat.young_modulus_pa(),
+                                          "material.young_modulus_pa", "Pa");
+  out.poisson_ratio =
       require(mat.has_poisson_ratio(), mat.poisson_ratio(), "material.poisson_ratio", "-");
-  check_range(nu, 0.0, 0.49, "material.poisson_ratio");
-  e.contact.poisson_ratio = nu;
-  e.contact.friction = require(mat.has_friction(), mat.friction(), "material.friction", "-");
-  check_range(e.contact.friction, 0.0, 10.0, "material.friction");
+  check_range(out.poisson_ratio, 0.0, 0.49, "material.poisson_ratio");
+  out.friction = require(mat.has_friction(), mat.friction(), "material.friction", "-");
+  check_range(out.friction, 0.0, 10.0, "material.friction");
   if (mat.has_restitution() == mat.has_damping_ratio())
     throw InputError("material.restitution",
                      "give either restitution or damping_ratio (exactly one)");
   if (mat.has_restitution()) {
     check_range(mat.restitution(), 0.001, 1.0, "material.restitution");
-    e.contact.damping_ratio = dem::hertz_damping_ratio(mat.restitution());
+    out.damping_ratio = dem::hertz_damping_ratio(mat.restitution());
   } else {
     check_range(mat.damping_ratio(), 0.0, 5.0, "material.damping_ratio");
-    e.contact.damping_ratio = mat.damping_ratio();
+    out.damping_ratio = mat.damping_ratio();
   }
+}
 
-  // Effects.
-  const v1::Effects& fx = scene.effects();
+// The bridge, and the plan's F0 and D0 for the mean diameter d.
+void plan_capillary(const v1::Capillary& c, double d, RunPlan& plan) {
+  dem::CapillaryParams cap;
+  cap.surface_tension_n_m = require_positive(c.has_surface_tension_n_m(), c.surface_tension_n_m(),
+                                             "effects.capillary.surface_tension_n_m", "N/m");
+  const double angle_deg = c.has_contact_angle_deg() ? c.contact_angle_deg() : 0.0;
+  check_range(angle_deg, 0.0, 89.0, "effects.capillary.contact_angle_deg");
+  cap.contact_angle_rad = angle_deg * kPi / 180.0;
+  if (c.has_liquid_content() == c.has_bridge_volume_m3())
+    throw InputError("effects.capillary.liquid_content",
+                     "give either liquid_content or bridge_volume_m3 (exactly one)");
+  if (c.has_bridge_volume_m3()) {
+    check_positive(c.bridge_volume_m3(), "effects.capillary.bridge_volume_m3");
+    cap.bridge_volume_m3 = c.bridge_volume_m3();
+  } else {
+    check_range(c.liquid_content(), 0.0, 0.2, "effects.capillary.liquid_content", true);
+    const double z_ref = c.has_bridges_per_grain() ? c.bridges_per_grain() : 6.0;
+    check_range(z_ref, 1.0, 14.0, "effects.capillary.bridges_per_grain");
+    cap.bridge_volume_m3 = formulas::bridge_volume(c.liquid_content(), d, z_ref);
+  }
+  const std::string law = c.has_law() ? c.law() : "maugis";
+  if (law == "maugis") {
+    cap.law = dem::CapillaryLaw::kMaugis;
+  } else if (law == "willett") {
+    cap.law = dem::CapillaryLaw::kWillett;
+  } else {
+    throw InputError("effects.capillary.law",
+                     "must be \"maugis\" or \"willett\" (got \"" + law + "\")");
+  }
+  plan.engine.effects.capillary = cap;
+  plan.capillary_force_n =
+      formulas::capillary_force_max(d, cap.surface_tension_n_m, cap.contact_angle_rad);
+  plan.rupture_distance_m =
+      dem::capillary::rupture_distance(cap.bridge_volume_m3, cap.contact_angle_rad);
+  if (*plan.rupture_distance_m > 0.5 * d)
+    throw InputError("effects.capillary",
+                     "the rupture distance exceeds d/2: the bridge volume "
+                     "is beyond the pendular regime");
+}
+
+dem::ViscousBridgeParams plan_viscous_bridge(const v1::ViscousBridge& v, double d) {
+  dem::ViscousBridgeParams visc;
+  visc.viscosity_pa_s = require_positive(v.has_viscosity_pa_s(), v.viscosity_pa_s(),
+                                         "effects.viscous_bridge.viscosity_pa_s", "Pa s");
+  const double h_min = v.has_min_gap_over_d() ? v.min_gap_over_d() : 1e-3;
+  check_range(h_min, 1e-6, 0.1, "effects.viscous_bridge.min_gap_over_d");
+  visc.min_gap_m = h_min * d;
+  return visc;
+}
+
+dem::RollingParams plan_rolling_resistance(const v1::RollingResistance& r) {
+  dem::RollingParams roll;
+  roll.coefficient =
+      require(r.has_coefficient(), r.coefficient(), "effects.rolling_resistance.coefficient", "-");
+  check_range(roll.coefficient, 0.0, 1.0, "effects.rolling_resistance.coefficient");
+  return roll;
+}
+
+void plan_effects(const v1::Effects& fx, RunPlan& plan) {
+  const double d = plan.engine.grains.diameter_m;
   if (fx.has_gravity())
-    throw InputError("effects.gravity", "a homogeneous periodic shear cell cannot carry gravity "
-                                        "(it is for scenes with walls)");
+    throw InputError("effects.gravity",
+                     "a homogeneous periodic shear cell cannot carry gravity "
+                     "(it is for scenes with walls)");
   if (fx.has_viscous_bridge() && !fx.has_capillary())
-    throw InputError("effects.viscous_bridge", "requires the capillary effect (add effects."
-                                               "capillary)");
-  if (fx.has_capillary()) {
-    const v1::Capillary& c = fx.capillary();
-    dem::CapillaryParams cap;
-    cap.surface_tension_n_m = require(c.has_surface_tension_n_m(), c.surface_tension_n_m(),
-                                      "effects.capillary.surface_tension_n_m", "N/m");
-    check_positive(cap.surface_tension_n_m, "effects.capillary.surface_tension_n_m");
-    const double angle_deg = c.has_contact_angle_deg() ? c.contact_angle_deg() : 0.0;
-    check_range(angle_deg, 0.0, 89.0, "effects.capillary.contact_angle_deg");
-    cap.contact_angle_rad = angle_deg * kPi / 180.0;
-    if (c.has_liquid_content() == c.has_bridge_volume_m3())
-      throw InputError("effects.capillary.liquid_content",
-                       "give either liquid_content or bridge_volume_m3 (exactly one)");
-    if (c.has_bridge_volume_m3()) {
-      check_positive(c.bridge_volume_m3(), "effects.capillary.bridge_volume_m3");
-      cap.bridge_volume_m3 = c.bridge_volume_m3();
-    } else {
-      check_range(c.liquid_content(), 0.0, 0.2, "effects.capillary.liquid_content", true);
-      const double z_ref = c.has_bridges_per_grain() ? c.bridges_per_grain() : 6.0;
-      check_range(z_ref, 1.0, 14.0, "effects.capillary.bridges_per_grain");
-      cap.bridge_volume_m3 = formulas::bridge_volume(c.liquid_content(), d, z_ref);
-    }
-    const std::string law = c.has_law() ? c.law() : "maugis";
-    if (law == "maugis") {
-      cap.law = dem::CapillaryLaw::kMaugis;
-    } else if (law == "willett") {
-      cap.law = dem::CapillaryLaw::kWillett;
-    } else {
-      throw InputError("effects.capillary.law",
-                       "must be \"maugis\" or \"willett\" (got \"" + law + "\")");
-    }
-    e.effects.capillary = cap;
-    plan.capillary_force_n =
-        formulas::capillary_force_max(d, cap.surface_tension_n_m, cap.contact_angle_rad);
-    plan.rupture_distance_m =
-        dem::capillary::rupture_distance(cap.bridge_volume_m3, cap.contact_angle_rad);
-    if (*plan.rupture_distance_m > 0.5 * d)
-      throw InputError("effects.capillary", "the rupture distance exceeds d/2: the bridge volume "
-                                            "is beyond the pendular regime");
-  }
-  if (fx.has_viscous_bridge()) {
-    const v1::ViscousBridge& v = fx.viscous_bridge();
-    dem::ViscousBridgeParams visc;
-    visc.viscosity_pa_s = require(v.has_viscosity_pa_s(), v.viscosity_pa_s(),
-                                  "effects.viscous_bridge.viscosity_pa_s", "Pa s");
-    check_positive(visc.viscosity_pa_s, "effects.viscous_bridge.viscosity_pa_s");
-    const double h_min = v.has_min_gap_over_d() ? v.min_gap_over_d() : 1e-3;
-    check_range(h_min, 1e-6, 0.1, "effects.viscous_bridge.min_gap_over_d");
-    visc.min_gap_m = h_min * d;
-    e.effects.viscous_bridge = visc;
-  }
-  if (fx.has_rolling_resistance()) {
-    const auto& r = fx.rolling_resistance();
-    dem::RollingParams roll;
-    roll.coefficient = require(r.has_coefficient(), r.coefficient(),
-                               "effects.rolling_resistance.coefficient", "-");
-    check_range(roll.coefficient, 0.0, 1.0, "effects.rolling_resistance.coefficient");
-    e.effects.rolling_resistance = roll;
-  }
+    throw InputError("effects.viscous_bridge",
+                     "requires the capillary effect (add effects."
+                     "capillary)");
+  if (fx.has_capillary()) plan_capillary(fx.capillary(), d, plan);
+  if (fx.has_viscous_bridge())
+    plan.engine.effects.viscous_bridge = plan_viscous_bridge(fx.viscous_bridge(), d);
+  if (fx.has_rolling_resistance())
+    plan.engine.effects.rolling_resistance = plan_rolling_resistance(fx.rolling_resistance());
+}
 
-  // The state: (I or shear rate) x (sigma_n or P*), or shear rate + solid fraction.
-  const v1::Shear& s = scene.shear();
+// The imposed normal stress: given, from P*, or (constant volume) only a scale.
+double planned_normal_stress(const v1::Shear& s, const RunPlan& plan) {
+  const double d = plan.engine.grains.diameter_m;
+  const bool wet = plan.capillary_force_n.has_value();
+  if (s.has_reduced_pressure()) {
+    check_positive(s.reduced_pressure(), "shear.reduced_pressure");
+    return formulas::normal_stress_from_reduced_pressure(s.reduced_pressure(), d,
+                                                         *plan.capillary_force_n);
+  }
+  if (s.has_normal_stress_pa()) {
+    check_positive(s.normal_stress_pa(), "shear.normal_stress_pa");
+    return s.normal_stress_pa();
+  }
+  if (plan.constant_volume) {
+    // Only a scale for the time step and preparation: Bagnold's estimate at I = 0.1.
+    const double rate = s.shear_rate_per_s();
+    return plan.engine.grains.density_kg_m3 * std::pow(rate * d / 0.1, 2);
+  }
+  throw InputError("shear.normal_stress_pa",
+                   wet ? "give normal_stress_pa or reduced_pressure"
+                       : "is required for a dry scene (the imposed normal stress, Pa)");
+}
+
+// The state: (I or shear rate) x (sigma_n or P*), or shear rate + solid fraction; all four
+// numbers of the state are then known (physics.md section 1).
+void plan_state(const v1::Shear& s, RunPlan& plan) {
+  const double d = plan.engine.grains.diameter_m;
+  const double rho = plan.engine.grains.density_kg_m3;
   const bool wet = plan.capillary_force_n.has_value();
   if (s.has_inertial_number() && s.has_shear_rate_per_s())
     throw InputError("shear.inertial_number",
@@ -177,61 +197,53 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
       throw InputError("shear.solid_fraction", "constant volume runs give shear_rate_per_s");
     check_range(s.solid_fraction(), 0.3, 0.74, "shear.solid_fraction");
   }
-  if (s.has_reduced_pressure()) {
-    check_positive(s.reduced_pressure(), "shear.reduced_pressure");
-    plan.normal_stress_pa = formulas::normal_stress_from_reduced_pressure(s.reduced_pressure(), d,
-                                                                    *plan.capillary_force_n);
-  } else if (s.has_normal_stress_pa()) {
-    check_positive(s.normal_stress_pa(), "shear.normal_stress_pa");
-    plan.normal_stress_pa = s.normal_stress_pa();
-  } else if (plan.constant_volume) {
-    // Only a scale for the time step and preparation: Bagnold's estimate at I = 0.1.
-    const double rate = s.shear_rate_per_s();
-    plan.normal_stress_pa = rho * std::pow(rate * d / 0.1, 2);
-  } else {
-    throw InputError("shear.normal_stress_pa",
-                     wet ? "give normal_stress_pa or reduced_pressure"
-                         : "is required for a dry scene (the imposed normal stress, Pa)");
-  }
+  plan.normal_stress_pa = planned_normal_stress(s, plan);
   if (plan.normal_stress_pa < 1e-6)
     throw InputError("shear.normal_stress_pa", "the normal stress is too small (< 1 uPa)");
   plan.inertial_time_s = d / std::sqrt(plan.normal_stress_pa / rho);
   if (s.has_inertial_number()) {
     check_range(s.inertial_number(), 1e-6, 1.0, "shear.inertial_number");
     plan.inertial_number = s.inertial_number();
-    plan.shear_rate_per_s = formulas::shear_rate_from_inertial_number(
-        plan.inertial_number, d, plan.normal_stress_pa, rho);
+    plan.shear_rate_per_s = formulas::shear_rate_from_inertial_number(plan.inertial_number, d,
+                                                                      plan.normal_stress_pa, rho);
   } else {
     check_positive(s.shear_rate_per_s(), "shear.shear_rate_per_s");
     plan.shear_rate_per_s = s.shear_rate_per_s();
     plan.inertial_number =
         formulas::inertial_number(plan.shear_rate_per_s, d, plan.normal_stress_pa, rho);
     if (plan.inertial_number > 1.0 || plan.inertial_number < 1e-6)
-      throw InputError("shear.shear_rate_per_s",
-                       "gives an inertial number of " + number(plan.inertial_number) +
-                           ", outside [1e-6, 1]");
+      throw InputError(
+          "shear.shear_rate_per_s",
+          "gives an inertial number of " + number(plan.inertial_number) + ", outside [1e-6, 1]");
   }
   if (wet)
     plan.reduced_pressure =
         formulas::reduced_pressure(plan.normal_stress_pa, d, *plan.capillary_force_n);
-  e.shear.mode = plan.constant_volume ? dem::CellMode::kVolume : dem::CellMode::kPressure;
-  e.shear.shear_rate_per_s = plan.shear_rate_per_s;
-  e.shear.normal_stress_pa = plan.normal_stress_pa;
-  e.shear.solid_fraction = plan.constant_volume ? s.solid_fraction() : 0.0;
+  dem::ShearParams& shear = plan.engine.shear;
+  shear.mode = plan.constant_volume ? dem::CellMode::kVolume : dem::CellMode::kPressure;
+  shear.shear_rate_per_s = plan.shear_rate_per_s;
+  shear.normal_stress_pa = plan.normal_stress_pa;
+  shear.solid_fraction = plan.constant_volume ? s.solid_fraction() : 0.0;
+}
 
-  // Stiffness: kappa = (E_tilde / sigma_n)^(2/3); stiffness_level lowers E to reach it.
+// kappa, or the Young modulus that a given stiffness level asks for at the imposed stress.
+void plan_stiffness(const v1::Material& mat, RunPlan& plan) {
+  dem::ContactParams& contact = plan.engine.contact;
   if (mat.has_stiffness_level()) {
     check_range(mat.stiffness_level(), 10.0, 1e9, "material.stiffness_level");
-    young = formulas::young_modulus_from_stiffness_level(mat.stiffness_level(), nu,
-                                                         plan.normal_stress_pa);
+    contact.young_modulus_pa = formulas::young_modulus_from_stiffness_level(
+        mat.stiffness_level(), contact.poisson_ratio, plan.normal_stress_pa);
   }
-  e.contact.young_modulus_pa = young;
-  plan.kappa = formulas::stiffness_level(young, nu, plan.normal_stress_pa);
+  plan.kappa = formulas::stiffness_level(contact.young_modulus_pa, contact.poisson_ratio,
+                                         plan.normal_stress_pa);
+}
 
-  // Time step: dt = f sqrt(m_min / k_ref), k_ref the Hertz stiffness carrying F_ref.
-  const v1::Run& run = scene.run();
+// dt = f sqrt(m_min / k_ref), k_ref the Hertz stiffness carrying F_ref.
+void plan_timestep(const v1::Run& run, RunPlan& plan) {
+  const dem::EngineParams& e = plan.engine;
+  const double d = e.grains.diameter_m;
   const double d_min = d * (1.0 - std::sqrt(3.0) * e.grains.polydispersity);
-  const double m_min = rho * kPi * d_min * d_min * d_min / 6.0;
+  const double m_min = e.grains.density_kg_m3 * kPi * d_min * d_min * d_min / 6.0;
   const double f_ref = plan.normal_stress_pa * d * d + plan.capillary_force_n.value_or(0.0);
   const double e_star = e.contact.effective_modulus();
   const double r_star = d / 4.0;
@@ -245,9 +257,10 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
     plan.timestep_s = run.timestep_s();
     plan.timestep_fraction = plan.timestep_s / time_unit;
     if (plan.timestep_fraction > kMaxTimestepFraction)
-      throw InputError("run.timestep_s", "is above the stability bound: the largest allowed step "
-                                         "for this scene is " +
-                                             number(kMaxTimestepFraction * time_unit) + " s");
+      throw InputError("run.timestep_s",
+                       "is above the stability bound: the largest allowed step "
+                       "for this scene is " +
+                           number(kMaxTimestepFraction * time_unit) + " s");
   } else {
     plan.timestep_fraction = run.has_timestep_fraction() ? run.timestep_fraction() : 0.05;
     if (!(plan.timestep_fraction > 0) || !std::isfinite(plan.timestep_fraction))
@@ -259,33 +272,61 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
                            number(plan.timestep_fraction) + ")");
     plan.timestep_s = plan.timestep_fraction * time_unit;
   }
-  e.integration.timestep_s = plan.timestep_s;
+  plan.engine.integration.timestep_s = plan.timestep_s;
+}
+
+// How far to shear, how often to sample and checkpoint, the neighbour skin and the seed.
+void plan_run_length(const v1::Run& run, int threads, RunPlan& plan) {
+  dem::IntegrationParams& integration = plan.engine.integration;
   const double skin = run.has_skin_over_d() ? run.skin_over_d() : 0.1;
   check_range(skin, 0.01, 1.0, "run.skin_over_d");
-  e.integration.skin_m = skin * d;
-  e.integration.threads = threads;
+  integration.skin_m = skin * plan.engine.grains.diameter_m;
+  integration.threads = threads;
 
   plan.strain = require(run.has_strain(), run.strain(), "run.strain", "total shear strain");
   check_range(plan.strain, 0.0, 1e4, "run.strain", true);
-  plan.sample_every_strain = run.has_sample_every_strain() ? run.sample_every_strain()
-                                                           : std::min(0.01, plan.strain / 10);
+  plan.sample_every_strain =
+      run.has_sample_every_strain() ? run.sample_every_strain() : std::min(0.01, plan.strain / 10);
   check_range(plan.sample_every_strain, 1e-9, plan.strain, "run.sample_every_strain", true);
   plan.checkpoint_every_strain =
       run.has_checkpoint_every_strain() ? run.checkpoint_every_strain() : 0.0;
   check_range(plan.checkpoint_every_strain, 0.0, 1e4, "run.checkpoint_every_strain");
   plan.seed = run.has_seed() ? run.seed() : 1;
+}
 
-  // Preparation.
-  const v1::Preparation& prep = scene.preparation();
-  e.preparation.initial_solid_fraction =
+void plan_preparation(const v1::Preparation& prep, RunPlan& plan) {
+  dem::PreparationParams& out = plan.engine.preparation;
+  out.initial_solid_fraction =
       prep.has_initial_solid_fraction() ? prep.initial_solid_fraction() : 0.3;
-  check_range(e.preparation.initial_solid_fraction, 0.05, 0.85,
-              "preparation.initial_solid_fraction");
+  check_range(out.initial_solid_fraction, 0.05, 0.85, "preparation.initial_solid_fraction");
   const double max_prep = prep.has_max_time_over_inertial() ? prep.max_time_over_inertial() : 400;
   check_range(max_prep, 1.0, 1e5, "preparation.max_time_over_inertial");
   plan.preparation_max_time_s = max_prep * plan.inertial_time_s;
-  e.preparation.max_time_s = plan.preparation_max_time_s;
-  e.preparation.seed = plan.seed;
+  out.max_time_s = plan.preparation_max_time_s;
+  out.seed = plan.seed;
+}
+
+}  // namespace
+
+RunPlan plan_run(const v1::Scene& scene, int threads) {
+  RunPlan plan;
+  plan.name = scene.name();
+  if (!scene.has_grains()) throw InputError("grains", "is required");
+  if (!scene.has_material()) throw InputError("material", "is required");
+  if (!scene.has_shear()) throw InputError("shear", "is required");
+  if (!scene.has_run()) throw InputError("run", "is required");
+  if (scene.has_accuracy())
+    throw InputError("accuracy",
+                     "accuracy-targeted scenes are not supported yet; give "
+                     "grains.count, run.strain and run.timestep_fraction instead");
+  plan_grains(scene.grains(), plan.engine.grains);
+  plan_material(scene.material(), plan.engine.contact);
+  plan_effects(scene.effects(), plan);
+  plan_state(scene.shear(), plan);
+  plan_stiffness(scene.material(), plan);
+  plan_timestep(scene.run(), plan);
+  plan_run_length(scene.run(), threads, plan);
+  plan_preparation(scene.preparation(), plan);
   return plan;
 }
 
