@@ -307,7 +307,13 @@ class Run {
     return finish("suspended");
   }
 
+  // The summary: the run's description, then the averages over the steady window and the
+  // state they belong to.
   RunResult finish(const std::string& status);
+  void describe(v1::Summary& s) const;
+  double summarize_steady_flow(v1::Summary& s) const;  // returns the mean sigma_yy
+  void summarize_state(double measured_normal_stress_pa, v1::Summary& s) const;
+  void summarize_accuracy(v1::Summary& s) const;
 
   RunOptions options_;
   scene::RunPlan plan_;
@@ -327,9 +333,20 @@ RunResult Run::finish(const std::string& status) {
   result.series = state_.series;
   v1::Summary& s = result.summary;
   s.set_status(status);
+  describe(s);
+  if (state_.series.empty()) {
+    s.set_normal_stress_pa(plan_.normal_stress_pa);
+    s.set_inertial_number(plan_.inertial_number);
+    if (plan_.reduced_pressure) s.set_reduced_pressure(*plan_.reduced_pressure);
+    return result;
+  }
+  summarize_state(summarize_steady_flow(s), s);
+  if (quote_) summarize_accuracy(s);
+  return result;
+}
+
+void Run::describe(v1::Summary& s) const {
   s.set_scene_name(plan_.name);
-  const auto& series = state_.series;
-  const std::size_t n = series.size();
   s.set_particles(plan_.engine.grains.count);
   s.set_steps(state_.shear_steps);
   s.set_strain(engine_->clock().strain);
@@ -361,7 +378,12 @@ RunResult Run::finish(const std::string& status) {
     s.set_energy_balance_error(std::abs(e.boundary_work_j - e.dissipated_j - change) /
                                std::abs(e.boundary_work_j));
   }
+}
 
+double Run::summarize_steady_flow(v1::Summary& s) const {
+  const auto& series = state_.series;
+  const auto& ex = state_.extras;
+  const std::size_t n = series.size();
   auto column = [&](auto get) {
     std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = get(i);
@@ -370,17 +392,12 @@ RunResult Run::finish(const std::string& status) {
   const auto strain = column([&](std::size_t i) { return series[i].strain; });
   const auto mu = column([&](std::size_t i) { return series[i].mu_eff; });
   const auto phi = column([&](std::size_t i) { return series[i].solid_fraction; });
+  // Without a steady window the second half of the series is averaged.
   std::size_t first = n / 2;
   if (n >= 2) {
     const auto window = rheology::find_steady_window(strain, {mu, phi});
     s.set_steady_state_found(window.has_value());
     if (window) first = window->first;
-  }
-  if (n == 0) {
-    s.set_normal_stress_pa(plan_.normal_stress_pa);
-    s.set_inertial_number(plan_.inertial_number);
-    if (plan_.reduced_pressure) s.set_reduced_pressure(*plan_.reduced_pressure);
-    return result;
   }
   s.set_steady_from_strain(series[first].strain);
   s.set_steady_samples(static_cast<double>(n - first));
@@ -396,7 +413,6 @@ RunResult Run::finish(const std::string& status) {
   s.set_solid_fraction(phi_stat.mean);
   s.set_solid_fraction_err(phi_stat.standard_error);
   s.set_solid_fraction_std(phi_stat.standard_deviation);
-  const auto& ex = state_.extras;
   auto mean_of = [&](auto get) {
     double sum = 0;
     for (std::size_t i = first; i < n; ++i) sum += get(i);
@@ -416,35 +432,38 @@ RunResult Run::finish(const std::string& status) {
   s.set_cell_height_m(mean_of([&](std::size_t i) { return series[i].cell_height_m; }));
   if (plan_.engine.effects.capillary)
     s.set_bridges_per_particle(mean_of([&](std::size_t i) { return ex[i].bridges_per_grain; }));
+  return sigma_yy;
+}
 
-  // The state: imposed in pressure mode; from the measured sigma_yy at constant volume.
+// The state: imposed in pressure mode; from the measured sigma_yy at constant volume. The formulas
+// are evaluated unchecked because a measured stress may be <= 0 (a cohesive packing in tension):
+// then I is reported as 0 and P* keeps the sign of the stress.
+void Run::summarize_state(double measured_normal_stress_pa, v1::Summary& s) const {
   const double d = plan_.engine.grains.diameter_m;
-  const double sigma = plan_.constant_volume ? sigma_yy : plan_.normal_stress_pa;
+  const double sigma = plan_.constant_volume ? measured_normal_stress_pa : plan_.normal_stress_pa;
   s.set_normal_stress_pa(sigma);
-  // A measured stress may be <= 0 (a cohesive packing in tension): the formulas are evaluated
-  // unchecked, I is then reported as 0 and P* keeps the sign of the stress.
   s.set_inertial_number(sigma > 0 ? formulas::inertial_number(plan_.shear_rate_per_s, d, sigma,
                                                               plan_.engine.grains.density_kg_m3)
                                   : 0);
   if (plan_.capillary_force_n)
     s.set_reduced_pressure(formulas::reduced_pressure(sigma, d, *plan_.capillary_force_n));
-  if (quote_) {
-    bool met = true;
-    if (quote_->has_target_mu_eff_abs()) {
-      s.set_target_mu_eff_abs(quote_->target_mu_eff_abs());
-      met = met && s.mu_eff_err() <= quote_->target_mu_eff_abs();
-    }
-    if (quote_->has_target_solid_fraction_abs()) {
-      s.set_target_solid_fraction_abs(quote_->target_solid_fraction_abs());
-      met = met && s.solid_fraction_err() <= quote_->target_solid_fraction_abs();
-    }
-    s.set_accuracy_met(met && s.steady_state_found());
-    s.set_predicted_cpu_s(quote_->predicted_cpu_s());
-    s.set_predicted_mu_eff_err(quote_->predicted_mu_eff_err());
-    s.set_predicted_solid_fraction_err(quote_->predicted_solid_fraction_err());
-    s.set_planned_strain(plan_.strain);
+}
+
+void Run::summarize_accuracy(v1::Summary& s) const {
+  bool met = true;
+  if (quote_->has_target_mu_eff_abs()) {
+    s.set_target_mu_eff_abs(quote_->target_mu_eff_abs());
+    met = met && s.mu_eff_err() <= quote_->target_mu_eff_abs();
   }
-  return result;
+  if (quote_->has_target_solid_fraction_abs()) {
+    s.set_target_solid_fraction_abs(quote_->target_solid_fraction_abs());
+    met = met && s.solid_fraction_err() <= quote_->target_solid_fraction_abs();
+  }
+  s.set_accuracy_met(met && s.steady_state_found());
+  s.set_predicted_cpu_s(quote_->predicted_cpu_s());
+  s.set_predicted_mu_eff_err(quote_->predicted_mu_eff_err());
+  s.set_predicted_solid_fraction_err(quote_->predicted_solid_fraction_err());
+  s.set_planned_strain(plan_.strain);
 }
 
 }  // namespace
