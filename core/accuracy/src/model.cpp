@@ -20,12 +20,12 @@ v1::CostAndErrorModel default_model() {
       "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-8000, strain 3-10, "
       "f 0.02-0.2, kappa 1e3 to real) and the quick scenes; dry CPU cost rescaled for the "
       "vectorised dry contact law of that evening");
-  // CPU per particle-step: the studies' fits gave 1.49-1.62e-7 s (N = 500-2000; ~1.9e-7 at
-  // N = 4000, where the cell no longer fits in cache) with the engine of that afternoon. Since
-  // the evening the dry law runs vectorised (contact_batch.hpp), 1.7x faster in bench_engine at
-  // the same state, and dry-quick.json measured 0.54x the old quote: 0.85e-7. The effects keep
-  // the one-pair evaluator, so their factors grew by the same 1.5 / 0.85 (the wet quotes are
-  // unchanged: 0.85e-7 x 2.3 = 1.5e-7 x 1.3). Preparations took ~12 t_i.
+  // CPU per particle-step is the dry contact law's, which runs vectorised (contact_batch.hpp):
+  // 0.85e-7 s on dry-quick.json. The effects run the one-pair evaluator, 1.5e-7 s in the
+  // accuracy study's fits (1.49-1.62e-7 at N = 500-2000; ~1.9e-7 at N = 4000, where the cell no
+  // longer fits in cache), so their factors include the ratio 1.5 / 0.85 of the two evaluators:
+  // a wet run costs 0.85e-7 x 2.3 = 1.5e-7 x 1.3, the capillary law's own 1.3. The study's
+  // preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(0.85e-7);
   m.set_capillary_cost_factor(2.3);
   m.set_viscous_bridge_cost_factor(1.07);
