@@ -8,7 +8,6 @@
 
 namespace meniscus::rheology {
 
-using detail::estimate_of;
 using detail::require_finite;
 using detail::require_non_negative;
 using detail::require_positive;
@@ -22,14 +21,10 @@ double MohrCoulombFit::operator()(double reduced_pressure) const {
 }
 
 MohrCoulombFit fit_mohr_coulomb(std::span<const DataPoint> points) {
-  detail::require_positive_x(points, "reduced pressure");
-  if (points.size() < 2) throw InputError("points", "need at least 2 points for mu_MC, C*");
-  MohrCoulombFit fit;
-  fit.details =
-      fit_linear(points, {[](double) { return 1.0; }, [](double p_star) { return 1.0 / p_star; }});
-  fit.mu_mc = estimate_of(fit.details, 0);
-  fit.cohesion = estimate_of(fit.details, 1);
-  return fit;
+  detail::require_fit_points(points, "reduced pressure", 2, "mu_MC, C*");
+  return detail::fit_of<MohrCoulombFit>(
+      fit_linear(points, {[](double) { return 1.0; }, [](double p_star) { return 1.0 / p_star; }}),
+      &MohrCoulombFit::mu_mc, &MohrCoulombFit::cohesion);
 }
 
 double rumpf_cohesion(double dry_friction, double coordination, double solid_fraction) {

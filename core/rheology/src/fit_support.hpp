@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/rheology/fits.hpp"
@@ -18,6 +19,26 @@ inline void require_positive_x(std::span<const DataPoint> points, const char* wh
 
 inline Estimate estimate_of(const LeastSquaresResult& result, Eigen::Index parameter) {
   return {result.parameters[parameter], result.standard_errors[parameter]};
+}
+
+// The x of every point > 0 (the law's variable), and enough points for the law's parameters.
+inline void require_fit_points(std::span<const DataPoint> points, const char* what,
+                               std::size_t parameters, const char* parameter_names) {
+  require_positive_x(points, what);
+  if (points.size() < parameters)
+    throw InputError(
+        "points", "need at least " + std::to_string(parameters) + " points for " + parameter_names);
+}
+
+// A fit from its least-squares result: `fields` name the fit's estimates in the order of the
+// result's parameters.
+template <typename Fit, typename... Fields>
+Fit fit_of(LeastSquaresResult details, Fields... fields) {
+  Fit fit;
+  Eigen::Index parameter = 0;
+  ((fit.*fields = estimate_of(details, parameter++)), ...);
+  fit.details = std::move(details);
+  return fit;
 }
 
 }  // namespace meniscus::rheology::detail

@@ -9,8 +9,8 @@
 namespace meniscus::rheology {
 namespace {
 
-using detail::estimate_of;
-using detail::require_positive_x;
+using detail::fit_of;
+using detail::require_fit_points;
 
 // Values log-spaced over [low, high], for scanning a nonlinear parameter.
 std::vector<double> log_grid(double low, double high, int count) {
@@ -52,6 +52,26 @@ const std::vector<double>& exponent_grid() {
   return grid;
 }
 
+// A law y = a + sign c x^e (the mu(I) power law with sign +1, the phi(I) law with -1), fitted
+// from a scan of the exponent e with a and c solved exactly. Parameters in the order a, c, e.
+LeastSquaresResult fit_power_term_law(std::span<const DataPoint> points,
+                                      double (*law)(double, double, double, double), double sign) {
+  Model model;
+  model.value = [law](double i, const Eigen::VectorXd& p) { return law(i, p[0], p[1], p[2]); };
+  model.gradient = [sign](double i, const Eigen::VectorXd& p) {
+    const double power = std::pow(i, p[2]);
+    Eigen::VectorXd g(3);
+    g << 1.0, sign * power, sign * p[1] * power * std::log(i);
+    return g;
+  };
+  const Eigen::VectorXd start = scan_start(points, exponent_grid(), [sign](double exponent) {
+    return std::vector<std::function<double(double)>>{
+        [](double) { return 1.0; },
+        [sign, exponent](double i) { return sign * std::pow(i, exponent); }};
+  });
+  return fit_least_squares(points, model, start);
+}
+
 }  // namespace
 
 double jop_friction(double inertial_number, double mu_0, double mu_2, double inertial_number_0) {
@@ -63,8 +83,7 @@ double JopFrictionFit::operator()(double inertial_number) const {
 }
 
 JopFrictionFit fit_jop_friction(std::span<const DataPoint> points) {
-  require_positive_x(points, "inertial number");
-  if (points.size() < 3) throw InputError("points", "need at least 3 points for mu_0, mu_2, I_0");
+  require_fit_points(points, "inertial number", 3, "mu_0, mu_2, I_0");
   // Written with the weight f = I / (I + I_0) so that the model is finite for any I_0 > -I.
   Model model;
   model.value = [](double i, const Eigen::VectorXd& p) {
@@ -84,12 +103,8 @@ JopFrictionFit fit_jop_friction(std::span<const DataPoint> points) {
         return std::vector<std::function<double(double)>>{[i0](double i) { return i0 / (i + i0); },
                                                           [i0](double i) { return i / (i + i0); }};
       });
-  JopFrictionFit fit;
-  fit.details = fit_least_squares(points, model, start);
-  fit.mu_0 = estimate_of(fit.details, 0);
-  fit.mu_2 = estimate_of(fit.details, 1);
-  fit.inertial_number_0 = estimate_of(fit.details, 2);
-  return fit;
+  return fit_of<JopFrictionFit>(fit_least_squares(points, model, start), &JopFrictionFit::mu_0,
+                                &JopFrictionFit::mu_2, &JopFrictionFit::inertial_number_0);
 }
 
 double power_law_friction(double inertial_number, double mu_0, double coefficient,
@@ -102,28 +117,10 @@ double PowerLawFrictionFit::operator()(double inertial_number) const {
 }
 
 PowerLawFrictionFit fit_power_law_friction(std::span<const DataPoint> points) {
-  require_positive_x(points, "inertial number");
-  if (points.size() < 3) throw InputError("points", "need at least 3 points for mu_0, c, alpha");
-  Model model;
-  model.value = [](double i, const Eigen::VectorXd& p) {
-    return power_law_friction(i, p[0], p[1], p[2]);
-  };
-  model.gradient = [](double i, const Eigen::VectorXd& p) {
-    const double power = std::pow(i, p[2]);
-    Eigen::VectorXd g(3);
-    g << 1.0, power, p[1] * power * std::log(i);
-    return g;
-  };
-  const Eigen::VectorXd start = scan_start(points, exponent_grid(), [](double alpha) {
-    return std::vector<std::function<double(double)>>{
-        [](double) { return 1.0; }, [alpha](double i) { return std::pow(i, alpha); }};
-  });
-  PowerLawFrictionFit fit;
-  fit.details = fit_least_squares(points, model, start);
-  fit.mu_0 = estimate_of(fit.details, 0);
-  fit.coefficient = estimate_of(fit.details, 1);
-  fit.exponent = estimate_of(fit.details, 2);
-  return fit;
+  require_fit_points(points, "inertial number", 3, "mu_0, c, alpha");
+  return fit_of<PowerLawFrictionFit>(fit_power_term_law(points, power_law_friction, 1.0),
+                                     &PowerLawFrictionFit::mu_0, &PowerLawFrictionFit::coefficient,
+                                     &PowerLawFrictionFit::exponent);
 }
 
 double solid_fraction_law(double inertial_number, double phi_0, double coefficient,
@@ -136,28 +133,10 @@ double SolidFractionFit::operator()(double inertial_number) const {
 }
 
 SolidFractionFit fit_solid_fraction(std::span<const DataPoint> points) {
-  require_positive_x(points, "inertial number");
-  if (points.size() < 3) throw InputError("points", "need at least 3 points for phi_0, c, beta");
-  Model model;
-  model.value = [](double i, const Eigen::VectorXd& p) {
-    return solid_fraction_law(i, p[0], p[1], p[2]);
-  };
-  model.gradient = [](double i, const Eigen::VectorXd& p) {
-    const double power = std::pow(i, p[2]);
-    Eigen::VectorXd g(3);
-    g << 1.0, -power, -p[1] * power * std::log(i);
-    return g;
-  };
-  const Eigen::VectorXd start = scan_start(points, exponent_grid(), [](double beta) {
-    return std::vector<std::function<double(double)>>{
-        [](double) { return 1.0; }, [beta](double i) { return -std::pow(i, beta); }};
-  });
-  SolidFractionFit fit;
-  fit.details = fit_least_squares(points, model, start);
-  fit.phi_0 = estimate_of(fit.details, 0);
-  fit.coefficient = estimate_of(fit.details, 1);
-  fit.exponent = estimate_of(fit.details, 2);
-  return fit;
+  require_fit_points(points, "inertial number", 3, "phi_0, c, beta");
+  return fit_of<SolidFractionFit>(fit_power_term_law(points, solid_fraction_law, -1.0),
+                                  &SolidFractionFit::phi_0, &SolidFractionFit::coefficient,
+                                  &SolidFractionFit::exponent);
 }
 
 }  // namespace meniscus::rheology
