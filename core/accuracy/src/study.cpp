@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +19,17 @@ namespace {
 
 constexpr Knob kAllKnobs[] = {Knob::kParticles, Knob::kStrain, Knob::kTimestepFraction,
                               Knob::kStiffnessLevel};
+
+// The scene field and the file-name-safe name of each knob, in the order of Knob.
+struct KnobNames {
+  const char* field;
+  const char* name;
+};
+constexpr KnobNames kKnobNames[] = {{"grains.count", "particles"},
+                                    {"run.strain", "strain"},
+                                    {"run.timestep_fraction", "timestep_fraction"},
+                                    {"material.stiffness_level", "stiffness_level"}};
+static_assert(std::size(kKnobNames) == std::size(kAllKnobs));
 
 std::string trim(const std::string& text) {
   const auto first = text.find_first_not_of(" \t");
@@ -188,31 +200,11 @@ void apply_bias(const BiasFit& fit, void (v1::ErrorTerms::*set)(double), v1::Err
 }  // namespace
 
 std::string knob_field(Knob knob) {
-  switch (knob) {
-    case Knob::kParticles:
-      return "grains.count";
-    case Knob::kStrain:
-      return "run.strain";
-    case Knob::kTimestepFraction:
-      return "run.timestep_fraction";
-    case Knob::kStiffnessLevel:
-      return "material.stiffness_level";
-  }
-  return "";
+  return kKnobNames[static_cast<std::size_t>(knob)].field;
 }
 
 std::string knob_name(Knob knob) {
-  switch (knob) {
-    case Knob::kParticles:
-      return "particles";
-    case Knob::kStrain:
-      return "strain";
-    case Knob::kTimestepFraction:
-      return "timestep_fraction";
-    case Knob::kStiffnessLevel:
-      return "stiffness_level";
-  }
-  return "";
+  return kKnobNames[static_cast<std::size_t>(knob)].name;
 }
 
 VarySpec parse_vary(const std::string& spec, const std::string& flag) {

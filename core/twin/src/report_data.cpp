@@ -157,13 +157,14 @@ void add_rheology_figures(std::span<const SteadyPoint> experiments,
   std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
   all.insert(all.end(), simulations.begin(), simulations.end());
   for (const bool friction : {true, false}) {
-    FigureData figure;
-    figure.name = friction ? "mu_eff_vs_inertial_number" : "solid_fraction_vs_inertial_number";
-    figure.title = friction ? "Effective friction against inertial number, per P*"
-                            : "Solid fraction against inertial number, per P*";
-    figure.x_label = "I";
-    figure.y_label = friction ? "mu_eff" : "phi";
-    figure.log_x = true;
+    FigureData figure{
+        .name = friction ? "mu_eff_vs_inertial_number" : "solid_fraction_vs_inertial_number",
+        .title = friction ? "Effective friction against inertial number, per P*"
+                          : "Solid fraction against inertial number, per P*",
+        .x_label = "I",
+        .y_label = friction ? "mu_eff" : "phi",
+        .log_x = true,
+        .series = {}};
     for (const auto& group : state_groups(all, options)) {
       std::vector<SteadyPoint> exp, sim;
       for (const auto& p : group) (p.source == Source::kExperiment ? exp : sim).push_back(p);
@@ -246,16 +247,16 @@ std::function<std::optional<double>(double)> dry_friction_law(std::span<const St
 void add_cohesion_figures(std::span<const SteadyPoint> experiments,
                           std::span<const SteadyPoint> simulations, const ReportOptions& options,
                           std::vector<FigureData>& figures) {
-  FigureData mohr;
-  mohr.name = "quasistatic_friction_vs_inverse_reduced_pressure";
-  mohr.title = "Quasistatic friction mu_0 against 1/P*, Mohr-Coulomb (Eq. 9)";
-  mohr.x_label = "1/P*";
-  mohr.y_label = "mu_0";
-  FigureData cohesion;
-  cohesion.name = "cohesion_vs_liquid_content";
-  cohesion.title = "Dimensionless cohesion C* against liquid content, Rumpf (Eq. 10)";
-  cohesion.x_label = "liquid content";
-  cohesion.y_label = "C*";
+  FigureData mohr{.name = "quasistatic_friction_vs_inverse_reduced_pressure",
+                  .title = "Quasistatic friction mu_0 against 1/P*, Mohr-Coulomb (Eq. 9)",
+                  .x_label = "1/P*",
+                  .y_label = "mu_0",
+                  .series = {}};
+  FigureData cohesion{.name = "cohesion_vs_liquid_content",
+                      .title = "Dimensionless cohesion C* against liquid content, Rumpf (Eq. 10)",
+                      .x_label = "liquid content",
+                      .y_label = "C*",
+                      .series = {}};
   FigureSeries fitted{"C* (Mohr-Coulomb fit)", false, {}, {}, {}};
   FigureSeries rumpf{"Rumpf mu_d Z phi / pi", true, {}, {}, {}};
 
@@ -338,11 +339,11 @@ void add_prediction_figure(std::span<const SteadyPoint> experiments,
                            std::span<const SteadyPoint> simulations,
                            std::span<const Comparison> comparisons, const ReportOptions& options,
                            std::vector<FigureData>& figures) {
-  FigureData figure;
-  figure.name = "predicted_vs_measured_friction";
-  figure.title = "Predicted against measured mu_eff";
-  figure.x_label = "measured mu_eff";
-  figure.y_label = "predicted mu_eff";
+  FigureData figure{.name = "predicted_vs_measured_friction",
+                    .title = "Predicted against measured mu_eff",
+                    .x_label = "measured mu_eff",
+                    .y_label = "predicted mu_eff",
+                    .series = {}};
   std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
   all.insert(all.end(), simulations.begin(), simulations.end());
   const auto mu_d = dry_friction_law(all);
