@@ -6,11 +6,32 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "meniscus/common/constants.hpp"
 
 namespace meniscus::twin {
 namespace {
+
+FigureData figure_of(std::string name, std::string title, std::string x_label,
+                     std::string y_label) {
+  FigureData figure;
+  figure.name = std::move(name);
+  figure.title = std::move(title);
+  figure.x_label = std::move(x_label);
+  figure.y_label = std::move(y_label);
+  return figure;
+}
+
+// The experiments' points, then the simulations'.
+std::vector<SteadyPoint> joined(std::span<const SteadyPoint> experiments,
+                                std::span<const SteadyPoint> simulations) {
+  std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
+  all.insert(all.end(), simulations.begin(), simulations.end());
+  return all;
+}
 
 constexpr double kDryKey = std::numeric_limits<double>::infinity();
 
@@ -154,17 +175,14 @@ std::vector<std::vector<SteadyPoint>> state_groups(std::vector<SteadyPoint> poin
 void add_rheology_figures(std::span<const SteadyPoint> experiments,
                           std::span<const SteadyPoint> simulations, const ReportOptions& options,
                           std::vector<FigureData>& figures) {
-  std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
-  all.insert(all.end(), simulations.begin(), simulations.end());
+  const std::vector<SteadyPoint> all = joined(experiments, simulations);
   for (const bool friction : {true, false}) {
-    FigureData figure{
-        .name = friction ? "mu_eff_vs_inertial_number" : "solid_fraction_vs_inertial_number",
-        .title = friction ? "Effective friction against inertial number, per P*"
-                          : "Solid fraction against inertial number, per P*",
-        .x_label = "I",
-        .y_label = friction ? "mu_eff" : "phi",
-        .log_x = true,
-        .series = {}};
+    FigureData figure =
+        friction ? figure_of("mu_eff_vs_inertial_number",
+                             "Effective friction against inertial number, per P*", "I", "mu_eff")
+                 : figure_of("solid_fraction_vs_inertial_number",
+                             "Solid fraction against inertial number, per P*", "I", "phi");
+    figure.log_x = true;
     for (const auto& group : state_groups(all, options)) {
       std::vector<SteadyPoint> exp, sim;
       for (const auto& p : group) (p.source == Source::kExperiment ? exp : sim).push_back(p);
@@ -247,21 +265,16 @@ std::function<std::optional<double>(double)> dry_friction_law(std::span<const St
 void add_cohesion_figures(std::span<const SteadyPoint> experiments,
                           std::span<const SteadyPoint> simulations, const ReportOptions& options,
                           std::vector<FigureData>& figures) {
-  FigureData mohr{.name = "quasistatic_friction_vs_inverse_reduced_pressure",
-                  .title = "Quasistatic friction mu_0 against 1/P*, Mohr-Coulomb (Eq. 9)",
-                  .x_label = "1/P*",
-                  .y_label = "mu_0",
-                  .series = {}};
-  FigureData cohesion{.name = "cohesion_vs_liquid_content",
-                      .title = "Dimensionless cohesion C* against liquid content, Rumpf (Eq. 10)",
-                      .x_label = "liquid content",
-                      .y_label = "C*",
-                      .series = {}};
+  FigureData mohr =
+      figure_of("quasistatic_friction_vs_inverse_reduced_pressure",
+                "Quasistatic friction mu_0 against 1/P*, Mohr-Coulomb (Eq. 9)", "1/P*", "mu_0");
+  FigureData cohesion = figure_of(
+      "cohesion_vs_liquid_content",
+      "Dimensionless cohesion C* against liquid content, Rumpf (Eq. 10)", "liquid content", "C*");
   FigureSeries fitted{"C* (Mohr-Coulomb fit)", false, {}, {}, {}};
   FigureSeries rumpf{"Rumpf mu_d Z phi / pi", true, {}, {}, {}};
 
-  std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
-  all.insert(all.end(), simulations.begin(), simulations.end());
+  const std::vector<SteadyPoint> all = joined(experiments, simulations);
   const auto dry_mu = dry_quasistatic_friction(all, options);
 
   for (const bool experiment : {true, false}) {
@@ -339,13 +352,10 @@ void add_prediction_figure(std::span<const SteadyPoint> experiments,
                            std::span<const SteadyPoint> simulations,
                            std::span<const Comparison> comparisons, const ReportOptions& options,
                            std::vector<FigureData>& figures) {
-  FigureData figure{.name = "predicted_vs_measured_friction",
-                    .title = "Predicted against measured mu_eff",
-                    .x_label = "measured mu_eff",
-                    .y_label = "predicted mu_eff",
-                    .series = {}};
-  std::vector<SteadyPoint> all(experiments.begin(), experiments.end());
-  all.insert(all.end(), simulations.begin(), simulations.end());
+  FigureData figure =
+      figure_of("predicted_vs_measured_friction", "Predicted against measured mu_eff",
+                "measured mu_eff", "predicted mu_eff");
+  const std::vector<SteadyPoint> all = joined(experiments, simulations);
   const auto mu_d = dry_friction_law(all);
   FigureSeries effective{"effective stress (Eq. 11)", false, {}, {}, {}};
   for (const auto& p : experiments) {
