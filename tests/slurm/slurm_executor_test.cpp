@@ -78,7 +78,7 @@ std::vector<std::string> slurm_args(const std::filesystem::path& spool) {
           "10"};
 }
 
-std::uint64_t submit(bus::Client& client, const v1::Scene& scene) {
+std::uint64_t submit_scene(bus::Client& client, const v1::Scene& scene) {
   v1::SubmitJob request;
   *request.mutable_scene() = scene;
   return client.submit_job(request).job().id();
@@ -108,100 +108,101 @@ std::uint64_t wait_until_running_under_slurm(bus::Client& client,
   return 0;
 }
 
-void expect_same_physics(const v1::Summary& remote, const v1::Scene& scene) {
-  const runner::RunResult local = run_locally(scene);
-  EXPECT_EQ(without_timings(remote).SerializeAsString(),
-            without_timings(local.summary).SerializeAsString())
-      << "mu_eff " << remote.mu_eff() << " vs " << local.summary.mu_eff();
-}
+// A daemon on the Slurm executor, its database and spool in a fresh folder.
+class SlurmExecutor : public ::testing::Test {
+ protected:
+  std::filesystem::path spool() const { return dir_.path() / "spool"; }
+  void start_daemon() {
+    daemon_.emplace(dir_.path(), slurm_args(spool()));
+    daemon_->start();
+    client_.emplace(daemon_->client_options());
+  }
+  void stop_daemon() {
+    client_.reset();
+    EXPECT_EQ(daemon_->terminate(), 0);
+    daemon_.reset();
+  }
+  bus::Client& client() { return *client_; }
+  std::uint64_t submit(const v1::Scene& scene) { return submit_scene(*client_, scene); }
+  std::uint64_t wait_until_running(std::uint64_t job_id) {
+    return wait_until_running_under_slurm(*client_, spool(), job_id);
+  }
+  // Waits for the job's end: done, with the physics of the same scene run here.
+  void expect_done_as_locally(std::uint64_t job_id, const v1::Scene& scene) {
+    const v1::Job job = wait_for_job(*client_, job_id, is_final, 180s);
+    ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon_->log();
+    const v1::Summary remote = client_->get_result(job_id).summary();
+    const runner::RunResult local = run_locally(scene);
+    EXPECT_EQ(without_timings(remote).SerializeAsString(),
+              without_timings(local.summary).SerializeAsString())
+        << "mu_eff " << remote.mu_eff() << " vs " << local.summary.mu_eff();
+  }
+  std::string log() const { return daemon_->log(); }
 
-TEST(SlurmExecutor, FourJobsEndWithTheResultsOfLocalRuns) {
-  TempDir dir;
-  Daemon daemon(dir.path(), slurm_args(dir.path() / "spool"));
-  daemon.start();
-  bus::Client client(daemon.client_options());
+ private:
+  TempDir dir_;
+  std::optional<Daemon> daemon_;
+  std::optional<bus::Client> client_;
+};
+
+TEST_F(SlurmExecutor, FourJobsEndWithTheResultsOfLocalRuns) {
+  start_daemon();
   std::vector<v1::Scene> scenes;
   std::vector<std::uint64_t> ids;
   for (int i = 0; i < 4; ++i) {
     v1::Scene scene = tiny_scene(0.6 + 0.2 * i);
     scene.mutable_run()->set_seed(static_cast<std::uint32_t>(1 + i));
     scenes.push_back(scene);
-    ids.push_back(submit(client, scene));
+    ids.push_back(submit(scene));
   }
-  for (int i = 0; i < 4; ++i) {
-    const v1::Job job = wait_for_job(client, ids[i], is_final, 180s);
-    ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
-    expect_same_physics(client.get_result(ids[i]).summary(), scenes[i]);
-  }
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "spool" / "job-1")) << "spool kept";
-  EXPECT_EQ(daemon.terminate(), 0);
+  for (int i = 0; i < 4; ++i) expect_done_as_locally(ids[i], scenes[i]);
+  EXPECT_FALSE(std::filesystem::exists(spool() / "job-1")) << "the spool kept a finished job";
+  stop_daemon();
 }
 
-TEST(SlurmExecutor, CancelOfARunningJobReachesSlurm) {
-  TempDir dir;
-  const auto spool = dir.path() / "spool";
-  Daemon daemon(dir.path(), slurm_args(spool));
-  daemon.start();
-  bus::Client client(daemon.client_options());
-  const std::uint64_t job_id = submit(client, tiny_scene(100.0));
-  const std::uint64_t slurm_id = wait_until_running_under_slurm(client, spool, job_id);
+TEST_F(SlurmExecutor, CancelOfARunningJobReachesSlurm) {
+  start_daemon();
+  const std::uint64_t job_id = submit(tiny_scene(100.0));
+  const std::uint64_t slurm_id = wait_until_running(job_id);
   ASSERT_NE(slurm_id, 0u);
-  client.cancel_job(job_id);
-  const v1::Job job = wait_for_job(client, job_id, is_final, 30s);
+  client().cancel_job(job_id);
+  const v1::Job job = wait_for_job(client(), job_id, is_final, 30s);
   EXPECT_EQ(job.state(), v1::JOB_STATE_CANCELLED) << job.message();
   const std::string queue = shell_output("squeue -h -o '%i %T' -j " + std::to_string(slurm_id));
   EXPECT_EQ(queue.find("RUNNING"), std::string::npos) << queue;
   EXPECT_EQ(queue.find("PENDING"), std::string::npos) << queue;
-  EXPECT_EQ(daemon.terminate(), 0);
+  stop_daemon();
 }
 
-TEST(SlurmExecutor, AJobKilledUnderSlurmResumesFromItsCheckpoint) {
-  TempDir dir;
-  const auto spool = dir.path() / "spool";
-  Daemon daemon(dir.path(), slurm_args(spool));
-  daemon.start();
-  bus::Client client(daemon.client_options());
+TEST_F(SlurmExecutor, AJobKilledUnderSlurmResumesFromItsCheckpoint) {
+  start_daemon();
   const v1::Scene scene = tiny_scene(6.0);
-  const std::uint64_t job_id = submit(client, scene);
-  const std::uint64_t slurm_id = wait_until_running_under_slurm(client, spool, job_id);
+  const std::uint64_t job_id = submit(scene);
+  const std::uint64_t slurm_id = wait_until_running(job_id);
   ASSERT_NE(slurm_id, 0u);
-  const auto checkpoint = spool / ("job-" + std::to_string(job_id)) / "checkpoint.bin";
+  const auto checkpoint = spool() / ("job-" + std::to_string(job_id)) / "checkpoint.bin";
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (!std::filesystem::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(50ms);
   ASSERT_TRUE(std::filesystem::exists(checkpoint));
   // Killed from outside the daemon: Slurm ends it CANCELLED, and nobody asked for that.
   shell_output("scancel --signal=KILL " + std::to_string(slurm_id));
-  const v1::Job job = wait_for_job(client, job_id, is_final, 180s);
-  ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
-  EXPECT_NE(daemon.log().find("submitting again from its checkpoint"), std::string::npos);
-  expect_same_physics(client.get_result(job_id).summary(), scene);
-  EXPECT_EQ(daemon.terminate(), 0);
+  expect_done_as_locally(job_id, scene);
+  EXPECT_NE(log().find("submitting again from its checkpoint"), std::string::npos) << log();
+  stop_daemon();
 }
 
-TEST(SlurmExecutor, ADaemonRestartedWhileJobsRunLosesNone) {
-  TempDir dir;
-  const auto spool = dir.path() / "spool";
-  std::vector<v1::Scene> scenes = {tiny_scene(3.0), tiny_scene(3.5)};
+TEST_F(SlurmExecutor, ADaemonRestartedWhileJobsRunLosesNone) {
+  start_daemon();
+  const std::vector<v1::Scene> scenes = {tiny_scene(3.0), tiny_scene(3.5)};
   std::vector<std::uint64_t> ids;
-  {
-    Daemon daemon(dir.path(), slurm_args(spool));
-    daemon.start();
-    bus::Client client(daemon.client_options());
-    for (const auto& scene : scenes) ids.push_back(submit(client, scene));
-    for (const auto id : ids) ASSERT_NE(wait_until_running_under_slurm(client, spool, id), 0u);
-    EXPECT_EQ(daemon.terminate(), 0);
-  }
-  Daemon daemon(dir.path(), slurm_args(spool));
-  daemon.start();
-  bus::Client client(daemon.client_options());
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    const v1::Job job = wait_for_job(client, ids[i], is_final, 180s);
-    ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << "\n" << daemon.log();
-    expect_same_physics(client.get_result(ids[i]).summary(), scenes[i]);
-  }
-  EXPECT_NE(daemon.log().find("following Slurm job"), std::string::npos) << daemon.log();
-  EXPECT_EQ(daemon.terminate(), 0);
+  for (const auto& scene : scenes) ids.push_back(submit(scene));
+  for (const auto id : ids) ASSERT_NE(wait_until_running(id), 0u);
+  stop_daemon();
+  start_daemon();
+  for (std::size_t i = 0; i < ids.size(); ++i) expect_done_as_locally(ids[i], scenes[i]);
+  EXPECT_NE(log().find("following Slurm job"), std::string::npos) << log();
+  stop_daemon();
 }
 
 }  // namespace
