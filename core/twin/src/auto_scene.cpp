@@ -65,6 +65,55 @@ std::string_view accuracy_preset_name(AccuracyPreset preset) {
   return preset == AccuracyPreset::kQuick ? "quick" : "standard";
 }
 
+SampleDescription sample_description(const v1::Sample& sample) {
+  SampleDescription s;
+  s.name = sample.name();
+  s.grain_diameter_m = sample.grain_diameter_m();
+  s.grain_diameter_std_over_mean = sample.grain_diameter_std_over_mean();
+  s.grain_density_kg_m3 = sample.grain_density_kg_m3();
+  s.intergranular_friction = sample.intergranular_friction();
+  if (sample.has_liquid()) {
+    const auto& l = sample.liquid();
+    s.liquid = LiquidDescription{l.name(), l.surface_tension_n_m(), l.viscosity_pa_s(),
+                                 l.contact_angle_deg()};
+  }
+  s.liquid_content = sample.liquid_content();
+  return s;
+}
+
+v1::Scene sample_scene(const SampleDescription& sample) {
+  v1::Scene scene;
+  auto& grains = *scene.mutable_grains();
+  grains.set_diameter_m(sample.grain_diameter_m);
+  grains.set_polydispersity(sample.grain_diameter_std_over_mean);
+  grains.set_density_kg_m3(sample.grain_density_kg_m3);
+
+  auto& material = *scene.mutable_material();
+  material.set_young_modulus_pa(sample.young_modulus_pa);
+  material.set_poisson_ratio(sample.poisson_ratio);
+  material.set_friction(sample.intergranular_friction);
+  material.set_restitution(sample.restitution);
+
+  if (sample.liquid && sample.liquid_content > 0) {
+    auto& capillary = *scene.mutable_effects()->mutable_capillary();
+    capillary.set_surface_tension_n_m(sample.liquid->surface_tension_n_m);
+    capillary.set_contact_angle_deg(sample.liquid->contact_angle_deg);
+    capillary.set_liquid_content(sample.liquid_content);
+  }
+  return scene;
+}
+
+void apply_preset_knobs(v1::Scene& scene, AccuracyPreset preset) {
+  const PresetNumbers numbers = numbers_of(preset);
+  scene.mutable_grains()->set_count(numbers.grains);
+  scene.mutable_material()->set_stiffness_level(numbers.stiffness_level);
+  auto& run = *scene.mutable_run();
+  run.set_strain(numbers.strain);
+  run.set_timestep_fraction(numbers.timestep_fraction);
+  run.set_seed(1);
+  run.set_sample_every_strain(numbers.sample_every_strain);
+}
+
 v1::Scene auto_simulation_scene(const SampleDescription& sample, const TargetState& state,
                                 AccuracyPreset preset) {
   require_positive(sample.grain_diameter_m, "grain_diameter_m");
@@ -79,29 +128,10 @@ v1::Scene auto_simulation_scene(const SampleDescription& sample, const TargetSta
   if (!wet && !state.normal_stress_pa)
     throw InputError("normal_stress_pa", "a dry state needs sigma_n");
 
-  const PresetNumbers numbers = numbers_of(preset);
-  v1::Scene scene;
+  v1::Scene scene = sample_scene(sample);
   scene.set_name("auto " + std::string(accuracy_preset_name(preset)) + ": " + sample.name + ", " +
                  state_label(state));
-  auto& grains = *scene.mutable_grains();
-  grains.set_count(numbers.grains);
-  grains.set_diameter_m(sample.grain_diameter_m);
-  grains.set_polydispersity(sample.grain_diameter_std_over_mean);
-  grains.set_density_kg_m3(sample.grain_density_kg_m3);
-
-  auto& material = *scene.mutable_material();
-  material.set_young_modulus_pa(sample.young_modulus_pa);
-  material.set_poisson_ratio(sample.poisson_ratio);
-  material.set_friction(sample.intergranular_friction);
-  material.set_restitution(sample.restitution);
-  material.set_stiffness_level(numbers.stiffness_level);
-
-  if (wet) {
-    auto& capillary = *scene.mutable_effects()->mutable_capillary();
-    capillary.set_surface_tension_n_m(sample.liquid->surface_tension_n_m);
-    capillary.set_contact_angle_deg(sample.liquid->contact_angle_deg);
-    capillary.set_liquid_content(sample.liquid_content);
-  }
+  apply_preset_knobs(scene, preset);
 
   auto& shear = *scene.mutable_shear();
   shear.set_inertial_number(state.inertial_number);
@@ -109,12 +139,6 @@ v1::Scene auto_simulation_scene(const SampleDescription& sample, const TargetSta
     shear.set_reduced_pressure(*state.reduced_pressure);
   else
     shear.set_normal_stress_pa(*state.normal_stress_pa);
-
-  auto& run = *scene.mutable_run();
-  run.set_strain(numbers.strain);
-  run.set_timestep_fraction(numbers.timestep_fraction);
-  run.set_seed(1);
-  run.set_sample_every_strain(numbers.sample_every_strain);
   return scene;
 }
 

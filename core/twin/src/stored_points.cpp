@@ -19,22 +19,6 @@ std::optional<Message> parse_json(std::string_view json) {
 
 }  // namespace
 
-SampleDescription sample_description(const v1::Sample& sample) {
-  SampleDescription s;
-  s.name = sample.name();
-  s.grain_diameter_m = sample.grain_diameter_m();
-  s.grain_diameter_std_over_mean = sample.grain_diameter_std_over_mean();
-  s.grain_density_kg_m3 = sample.grain_density_kg_m3();
-  s.intergranular_friction = sample.intergranular_friction();
-  if (sample.has_liquid()) {
-    const auto& l = sample.liquid();
-    s.liquid = LiquidDescription{l.name(), l.surface_tension_n_m(), l.viscosity_pa_s(),
-                                 l.contact_angle_deg()};
-  }
-  s.liquid_content = sample.liquid_content();
-  return s;
-}
-
 v1::Sample parse_sample_json(std::string_view json) {
   google::protobuf::util::JsonParseOptions options;
   v1::Sample sample;

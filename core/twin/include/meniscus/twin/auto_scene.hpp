@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "meniscus/twin/steady_point.hpp"
+#include "meniscus/v1/lab.pb.h"
 #include "meniscus/v1/scene.pb.h"
 
 namespace meniscus::twin {
@@ -33,6 +34,8 @@ struct SampleDescription {
 };
 
 MaterialKey material_of(const SampleDescription& sample);
+// The sample file (protobuf JSON of meniscus.v1.Sample) as the twin describes it.
+SampleDescription sample_description(const v1::Sample& sample);
 
 struct TargetState {
   double inertial_number = 0;
@@ -45,6 +48,12 @@ struct TargetState {
 enum class AccuracyPreset { kQuick, kStandard };
 std::optional<AccuracyPreset> parse_accuracy_preset(std::string_view text);
 std::string_view accuracy_preset_name(AccuracyPreset preset);
+
+// The sample's grains, material and liquid as a scene: no state, no knobs (grains.count,
+// material.stiffness_level, run), unchecked (auto_simulation_scene and plan_run check).
+v1::Scene sample_scene(const SampleDescription& sample);
+// The preset's knobs written into a scene: grains.count, material.stiffness_level and run.
+void apply_preset_knobs(v1::Scene& scene, AccuracyPreset preset);
 
 // Throws InputError naming the field when the sample or the state cannot make a scene.
 v1::Scene auto_simulation_scene(const SampleDescription& sample, const TargetState& state,

@@ -12,8 +12,6 @@
 
 namespace meniscus::twin {
 
-// The sample file (protobuf JSON of meniscus.v1.Sample) as the twin describes it.
-SampleDescription sample_description(const v1::Sample& sample);
 // Throws InputError when the JSON is not a Sample.
 v1::Sample parse_sample_json(std::string_view json);
 

@@ -1,0 +1,21 @@
+# Campaigns: a grid of states around one scene (the seed paper's Fig. 6, 8 and 9). Reading the
+# campaign file, expanding it into full scenes, their reuse keys, the quote of the whole grid and
+# its cheapest-first order, and the Eq. 9 fit of its points. Pure library: no storage, no bus.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+add_library(meniscus_campaign STATIC
+  src/json_message.cpp
+  src/campaign_file.cpp
+  src/grid.cpp
+  src/scene_field.cpp
+  src/scene_key.cpp
+  src/campaign_quote.cpp
+  src/cell_state.cpp
+  src/cohesion_fit.cpp
+)
+add_library(meniscus::campaign ALIAS meniscus_campaign)
+target_include_directories(meniscus_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(meniscus_campaign
+  PUBLIC meniscus::proto meniscus::rheology meniscus::common
+  PRIVATE meniscus::scene meniscus::accuracy meniscus::twin meniscus::experiment
+          PkgConfig::SODIUM meniscus_warnings)
+target_compile_features(meniscus_campaign PUBLIC cxx_std_20)
