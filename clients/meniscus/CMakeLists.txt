@@ -34,3 +34,6 @@ target_link_libraries(meniscus PRIVATE meniscus::twin_store)
 target_sources(meniscus PRIVATE cmd_study.cpp)
 # Cost and error models in the daemon (`model push`, `model list`; study --store-model).
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
+# Campaigns (`campaign submit`): grid, quotes and order in meniscus::campaign.
+target_sources(meniscus PRIVATE cmd_campaign.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::campaign)

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   meniscus::cli::register_compare(app, context);
   meniscus::cli::register_study(app, context);
   meniscus::cli::register_model(app, context);
+  meniscus::cli::register_campaign(app, context);
 
   try {
     app.parse(argc, argv);

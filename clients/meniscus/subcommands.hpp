@@ -24,6 +24,7 @@ void register_report(CLI::App& app, Context& context);
 void register_compare(CLI::App& app, Context& context);
 void register_study(CLI::App& app, Context& context);  // `study accuracy`
 void register_model(CLI::App& app, Context& context);  // `model push`, `model list`
+void register_campaign(CLI::App& app, Context& context);
 // Further subcommands (submit, watch, jobs, result, cancel, acquire, inspect, runs, steady,
 // compare, report, study) declare their register_* function here.
 
