@@ -96,26 +96,30 @@ int submit_campaign(const CampaignSubmitArgs& args) {
   return 1;
 }
 
+void add_submit_options(CLI::App& submit, CampaignSubmitArgs& args) {
+  submit.add_option("file", args.file, "campaign file (protobuf JSON)")->required();
+  submit.add_flag("--dry-run", args.dry_run, "stop after the quote; needs no daemon");
+  submit.add_flag("--json", args.json,
+                  "the quote as JSON (jobs, predicted_cpu_s, cells, cheapest_first)");
+  submit.add_option("--model", args.model,
+                    "a cost and error model (JSON) instead of the shipped one");
+  add_api_options(submit, args.api);
+}
+
 }  // namespace
 
 void register_campaign(CLI::App& app, Context& context) {
   CLI::App* group = app.add_subcommand("campaign", "grids of states around one scene");
   group->require_subcommand(1);
-  auto args = std::make_shared<CampaignSubmitArgs>();
+  const auto submit_args = std::make_shared<CampaignSubmitArgs>();
   CLI::App* submit = group->add_subcommand(
       "submit",
       "expand a campaign file's grid, print the number of jobs and the quoted CPU time per cell "
       "and in total, then submit it to meniscusd");
-  submit->add_option("file", args->file, "campaign file (protobuf JSON)")->required();
-  submit->add_flag("--dry-run", args->dry_run, "stop after the quote; needs no daemon");
-  submit->add_flag("--json", args->json,
-                   "the quote as JSON (jobs, predicted_cpu_s, cells, cheapest_first)");
-  submit->add_option("--model", args->model,
-                     "a cost and error model (JSON) instead of the shipped one");
-  add_api_options(*submit, args->api);
-  submit->callback([args, &context] {
+  add_submit_options(*submit, *submit_args);
+  submit->callback([submit_args, &context] {
     context.exit_code =
-        run_client_command("campaign submit", [&] { return submit_campaign(*args); });
+        run_client_command("campaign submit", [&] { return submit_campaign(*submit_args); });
   });
 }
 

@@ -2,6 +2,7 @@
 add_library(meniscus_scene STATIC
   src/scene_io.cpp
   src/derive.cpp
+  src/scene_bytes.cpp
 )
 add_library(meniscus::scene ALIAS meniscus_scene)
 target_include_directories(meniscus_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,33 +1,19 @@
 #include "meniscus/campaign/scene_key.hpp"
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <sodium.h>
 
 #include <array>
 #include <stdexcept>
 
+#include "meniscus/scene/scene_bytes.hpp"
+
 namespace meniscus::campaign {
-namespace {
-
-std::string deterministic_bytes(const v1::Scene& scene) {
-  std::string bytes;
-  {
-    google::protobuf::io::StringOutputStream stream(&bytes);
-    google::protobuf::io::CodedOutputStream coded(&stream);
-    coded.SetSerializationDeterministic(true);
-    scene.SerializeToCodedStream(&coded);
-  }
-  return bytes;
-}
-
-}  // namespace
 
 std::string scene_key(const v1::Scene& scene) {
   if (sodium_init() < 0) throw std::runtime_error("libsodium could not be initialised");
   v1::Scene unnamed = scene;
   unnamed.clear_name();
-  const std::string bytes = deterministic_bytes(unnamed);
+  const std::string bytes = scene::deterministic_bytes(unnamed);
   std::array<unsigned char, crypto_generichash_BYTES> digest{};
   crypto_generichash(digest.data(), digest.size(),
                      reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), nullptr,

@@ -1,7 +1,5 @@
 #include "meniscus/runner/runner.hpp"
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
@@ -17,6 +15,7 @@
 #include "meniscus/dem/packing.hpp"
 #include "meniscus/rheology/steady_state.hpp"
 #include "meniscus/scene/derive.hpp"
+#include "meniscus/scene/scene_bytes.hpp"
 #include "run_state.hpp"
 
 namespace meniscus::runner {
@@ -36,16 +35,6 @@ double run_cpu_s(int threads) {
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string scene_key(const v1::Scene& scene) {
-  std::string bytes;
-  google::protobuf::io::StringOutputStream stream(&bytes);
-  google::protobuf::io::CodedOutputStream coded(&stream);
-  coded.SetSerializationDeterministic(true);
-  scene.SerializeToCodedStream(&coded);
-  coded.Trim();
-  return bytes;
 }
 
 // Everything one run needs in one place; the loops below are its methods.
@@ -80,7 +69,7 @@ class Run {
   Run(Resolved resolved, const RunOptions& options)
       : options_(options),
         plan_(scene::plan_run(resolved.scene, options.threads)),
-        key_(scene_key(resolved.scene)),
+        key_(scene::deterministic_bytes(resolved.scene)),
         quote_(std::move(resolved.quote)),
         model_(std::move(resolved.model)) {
     dem::Packing packing = dem::random_packing(
