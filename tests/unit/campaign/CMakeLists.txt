@@ -1,10 +1,3 @@
-if(NOT TARGET meniscus::campaign)
-  return()
-endif()
 meniscus_add_test(NAME campaign_tests LABEL unit
-  SOURCES
-    grid_test.cpp
-    scene_key_test.cpp
-    campaign_quote_test.cpp
-    cohesion_fit_test.cpp
+  SOURCES grid_test.cpp scene_key_test.cpp campaign_quote_test.cpp cohesion_fit_test.cpp
   LIBS meniscus::campaign meniscus::accuracy meniscus::scene meniscus::common)
