@@ -40,3 +40,6 @@ target_sources(meniscus PRIVATE cmd_study.cpp study_row.cpp study_runs.cpp study
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
 # Scenes by the project's rules (`scene auto`: the twin's auto-simulation scene for a state).
 target_sources(meniscus PRIVATE cmd_scene.cpp)
+# Campaigns (`campaign submit`): grid, quotes and order in meniscus::campaign.
+target_sources(meniscus PRIVATE cmd_campaign.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::campaign)

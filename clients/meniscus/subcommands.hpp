@@ -10,12 +10,14 @@ struct Context {
   int exit_code = 0;
 };
 
-// Adds one subcommand (or a group: `study accuracy`; `model push`, `model list`; `scene auto`) to
+// Adds one subcommand (or a group: `study accuracy`; `model push`, `model list`; `scene auto`;
+// `campaign submit`) to
 // the app.
 using RegisterCommand = void(CLI::App& app, Context& context);
 
 RegisterCommand register_run, register_submit, register_watch, register_jobs, register_result,
     register_cancel, register_inspect, register_acquire, register_runs, register_steady,
-    register_report, register_compare, register_study, register_model, register_scene;
+    register_report, register_compare, register_study, register_model, register_scene,
+    register_campaign;
 
 }  // namespace meniscus::cli
