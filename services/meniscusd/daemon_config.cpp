@@ -23,27 +23,21 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
       ->capture_default_str();
   app.add_option("--events", config.events_endpoint, "ZeroMQ endpoint of the event socket (PUB)")
       ->capture_default_str();
-  app.add_option("--workers", config.workers, "simulations run at once")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
+  // A number with its default shown and the range it must lie in.
+  const auto ranged = [&](const char* name, auto& value, const char* help, auto low, auto high) {
+    app.add_option(name, value, help)->capture_default_str()->check(CLI::Range(low, high));
+  };
+  ranged("--workers", config.workers, "simulations run at once", 1, 1024);
   app.add_option("--log-level", config.log_level, "trace, debug, info, warn, error")
       ->capture_default_str()
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
-  app.add_option("--threads-per-job", config.threads_per_job, "threads of one simulation")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--checkpoint-interval", config.checkpoint_interval_s,
-                 "seconds of wall time between checkpoints of a running job (0 = only on stop)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--progress-interval", config.progress_interval_s,
-                 "seconds between two progress events of a job")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 3600.0));
-  app.add_option("--progress-store-interval", config.progress_store_interval_s,
-                 "seconds between two progress updates of a job in the database")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 3600.0));
+  ranged("--threads-per-job", config.threads_per_job, "threads of one simulation", 1, 1024);
+  ranged("--checkpoint-interval", config.checkpoint_interval_s,
+         "seconds of wall time between checkpoints of a running job (0 = only on stop)", 0.0, 1e6);
+  ranged("--progress-interval", config.progress_interval_s,
+         "seconds between two progress events of a job", 0.01, 3600.0);
+  ranged("--progress-store-interval", config.progress_store_interval_s,
+         "seconds between two progress updates of a job in the database", 0.0, 3600.0);
   app.add_option("--max-particles", config.max_particles, "limit: grains of one scene")
       ->capture_default_str();
   app.add_option("--max-steps", config.max_steps, "limit: time steps of one sheared run")
@@ -61,30 +55,20 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
                  "default: the database path + .spool)");
   app.add_option("--slurm-partition", config.slurm.partition, "sbatch --partition");
   app.add_option("--slurm-account", config.slurm.account, "sbatch --account");
-  app.add_option("--slurm-cpus-per-job", config.slurm.cpus_per_job,
-                 "sbatch --cpus-per-task, and the job's threads")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--slurm-time-margin", config.slurm.time_limit_margin,
-                 "time limit = quoted CPU time / cpus x this margin")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 100.0));
-  app.add_option("--slurm-min-time", config.slurm.min_time_limit_min,
-                 "the shortest time limit asked for, minutes")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 525600));
+  ranged("--slurm-cpus-per-job", config.slurm.cpus_per_job,
+         "sbatch --cpus-per-task, and the job's threads", 1, 1024);
+  ranged("--slurm-time-margin", config.slurm.time_limit_margin,
+         "time limit = quoted CPU time / cpus x this margin", 1.0, 100.0);
+  ranged("--slurm-min-time", config.slurm.min_time_limit_min,
+         "the shortest time limit asked for, minutes", 1, 525600);
   app.add_option("--slurm-sbatch-line", config.slurm.extra_sbatch_lines,
                  "an extra line for every batch script, e.g. \"#SBATCH --qos=short\" (repeat)");
   app.add_option("--slurm-bin-dir", config.slurm.command_prefix,
                  "folder of sbatch, squeue, scontrol and scancel (default: from PATH)");
-  app.add_option("--slurm-max-attempts", config.slurm_max_attempts,
-                 "submissions of a job that Slurm stopped before it finished")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100));
-  app.add_option("--slurm-poll-interval", config.slurm_poll_interval_s,
-                 "seconds between two looks at the spool and the queue")
-      ->capture_default_str()
-      ->check(CLI::Range(0.1, 600.0));
+  ranged("--slurm-max-attempts", config.slurm_max_attempts,
+         "submissions of a job that Slurm stopped before it finished", 1, 100);
+  ranged("--slurm-poll-interval", config.slurm_poll_interval_s,
+         "seconds between two looks at the spool and the queue", 0.1, 600.0);
   app.add_option("--worker-command", config.worker_command,
                  "the meniscusd that compute nodes run (default: this one)");
 

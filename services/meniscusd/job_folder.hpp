@@ -3,18 +3,26 @@
 // compute nodes share): what the daemon hands the worker and what the worker hands back
 // (executor.proto says why files). Every file is written whole (write_file_atomically), so the
 // other side sees the previous version or the new one, never a half-written file.
+#include <google/protobuf/message.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-
-#include "meniscus/v1/bus.pb.h"
-#include "meniscus/v1/executor.pb.h"
+#include <string_view>
 
 namespace meniscus::daemon {
 
 class JobFolder {
  public:
+  // The files, and who writes each.
+  static constexpr const char* kRequest = "request.pb";         // daemon: v1::WorkerRequest
+  static constexpr const char* kBatchScript = "job.sh";         // daemon: what sbatch runs
+  static constexpr const char* kSlurmId = "slurm.id";           // daemon: the Slurm job's id
+  static constexpr const char* kProgress = "progress.pb";       // worker: v1::JobProgress
+  static constexpr const char* kCheckpoint = "checkpoint.bin";  // worker: the run's state
+  static constexpr const char* kOutcome = "outcome.pb";         // worker: v1::WorkerOutcome
+
   JobFolder(const std::filesystem::path& spool, std::uint64_t job_id);
   // A folder named directly (the worker is given its folder, not the spool).
   explicit JobFolder(std::filesystem::path folder) : folder_(std::move(folder)) {}
@@ -27,21 +35,21 @@ class JobFolder {
   // Removes the folder and what it holds (the job's result is stored in the database by then).
   void remove() const;
 
-  void write_request(const v1::WorkerRequest& request) const;
-  v1::WorkerRequest read_request() const;  // throws naming the file
-
-  void write_progress(const v1::JobProgress& progress) const;
-  std::optional<v1::JobProgress> read_progress() const;  // nullopt: none yet
-
-  void write_checkpoint(const std::string& bytes) const;
-  std::optional<std::string> read_checkpoint() const;
-
-  void write_outcome(const v1::WorkerOutcome& outcome) const;
-  std::optional<v1::WorkerOutcome> read_outcome() const;
-
-  void write_batch_script(const std::string& script) const;
+  // Throw std::runtime_error naming the file when it cannot be written or read.
+  void write(const char* name, std::string_view bytes) const;
+  void write(const char* name, const google::protobuf::Message& message) const;
+  std::optional<std::string> read(const char* name) const;  // nullopt: not there (yet)
+  template <class Message>
+  std::optional<Message> read_message(const char* name) const {
+    const auto bytes = read(name);
+    if (!bytes) return std::nullopt;
+    Message message;
+    if (!message.ParseFromString(*bytes)) throw unreadable(name, Message::descriptor()->name());
+    return message;
+  }
 
  private:
+  std::runtime_error unreadable(const char* name, const std::string& type) const;
   std::filesystem::path folder_;
 };
 

@@ -9,14 +9,14 @@ v1::JobProgress job_progress(std::uint64_t job_id, const runner::Progress& progr
   body.set_job_id(job_id);
   body.set_phase(progress.phase);
   body.set_step(progress.step);
-  body.set_strain(progress.strain);
-  body.set_target_strain(progress.target_strain);
   body.set_steps_per_s(progress.steps_per_s);
   body.set_eta_s(progress.eta_s);
+  const double target = progress.target_strain;
+  body.set_progress_fraction(target > 0 ? progress.strain / target : 0.0);
+  body.set_strain(progress.strain);
+  body.set_target_strain(target);
   body.set_mu_eff(progress.mu_eff);
   body.set_solid_fraction(progress.solid_fraction);
-  body.set_progress_fraction(progress.target_strain > 0 ? progress.strain / progress.target_strain
-                                                        : 0.0);
   return body;
 }
 

@@ -65,13 +65,14 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   finisher.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
     comparator.on_simulation_result(job_id, summary);
   });
+  const daemon::ExecutorParts parts{config, scheduler, writer, events, finisher};
   std::optional<daemon::WorkerPool> workers;
   std::optional<daemon::SlurmExecutor> slurm;
   if (config.executor == "slurm") {
-    slurm.emplace(config, scheduler, writer, events, finisher);
+    slurm.emplace(parts);
     slurm->start();
   } else {
-    workers.emplace(config, scheduler, writer, events, finisher);
+    workers.emplace(parts);
     workers->start();
   }
   api.start();

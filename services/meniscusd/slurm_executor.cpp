@@ -3,32 +3,29 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "background_write.hpp"
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/framing.hpp"
-#include "meniscus/common/atomic_file.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
+#include "meniscus/v1/executor.pb.h"
 
 namespace meniscus::daemon {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr const char* kSlurmIdFile = "slurm.id";
 
 std::string job_name(std::uint64_t job_id) {
   return "meniscus-" + std::to_string(job_id);
 }
 
 std::optional<std::uint64_t> read_slurm_id(const JobFolder& folder) {
-  std::ifstream in(folder.file(kSlurmIdFile));
-  std::string text;
-  if (!(in >> text)) return std::nullopt;
-  return parse_sbatch_id(text);
+  const auto text = folder.read(JobFolder::kSlurmId);
+  if (!text) return std::nullopt;
+  return parse_sbatch_id(*text);
 }
 
 // What the job will cost, for its time limit: the quote of an accuracy target, or the
@@ -46,15 +43,14 @@ std::string spool_folder(const DaemonConfig& config) {
   return std::filesystem::absolute(spool).lexically_normal().string();
 }
 
-SlurmExecutor::SlurmExecutor(const DaemonConfig& config, Scheduler& scheduler,
-                             storage::Writer& writer, EventPublisher& events, JobFinisher& finisher)
-    : config_(config),
-      scheduler_(scheduler),
-      writer_(writer),
-      events_(events),
-      finisher_(finisher),
-      slurm_(config.slurm),
-      spool_(spool_folder(config)) {
+SlurmExecutor::SlurmExecutor(const ExecutorParts& parts)
+    : config_(parts.config),
+      scheduler_(parts.scheduler),
+      writer_(parts.writer),
+      events_(parts.events),
+      finisher_(parts.finisher),
+      slurm_(parts.config.slurm),
+      spool_(spool_folder(parts.config)) {
   std::error_code error;
   std::filesystem::create_directories(spool_, error);
   if (error) throw std::runtime_error("cannot create the spool " + spool_ + ": " + error.message());
@@ -87,13 +83,16 @@ std::vector<std::string> SlurmExecutor::worker_argv(const JobFolder& folder) con
 
 void SlurmExecutor::dispatch() {
   storage::Database reader = storage::Database::open(config_.db_path);
-  while (auto assignment = scheduler_.take()) {
-    try {
-      take_over(*assignment, reader);
-    } catch (const std::exception& e) {
-      finisher_.failed(assignment->job_id, std::string("not submitted to Slurm: ") + e.what());
-      scheduler_.release(assignment->job_id);
-    }
+  for (auto next = scheduler_.take(); next; next = scheduler_.take())
+    take_over_or_fail(*next, reader);
+}
+
+void SlurmExecutor::take_over_or_fail(const Assignment& assignment, storage::Database& reader) {
+  try {
+    take_over(assignment, reader);
+  } catch (const std::exception& e) {
+    finisher_.failed(assignment.job_id, std::string("not submitted to Slurm: ") + e.what());
+    scheduler_.release(assignment.job_id);
   }
 }
 
@@ -138,11 +137,12 @@ void SlurmExecutor::take_over(const Assignment& assignment, storage::Database& r
     tracked.slurm_id = *slurm_id;
     spdlog::info("job {}: following Slurm job {} again", job_id, *slurm_id);
   } else {
-    if (!folder.read_checkpoint()) {
+    if (!folder.read(JobFolder::kCheckpoint)) {
       // Interrupted under the local executor: its checkpoint moves to the spool.
-      if (const auto checkpoint = reads.checkpoint(job_id)) folder.write_checkpoint(*checkpoint);
+      if (const auto checkpoint = reads.checkpoint(job_id))
+        folder.write(JobFolder::kCheckpoint, *checkpoint);
     }
-    folder.write_request(request);
+    folder.write(JobFolder::kRequest, request);
     submit(tracked, folder);
   }
   {
@@ -158,9 +158,9 @@ bool SlurmExecutor::submit(Tracked& job, const JobFolder& folder) {
   batch.job_dir = folder.path().string();
   batch.worker_argv = worker_argv(folder);
   batch.time_limit_min = time_limit_minutes(job.predicted_cpu_s, job.attempt, config_.slurm);
-  folder.write_batch_script(batch_script(batch, config_.slurm));
-  job.slurm_id = slurm_.submit(folder.file("job.sh").string());
-  write_file_atomically(folder.file(kSlurmIdFile), std::to_string(job.slurm_id) + "\n");
+  folder.write(JobFolder::kBatchScript, batch_script(batch, config_.slurm));
+  job.slurm_id = slurm_.submit(folder.file(JobFolder::kBatchScript).string());
+  folder.write(JobFolder::kSlurmId, std::to_string(job.slurm_id) + "\n");
   job.slurm_state.clear();
   spdlog::info("job {} submitted to Slurm as {} (attempt {}, time limit {} min)", job.job_id,
                job.slurm_id, job.attempt, batch.time_limit_min);
@@ -266,7 +266,7 @@ bool SlurmExecutor::follow(Tracked& job,
 }
 
 void SlurmExecutor::publish_progress(Tracked& job, const JobFolder& folder) {
-  const auto progress = folder.read_progress();
+  const auto progress = folder.read_message<v1::JobProgress>(JobFolder::kProgress);
   if (!progress) return;
   std::string bytes = progress->SerializeAsString();
   if (bytes == job.last_progress) return;
@@ -285,7 +285,7 @@ void SlurmExecutor::publish_progress(Tracked& job, const JobFolder& folder) {
 }
 
 bool SlurmExecutor::finish_from_outcome(Tracked& job, const JobFolder& folder) {
-  const auto outcome = folder.read_outcome();
+  const auto outcome = folder.read_message<v1::WorkerOutcome>(JobFolder::kOutcome);
   if (!outcome) return false;
   if (outcome->status() == "ok") {
     const std::vector<v1::SeriesPoint> series(outcome->series().begin(), outcome->series().end());

@@ -20,24 +20,17 @@
 #include <string>
 #include <thread>
 
-#include "daemon_config.hpp"
-#include "event_publisher.hpp"
-#include "job_finisher.hpp"
+#include "executor_parts.hpp"
 #include "job_folder.hpp"
 #include "meniscus/storage/database.hpp"
-#include "meniscus/storage/writer.hpp"
-#include "scheduler.hpp"
 #include "slurm_commands.hpp"
 
 namespace meniscus::daemon {
 
 class SlurmExecutor {
  public:
-  SlurmExecutor(const DaemonConfig& config, Scheduler& scheduler, storage::Writer& writer,
-                EventPublisher& events, JobFinisher& finisher);
-  SlurmExecutor(const SlurmExecutor&) = delete;
-  SlurmExecutor& operator=(const SlurmExecutor&) = delete;
-  ~SlurmExecutor();  // join()
+  explicit SlurmExecutor(const ExecutorParts& parts);
+  ~SlurmExecutor();  // join(); the threads and the mutex make it neither copyable nor movable
 
   void start();
   // Ends the dispatcher (once Scheduler::shutdown() was called) and the poller; Slurm's jobs run
@@ -58,6 +51,9 @@ class SlurmExecutor {
   };
 
   void dispatch();
+  // Submits the job, or follows it again when an earlier run of the daemon submitted it; a job
+  // that cannot be submitted is failed with the reason.
+  void take_over_or_fail(const Assignment& assignment, storage::Database& reader);
   void take_over(const Assignment& assignment, storage::Database& reader);
   // Writes the request and the batch script and submits; false when the job could not be
   // submitted (it is then failed with Slurm's message).

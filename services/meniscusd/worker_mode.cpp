@@ -11,6 +11,7 @@
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/scene_io.hpp"
+#include "meniscus/v1/executor.pb.h"
 #include "shutdown_signal.hpp"
 
 namespace meniscus::daemon {
@@ -38,7 +39,10 @@ int run_worker(const std::filesystem::path& job_dir) {
   }).detach();
 
   const JobFolder folder(job_dir);
-  const v1::WorkerRequest request = folder.read_request();
+  const auto stored_request = folder.read_message<v1::WorkerRequest>(JobFolder::kRequest);
+  if (!stored_request)
+    throw std::runtime_error("no job request at " + folder.file(JobFolder::kRequest).string());
+  const v1::WorkerRequest& request = *stored_request;
   const std::uint64_t job_id = request.job_id();
 
   runner::RunOptions options;
@@ -46,7 +50,7 @@ int run_worker(const std::filesystem::path& job_dir) {
   if (request.has_accuracy_model()) options.accuracy_model = request.accuracy_model();
   options.checkpoint_interval_s = request.checkpoint_interval_s();
   options.progress_interval_s = request.progress_interval_s();
-  options.resume_from = folder.read_checkpoint();
+  options.resume_from = folder.read(JobFolder::kCheckpoint);
   spdlog::info("job {} {} in {}", job_id,
                options.resume_from ? "resumes from its checkpoint" : "starts", job_dir.string());
 
@@ -57,14 +61,16 @@ int run_worker(const std::filesystem::path& job_dir) {
     if (now - last_written < write_interval) return;
     last_written = now;
     try {
-      folder.write_progress(job_progress(job_id, progress));
+      folder.write(JobFolder::kProgress, job_progress(job_id, progress));
     } catch (const std::exception& e) {
       spdlog::warn("job {}: progress not written: {}", job_id, e.what());
     }
   };
   // A checkpoint that cannot be written stops the job: going on would lose its work at the next
   // interruption without anyone knowing.
-  options.on_checkpoint = [&](const std::string& bytes) { folder.write_checkpoint(bytes); };
+  options.on_checkpoint = [&](const std::string& bytes) {
+    folder.write(JobFolder::kCheckpoint, bytes);
+  };
   options.poll_control = [&stop] {
     return stop.load() ? runner::Control::kSuspend : runner::Control::kContinue;
   };
@@ -74,10 +80,12 @@ int run_worker(const std::filesystem::path& job_dir) {
     const v1::Scene scene = scene::parse_scene_json(request.scene_json(), "job scene");
     result = runner::run_scene(scene, options);
   } catch (const InputError& e) {
-    folder.write_outcome(failed_outcome(job_id, std::string("invalid scene: ") + e.what()));
+    folder.write(JobFolder::kOutcome,
+                 failed_outcome(job_id, std::string("invalid scene: ") + e.what()));
     return 0;
   } catch (const NumericalError& e) {
-    folder.write_outcome(failed_outcome(job_id, std::string("numerical failure: ") + e.what()));
+    folder.write(JobFolder::kOutcome,
+                 failed_outcome(job_id, std::string("numerical failure: ") + e.what()));
     return 0;
   }
   const std::string& status = result.summary.status();
@@ -86,7 +94,8 @@ int run_worker(const std::filesystem::path& job_dir) {
     return kWorkerStopped;
   }
   if (status != "ok") {
-    folder.write_outcome(failed_outcome(job_id, status.empty() ? "no status" : status));
+    folder.write(JobFolder::kOutcome,
+                 failed_outcome(job_id, status.empty() ? "no status" : status));
     return 0;
   }
   v1::WorkerOutcome outcome;
@@ -94,7 +103,7 @@ int run_worker(const std::filesystem::path& job_dir) {
   outcome.set_status("ok");
   *outcome.mutable_summary() = result.summary;
   for (auto& point : series_points(result.series)) *outcome.add_series() = std::move(point);
-  folder.write_outcome(outcome);
+  folder.write(JobFolder::kOutcome, outcome);
   spdlog::info("job {} done", job_id);
   return 0;
 }

@@ -18,13 +18,12 @@ namespace meniscus::daemon {
 
 using Clock = std::chrono::steady_clock;
 
-WorkerPool::WorkerPool(const DaemonConfig& config, Scheduler& scheduler, storage::Writer& writer,
-                       EventPublisher& events, JobFinisher& finisher)
-    : config_(config),
-      scheduler_(scheduler),
-      writer_(writer),
-      events_(events),
-      finisher_(finisher) {}
+WorkerPool::WorkerPool(const ExecutorParts& parts)
+    : config_(parts.config),
+      scheduler_(parts.scheduler),
+      writer_(parts.writer),
+      events_(parts.events),
+      finisher_(parts.finisher) {}
 
 WorkerPool::~WorkerPool() {
   join();

@@ -8,19 +8,14 @@
 #include <thread>
 #include <vector>
 
-#include "daemon_config.hpp"
-#include "event_publisher.hpp"
-#include "job_finisher.hpp"
+#include "executor_parts.hpp"
 #include "meniscus/storage/database.hpp"
-#include "meniscus/storage/writer.hpp"
-#include "scheduler.hpp"
 
 namespace meniscus::daemon {
 
 class WorkerPool {
  public:
-  WorkerPool(const DaemonConfig& config, Scheduler& scheduler, storage::Writer& writer,
-             EventPublisher& events, JobFinisher& finisher);
+  explicit WorkerPool(const ExecutorParts& parts);
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
   ~WorkerPool();  // join()
