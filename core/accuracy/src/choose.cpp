@@ -86,7 +86,16 @@ Resolved resolve_accuracy(const v1::Scene& scene, const v1::CostAndErrorModel& m
   // The real stiffness: plan the scene without stiffness_level (validates the rest as well).
   v1::Scene real = base;
   real.mutable_material()->clear_stiffness_level();
-  const double real_kappa = scene::plan_run(real, 1).kappa;
+  const scene::RunPlan real_plan = scene::plan_run(real, 1);
+  const double real_kappa = real_plan.kappa;
+  // The candidates are planned with the damping ratio the restitution converts to (the same
+  // double): the conversion integrates a collision, and once per candidate it made a quote cost
+  // most of a second. The chosen scene keeps the restitution the user gave.
+  v1::Scene planned = base;
+  if (base.material().has_restitution()) {
+    planned.mutable_material()->clear_restitution();
+    planned.mutable_material()->set_damping_ratio(real_plan.engine.contact.damping_ratio);
+  }
 
   std::vector<std::uint32_t> counts;
   std::vector<double> strains, fractions;
@@ -123,7 +132,7 @@ Resolved resolve_accuracy(const v1::Scene& scene, const v1::CostAndErrorModel& m
       if (level) c.set_stiffness_level(*level);
       std::optional<scene::RunPlan> plan;
       try {
-        plan = scene::plan_run(with_configuration(base, c), 1);
+        plan = scene::plan_run(with_configuration(planned, c), 1);
       } catch (const InputError&) {
         continue;  // e.g. this fraction with the scene's other settings is out of range
       }
