@@ -3,5 +3,6 @@
 # planner only (never on the runner).
 meniscus_add_library(meniscus_accuracy STATIC ALIAS meniscus::accuracy INCLUDE include
   SOURCES src/model.cpp src/choose.cpp src/study.cpp src/calibration.cpp
+  src/calibration_cache.cpp
   PUBLIC meniscus::proto meniscus::common
   PRIVATE meniscus::scene meniscus::dem spdlog::spdlog)

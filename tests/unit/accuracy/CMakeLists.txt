@@ -9,3 +9,8 @@ meniscus_add_test(NAME accuracy_study_tests LABEL unit
 meniscus_add_test(NAME accuracy_calibration_tests LABEL unit
   SOURCES calibration_test.cpp
   LIBS meniscus::runner meniscus::accuracy meniscus::scene meniscus::common)
+
+# The machine's calibration cache: its path, load and save, calibrations of other machines.
+meniscus_add_test(NAME accuracy_calibration_cache_tests LABEL unit
+  SOURCES calibration_cache_test.cpp
+  LIBS meniscus::accuracy meniscus::scene meniscus::common)
