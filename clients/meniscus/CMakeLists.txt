@@ -43,3 +43,6 @@ target_sources(meniscus PRIVATE cmd_scene.cpp)
 # Campaigns (`campaign submit`): grid, quotes and order in meniscus::campaign.
 target_sources(meniscus PRIVATE cmd_campaign.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::campaign)
+# This machine's cost calibration (`calibrate`): the benchmark in meniscus::runner, the cache in
+# meniscus::accuracy.
+target_sources(meniscus PRIVATE cmd_calibrate.cpp)

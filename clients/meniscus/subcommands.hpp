@@ -18,6 +18,6 @@ using RegisterCommand = void(CLI::App& app, Context& context);
 RegisterCommand register_run, register_submit, register_watch, register_jobs, register_result,
     register_cancel, register_inspect, register_acquire, register_runs, register_steady,
     register_report, register_compare, register_study, register_model, register_scene,
-    register_campaign;
+    register_campaign, register_calibrate;
 
 }  // namespace meniscus::cli
