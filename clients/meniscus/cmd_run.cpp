@@ -7,6 +7,8 @@
 #include <memory>
 #include <sstream>
 
+#include "meniscus/accuracy/calibration_cache.hpp"
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/atomic_file.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/output.hpp"
@@ -35,6 +37,16 @@ void write_outputs(const std::filesystem::path& dir, const runner::RunResult& re
   write_file_atomically(dir / "timeseries.csv", csv.str());
 }
 
+// An accuracy target is resolved into the configuration that is cheapest here, so the shipped
+// model's CPU costs are replaced by this machine's cached calibration when there is one.
+v1::CostAndErrorModel model_for_this_machine() {
+  const auto cached = accuracy::load_this_machines_calibration();
+  const auto priced = accuracy::pricing_model(accuracy::default_model(), cached);
+  if (!cached.note.empty()) std::cerr << "meniscus run: " << cached.note << "\n";
+  std::cerr << "meniscus run: accuracy target priced with " << priced.calibration << "\n";
+  return priced.model;
+}
+
 int run(const RunArgs& args) {
   const bool terminal = isatty(STDERR_FILENO) != 0;
   ProgressPrinter printer(terminal);
@@ -45,6 +57,7 @@ int run(const RunArgs& args) {
   if (!args.quiet) options.on_progress = [&](const runner::Progress& p) { printer.update(p); };
   try {
     const v1::Scene scene = scene::load_scene_file(args.scene);
+    if (scene.has_accuracy()) options.accuracy_model = model_for_this_machine();
     const runner::RunResult result = runner::run_scene(scene, options);
     printer.finish();
     write_outputs(args.out, result);

@@ -1,12 +1,14 @@
 // `meniscus submit SCENE.json [--watch] [--name N] [--priority P] [--tag T]...`: queue a scene on
 // meniscusd. Without --watch only the job id is printed on stdout, for scripts.
 // `--quote [--json]` prints the configuration and predicted cost instead, without a daemon (the
-// shipped model or --model FILE); with --daemon-model meniscusd quotes with its active model.
+// shipped model or --model FILE, its CPU costs from this machine's cached calibration when there
+// is one); with --daemon-model meniscusd quotes with its active model.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "meniscus/accuracy/calibration_cache.hpp"
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
 
@@ -53,9 +55,17 @@ struct ModelQuote {
   std::string model;  // which model priced it
 };
 
+// Priced for this machine: a benchmark of seconds has no place inside a quote, so without a cached
+// calibration the shipped coefficients price it and the user is told how to calibrate.
 ModelQuote quote_locally(const SubmitArgs& args, const v1::Scene& scene) {
-  if (args.model.empty()) return {accuracy::quote_scene(scene, accuracy::default_model()), ""};
-  return {accuracy::quote_scene(scene, accuracy::load_model(args.model)), args.model};
+  const v1::CostAndErrorModel model =
+      args.model.empty() ? accuracy::default_model() : accuracy::load_model(args.model);
+  const auto cached = accuracy::load_this_machines_calibration();
+  if (!cached.note.empty()) std::cerr << "meniscus submit --quote: " << cached.note << "\n";
+  const accuracy::PricingModel priced = accuracy::pricing_model(model, cached);
+  v1::Quote quote = accuracy::quote_scene(scene, priced.model);
+  quote.set_calibration(priced.calibration);
+  return {std::move(quote), args.model};
 }
 
 ModelQuote quote_on_daemon(const SubmitArgs& args, const v1::Scene& scene) {
@@ -88,6 +98,7 @@ int quote(const SubmitArgs& args) {
     std::cout << " (cheapest of " << q.candidates() << " configurations)\n";
   }
   std::cout << "model: " << (model.empty() ? "shipped default" : model) << "\n";
+  if (!q.calibration().empty()) std::cout << "calibration: " << q.calibration() << "\n";
   return 0;
 }
 
