@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "meniscus/accuracy/calibration_cache.hpp"
 #include "meniscus/accuracy/model.hpp"
@@ -18,17 +19,18 @@ struct CalibrateArgs {
   std::string cache;  // empty: the machine's cache path
 };
 
-void print_coefficients(const v1::CostCalibration& c, const v1::CostAndErrorModel& shipped) {
-  std::cout << "calibration: " << accuracy::describe(c) << "\n"
-            << "cpu_s_per_particle_step " << c.cpu_s_per_particle_step() << " ("
-            << std::setprecision(3)
-            << c.cpu_s_per_particle_step() / shipped.cpu_s_per_particle_step() << "x shipped)\n"
-            << std::setprecision(6) << "capillary_cost_factor " << c.capillary_cost_factor()
-            << " (shipped " << shipped.capillary_cost_factor() << ")\n"
-            << "viscous_bridge_cost_factor " << c.viscous_bridge_cost_factor() << " (shipped "
-            << shipped.viscous_bridge_cost_factor() << ")\n"
-            << "rolling_resistance_cost_factor " << c.rolling_resistance_cost_factor()
-            << " (shipped " << shipped.rolling_resistance_cost_factor() << ")\n";
+std::string coefficients_text(const v1::CostCalibration& c, const v1::CostAndErrorModel& shipped) {
+  std::ostringstream out;
+  out << "calibration: " << accuracy::describe(c) << "\n"
+      << "cpu_s_per_particle_step " << c.cpu_s_per_particle_step() << " (" << std::setprecision(3)
+      << c.cpu_s_per_particle_step() / shipped.cpu_s_per_particle_step() << "x shipped)\n"
+      << std::setprecision(6) << "capillary_cost_factor " << c.capillary_cost_factor()
+      << " (shipped " << shipped.capillary_cost_factor() << ")\n"
+      << "viscous_bridge_cost_factor " << c.viscous_bridge_cost_factor() << " (shipped "
+      << shipped.viscous_bridge_cost_factor() << ")\n"
+      << "rolling_resistance_cost_factor " << c.rolling_resistance_cost_factor() << " (shipped "
+      << shipped.rolling_resistance_cost_factor() << ")\n";
+  return out.str();
 }
 
 int calibrate(const CalibrateArgs& args) {
@@ -44,10 +46,8 @@ int calibrate(const CalibrateArgs& args) {
   accuracy::save_cached_calibration(path, calibration);
   std::cerr << "benchmark: " << calibration.benchmark_cpu_s() << " CPU s; cached in "
             << path.string() << "\n";
-  if (args.json)
-    std::cout << accuracy::calibration_to_json(calibration);
-  else
-    print_coefficients(calibration, shipped);
+  std::cout << (args.json ? accuracy::calibration_to_json(calibration)
+                          : coefficients_text(calibration, shipped));
   return 0;
 }
 
@@ -55,9 +55,10 @@ int calibrate(const CalibrateArgs& args) {
 
 void register_calibrate(CLI::App& app, Context& context) {
   auto args = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "calibrate",
-      "measure this machine's CPU cost coefficients (seconds) and cache them for quotes");
+  const char* about =
+      "measure this machine's CPU cost coefficients (a benchmark of seconds) and "
+      "cache them for quotes";
+  CLI::App* cmd = app.add_subcommand("calibrate", about);
   cmd->add_flag("--json", args->json, "print the calibration as JSON");
   cmd->add_option("--cache", args->cache,
                   "where to store it (default: $MENISCUS_CALIBRATION, else "

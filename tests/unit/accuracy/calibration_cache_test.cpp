@@ -37,34 +37,31 @@ TEST(CalibrationCachePath, ExplicitFileThenXdgCacheThenHome) {
             fs::path("/h/.cache/meniscus/calibration.json"));
 }
 
-class CalibrationCache : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("meniscus-calibration-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static v1::CostCalibration calibration_here() {
-    const auto machine = accuracy::this_machine();
-    v1::CostCalibration c;
-    c.set_machine(machine.machine);
-    c.set_cpu_model(machine.cpu_model);
-    c.set_measured_unix_s(1'800'000'000);
-    c.set_cpu_s_per_particle_step(3e-7);
-    c.set_capillary_cost_factor(2.5);
-    c.set_viscous_bridge_cost_factor(1.25);
-    c.set_rolling_resistance_cost_factor(1.5);
-    return c;
-  }
-
-  fs::path dir_;
+// A folder of each test's own, removed afterwards.
+struct ScratchFolder {
+  fs::path path =
+      fs::temp_directory_path() / ("meniscus-calibration-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  ScratchFolder() { fs::remove_all(path); }
+  ~ScratchFolder() { fs::remove_all(path); }
 };
 
-TEST_F(CalibrationCache, SavedCalibrationLoadsBackOnThisMachine) {
-  const fs::path path = dir_ / "nested" / "calibration.json";  // the folder is created
+v1::CostCalibration calibration_here() {
+  const auto machine = accuracy::this_machine();
+  v1::CostCalibration c;
+  c.set_machine(machine.machine);
+  c.set_cpu_model(machine.cpu_model);
+  c.set_measured_unix_s(1'800'000'000);
+  c.set_cpu_s_per_particle_step(3e-7);
+  c.set_capillary_cost_factor(2.5);
+  c.set_viscous_bridge_cost_factor(1.25);
+  c.set_rolling_resistance_cost_factor(1.5);
+  return c;
+}
+
+TEST(CalibrationCache, SavedCalibrationLoadsBackOnThisMachine) {
+  const ScratchFolder dir;
+  const fs::path path = dir.path / "nested" / "calibration.json";  // the folder is created
   const auto saved = calibration_here();
   accuracy::save_cached_calibration(path, saved);
   const auto cached = accuracy::load_cached_calibration(path, accuracy::this_machine());
@@ -77,9 +74,10 @@ TEST_F(CalibrationCache, SavedCalibrationLoadsBackOnThisMachine) {
   EXPECT_EQ(priced.calibration, accuracy::describe(saved));
 }
 
-TEST_F(CalibrationCache, MissingFileMeansShippedCoefficients) {
+TEST(CalibrationCache, MissingFileMeansShippedCoefficients) {
+  const ScratchFolder dir;
   const auto cached =
-      accuracy::load_cached_calibration(dir_ / "none.json", accuracy::this_machine());
+      accuracy::load_cached_calibration(dir.path / "none.json", accuracy::this_machine());
   EXPECT_FALSE(cached.calibration.has_value());
   EXPECT_NE(cached.note.find("no calibration cached at"), std::string::npos);
   const auto shipped = accuracy::default_model();
@@ -88,8 +86,9 @@ TEST_F(CalibrationCache, MissingFileMeansShippedCoefficients) {
   EXPECT_EQ(priced.calibration, accuracy::kShippedCoefficients);
 }
 
-TEST_F(CalibrationCache, CalibrationOfAnotherMachineIsIgnoredWithANote) {
-  const fs::path path = dir_ / "calibration.json";
+TEST(CalibrationCache, CalibrationOfAnotherMachineIsIgnoredWithANote) {
+  const ScratchFolder dir;
+  const fs::path path = dir.path / "calibration.json";
   auto other = calibration_here();
   other.set_machine("elsewhere");
   accuracy::save_cached_calibration(path, other);
@@ -99,9 +98,10 @@ TEST_F(CalibrationCache, CalibrationOfAnotherMachineIsIgnoredWithANote) {
   EXPECT_NE(cached.note.find("ignored"), std::string::npos) << cached.note;
 }
 
-TEST_F(CalibrationCache, BrokenFileIsAnErrorNamingIt) {
-  fs::create_directories(dir_);
-  const fs::path path = dir_ / "calibration.json";
+TEST(CalibrationCache, BrokenFileIsAnErrorNamingIt) {
+  const ScratchFolder dir;
+  fs::create_directories(dir.path);
+  const fs::path path = dir.path / "calibration.json";
   std::ofstream(path) << "{\"cpuSPerParticleStep\": -1}";
   try {
     accuracy::load_cached_calibration(path, accuracy::this_machine());
