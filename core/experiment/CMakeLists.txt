@@ -2,5 +2,6 @@
 # sample files (protobuf JSON), rheometer points completed into annular-cell readings, the
 # steady state of a block (core/rheology, as for simulations), and the sha256 of an export.
 meniscus_add_library(meniscus_experiment STATIC ALIAS meniscus::experiment INCLUDE include
-  SOURCES src/lab_files.cpp src/annular_points.cpp src/block_steady_state.cpp src/sha256.cpp
+  SOURCES src/lab_files.cpp src/annular_points.cpp src/block_steady_state.cpp src/systematic_budget.cpp
+  src/sha256.cpp
   PUBLIC meniscus::acquisition meniscus::rheology meniscus::proto meniscus::common)
