@@ -14,5 +14,5 @@ meniscus_add_library(meniscus_twin ALIAS meniscus::twin INCLUDE include
 if(TARGET meniscus::storage)
   meniscus_add_library(meniscus_twin_store ALIAS meniscus::twin_store
     SOURCES src/stored_points.cpp
-    PUBLIC meniscus::twin meniscus::storage)
+    PUBLIC meniscus::twin meniscus::storage meniscus::experiment)
 endif()

@@ -1,5 +1,6 @@
 #include "meniscus/twin/comparator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,18 +19,36 @@ double z_score(double delta, double error) {
   return delta == 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
 }
 
-Estimate difference(const Estimate& simulation, const Estimate& experiment) {
-  return {simulation.value - experiment.value,
-          std::hypot(simulation.standard_error, experiment.standard_error)};
+struct Difference {
+  Estimate delta;
+  UncertaintyPart dominant;
+};
+
+// The four parts in quadrature; ties go to the earlier part of UncertaintyPart.
+Difference difference(const Estimate& simulation, double simulation_bias,
+                      const Estimate& experiment, double experiment_systematic) {
+  const double parts[] = {experiment.standard_error, experiment_systematic,
+                          simulation.standard_error, simulation_bias};
+  std::size_t largest = 0;
+  double sum_of_squares = 0;
+  for (std::size_t i = 0; i < std::size(parts); ++i) {
+    sum_of_squares += parts[i] * parts[i];
+    if (parts[i] > parts[largest]) largest = i;
+  }
+  return {{simulation.value - experiment.value, std::sqrt(sum_of_squares)},
+          static_cast<UncertaintyPart>(largest)};
 }
 
 v1::SteadyValues steady_values(double inertial_number, const std::optional<double>& p_star,
-                               const Estimate& mu_eff, const Estimate& solid_fraction) {
+                               const Estimate& mu_eff, double mu_eff_systematic,
+                               const Estimate& solid_fraction, double solid_fraction_systematic) {
   v1::SteadyValues values;
   values.set_mu_eff(mu_eff.value);
   values.set_mu_eff_err(mu_eff.standard_error);
+  values.set_mu_eff_systematic(mu_eff_systematic);
   values.set_solid_fraction(solid_fraction.value);
   values.set_solid_fraction_err(solid_fraction.standard_error);
+  values.set_solid_fraction_systematic(solid_fraction_systematic);
   values.set_inertial_number(inertial_number);
   if (p_star) values.set_reduced_pressure(*p_star);
   return values;
@@ -58,6 +77,20 @@ bool same_reduced_pressure(const std::optional<double>& experiment,
   return !experiment || within_relative(*simulation, *experiment, tolerances.reduced_pressure_rel);
 }
 
+std::string_view uncertainty_part_name(UncertaintyPart part) {
+  switch (part) {
+    case UncertaintyPart::kExperimentStatistical:
+      return "experiment statistical";
+    case UncertaintyPart::kExperimentSystematic:
+      return "experiment systematic";
+    case UncertaintyPart::kSimulationStatistical:
+      return "simulation statistical";
+    case UncertaintyPart::kSimulationBias:
+      return "simulation bias";
+  }
+  return "";
+}
+
 std::string_view simulation_source_name(SimulationSource source) {
   return source == SimulationSource::kMeasured ? "measured" : "interpolated";
 }
@@ -76,8 +109,14 @@ std::vector<SteadyPoint> candidate_simulations(const SteadyPoint& experiment,
 }
 
 void fill_differences(Comparison& c) {
-  c.delta_mu_eff = difference(c.simulation_mu_eff, c.experiment.mu_eff);
-  c.delta_solid_fraction = difference(c.simulation_solid_fraction, c.experiment.solid_fraction);
+  const auto mu = difference(c.simulation_mu_eff, c.simulation_mu_eff_bias, c.experiment.mu_eff,
+                             c.experiment.mu_eff_systematic);
+  const auto phi = difference(c.simulation_solid_fraction, c.simulation_solid_fraction_bias,
+                              c.experiment.solid_fraction, c.experiment.solid_fraction_systematic);
+  c.delta_mu_eff = mu.delta;
+  c.dominant_mu_eff = mu.dominant;
+  c.delta_solid_fraction = phi.delta;
+  c.dominant_solid_fraction = phi.dominant;
   c.z_mu_eff = z_score(c.delta_mu_eff.value, c.delta_mu_eff.standard_error);
   c.z_solid_fraction = z_score(c.delta_solid_fraction.value, c.delta_solid_fraction.standard_error);
   c.agrees =
@@ -116,6 +155,8 @@ std::optional<Comparison> compare(const SteadyPoint& experiment,
     comparison.simulation_reduced_pressure = nearest->reduced_pressure;
     comparison.simulation_mu_eff = nearest->mu_eff;
     comparison.simulation_solid_fraction = nearest->solid_fraction;
+    comparison.simulation_mu_eff_bias = nearest->mu_eff_systematic;
+    comparison.simulation_solid_fraction_bias = nearest->solid_fraction_systematic;
     fill_differences(comparison);
     return comparison;
   }
@@ -125,7 +166,15 @@ std::optional<Comparison> compare(const SteadyPoint& experiment,
   if (!interpolated) return std::nullopt;
   comparison.simulation_source = SimulationSource::kInterpolated;
   comparison.method = interpolated->method;
-  for (const auto& s : candidates) comparison.job_ids.push_back(s.owner_id);
+  // The interpolation carries the bias of the runs it used: the largest, not their mean, since a
+  // bias does not average out.
+  for (const auto& s : candidates) {
+    comparison.job_ids.push_back(s.owner_id);
+    comparison.simulation_mu_eff_bias =
+        std::max(comparison.simulation_mu_eff_bias, s.mu_eff_systematic);
+    comparison.simulation_solid_fraction_bias =
+        std::max(comparison.simulation_solid_fraction_bias, s.solid_fraction_systematic);
+  }
   comparison.simulation_inertial_number = i;
   comparison.simulation_reduced_pressure = experiment.reduced_pressure;
   comparison.simulation_mu_eff = interpolated->mu_eff;
@@ -142,16 +191,20 @@ v1::Comparison to_message(const Comparison& c) {
   if (c.experiment.reduced_pressure) message.set_reduced_pressure(*c.experiment.reduced_pressure);
   *message.mutable_experiment() =
       steady_values(c.experiment.inertial_number, c.experiment.reduced_pressure,
-                    c.experiment.mu_eff, c.experiment.solid_fraction);
-  *message.mutable_simulation() =
-      steady_values(c.simulation_inertial_number, c.simulation_reduced_pressure,
-                    c.simulation_mu_eff, c.simulation_solid_fraction);
+                    c.experiment.mu_eff, c.experiment.mu_eff_systematic,
+                    c.experiment.solid_fraction, c.experiment.solid_fraction_systematic);
+  *message.mutable_simulation() = steady_values(
+      c.simulation_inertial_number, c.simulation_reduced_pressure, c.simulation_mu_eff,
+      c.simulation_mu_eff_bias, c.simulation_solid_fraction, c.simulation_solid_fraction_bias);
   message.set_delta_mu_eff(c.delta_mu_eff.value);
   message.set_delta_mu_eff_err(c.delta_mu_eff.standard_error);
   message.set_delta_solid_fraction(c.delta_solid_fraction.value);
   message.set_delta_solid_fraction_err(c.delta_solid_fraction.standard_error);
   message.set_z_mu_eff(c.z_mu_eff);
   message.set_z_solid_fraction(c.z_solid_fraction);
+  message.set_dominant_uncertainty_mu_eff(std::string(uncertainty_part_name(c.dominant_mu_eff)));
+  message.set_dominant_uncertainty_solid_fraction(
+      std::string(uncertainty_part_name(c.dominant_solid_fraction)));
   message.set_simulation_source(std::string(simulation_source_name(c.simulation_source)));
   if (c.simulation_source == SimulationSource::kMeasured && !c.job_ids.empty())
     message.set_job_id(c.job_ids.front());

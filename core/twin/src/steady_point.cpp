@@ -1,5 +1,7 @@
 #include "meniscus/twin/steady_point.hpp"
 
+#include <cmath>
+
 #include "meniscus/common/error.hpp"
 
 namespace meniscus::twin {
@@ -31,6 +33,23 @@ SteadyPoint simulation_point(const v1::Scene& scene, const v1::Summary& summary,
   point.mu_eff = {summary.mu_eff(), summary.mu_eff_err()};
   point.solid_fraction = {summary.solid_fraction(), summary.solid_fraction_err()};
   return point;
+}
+
+double predicted_bias(const v1::ErrorTerms& terms, double particles, double timestep_fraction,
+                      double kappa) {
+  const double size = particles > 0 ? terms.finite_size() / particles : 0;
+  const double step = terms.timestep() * timestep_fraction * timestep_fraction;
+  const double soft = kappa > 0 ? terms.stiffness() / kappa : 0;
+  return std::sqrt(size * size + step * step + soft * soft);
+}
+
+void add_predicted_bias(const v1::CostAndErrorModel& model, const v1::Summary& summary,
+                        SteadyPoint& point) {
+  const double n = summary.particles();
+  point.mu_eff_systematic =
+      predicted_bias(model.mu_eff(), n, summary.timestep_fraction(), summary.kappa());
+  point.solid_fraction_systematic =
+      predicted_bias(model.solid_fraction(), n, summary.timestep_fraction(), summary.kappa());
 }
 
 }  // namespace meniscus::twin

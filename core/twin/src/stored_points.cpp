@@ -1,7 +1,11 @@
 #include "meniscus/twin/stored_points.hpp"
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/experiment/lab_files.hpp"
+#include "meniscus/experiment/systematic_budget.hpp"
 #include "meniscus/proto/json.hpp"
+#include "meniscus/storage/job_store.hpp"
+#include "meniscus/storage/run_store.hpp"
 
 namespace meniscus::twin {
 namespace {
@@ -56,6 +60,38 @@ std::vector<SteadyPoint> steady_points(std::span<const storage::StoredSteadyStat
   return points;
 }
 
+void add_experiment_systematic(storage::Database& db, std::uint64_t run_id, v1::SteadyState& steady,
+                               std::string* problem) {
+  storage::RunStore runs(db);
+  try {
+    experiment::add_systematic_uncertainty(
+        experiment::parse_cell_json(runs.cell_json(run_id), "run " + std::to_string(run_id)),
+        parse_sample_json(runs.sample_json(run_id)), steady);
+  } catch (const std::exception& e) {
+    if (problem) *problem = e.what();
+  }
+}
+
+void add_experiment_systematic(storage::Database& db, SteadyPoint& experiment,
+                               std::string* problem) {
+  for (auto& block : storage::RunStore(db).block_steady_states(experiment.owner_id)) {
+    if (!block.has_steady() ||
+        static_cast<std::int64_t>(block.steady_state_id()) != experiment.steady_state_id)
+      continue;
+    add_experiment_systematic(db, experiment.owner_id, *block.mutable_steady(), problem);
+    experiment.mu_eff_systematic = block.steady().mu_eff_systematic();
+    experiment.solid_fraction_systematic = block.steady().solid_fraction_systematic();
+    return;
+  }
+  if (problem) *problem = "its block's steady state is not stored";
+}
+
+void add_simulation_bias(storage::Database& db, const v1::CostAndErrorModel& model,
+                         SteadyPoint& simulation) {
+  if (const auto summary = storage::JobStore(db).result_summary(simulation.owner_id))
+    add_predicted_bias(model, *summary, simulation);
+}
+
 Comparison comparison_from_message(const v1::Comparison& m) {
   Comparison c;
   c.experiment.source = Source::kExperiment;
@@ -66,6 +102,8 @@ Comparison comparison_from_message(const v1::Comparison& m) {
   c.experiment.mu_eff = {m.experiment().mu_eff(), m.experiment().mu_eff_err()};
   c.experiment.solid_fraction = {m.experiment().solid_fraction(),
                                  m.experiment().solid_fraction_err()};
+  c.experiment.mu_eff_systematic = m.experiment().mu_eff_systematic();
+  c.experiment.solid_fraction_systematic = m.experiment().solid_fraction_systematic();
   if (m.experiment_steady_state_id() != 0)
     c.experiment.steady_state_id = m.experiment_steady_state_id();
   c.simulation_source = m.simulation_source() == "interpolated" ? SimulationSource::kInterpolated
@@ -80,6 +118,8 @@ Comparison comparison_from_message(const v1::Comparison& m) {
   c.simulation_mu_eff = {m.simulation().mu_eff(), m.simulation().mu_eff_err()};
   c.simulation_solid_fraction = {m.simulation().solid_fraction(),
                                  m.simulation().solid_fraction_err()};
+  c.simulation_mu_eff_bias = m.simulation().mu_eff_systematic();
+  c.simulation_solid_fraction_bias = m.simulation().solid_fraction_systematic();
   fill_differences(c);
   return c;
 }

@@ -128,5 +128,112 @@ TEST(Comparator, ZeroErrorsGiveNanZUnlessEqual) {
   EXPECT_FALSE(c.agrees);
 }
 
+// Hand numbers: the four parts 0.003 (experiment statistical), 0.004 (experiment systematic),
+// 0.012 (simulation statistical), 0.0 (simulation bias) give sqrt(9 + 16 + 144) 1e-3 = 0.013.
+TEST(Comparator, ZScoreCombinesAllFourPartsInQuadrature) {
+  Comparison c;
+  c.experiment.mu_eff = {0.30, 0.003};
+  c.experiment.mu_eff_systematic = 0.004;
+  c.simulation_mu_eff = {0.339, 0.012};
+  c.experiment.solid_fraction = {0.60, 0.0001};
+  c.experiment.solid_fraction_systematic = 0.0011;
+  c.simulation_solid_fraction = {0.605, 0.002};
+  c.simulation_solid_fraction_bias = 0.0055;
+  fill_differences(c);
+  EXPECT_NEAR(c.delta_mu_eff.standard_error, 0.013, 1e-15);
+  EXPECT_NEAR(c.z_mu_eff, 3.0, 1e-12);
+  EXPECT_EQ(c.dominant_mu_eff, UncertaintyPart::kSimulationStatistical);
+  const double phi_error =
+      std::sqrt(0.0001 * 0.0001 + 0.0011 * 0.0011 + 0.002 * 0.002 + 0.0055 * 0.0055);
+  EXPECT_NEAR(c.delta_solid_fraction.standard_error, phi_error, 1e-15);
+  EXPECT_NEAR(c.z_solid_fraction, 0.005 / phi_error, 1e-12);
+  EXPECT_EQ(c.dominant_solid_fraction, UncertaintyPart::kSimulationBias);
+  EXPECT_FALSE(c.agrees);  // |z_mu| = 3
+
+  const v1::Comparison m = to_message(c);
+  EXPECT_EQ(m.dominant_uncertainty_mu_eff(), "simulation statistical");
+  EXPECT_EQ(m.dominant_uncertainty_solid_fraction(), "simulation bias");
+  EXPECT_DOUBLE_EQ(m.experiment().mu_eff_systematic(), 0.004);
+  EXPECT_DOUBLE_EQ(m.simulation().solid_fraction_systematic(), 0.0055);
+}
+
+// Each part in turn the largest: it is the one named, and z = delta / the quadrature sum.
+TEST(Comparator, DominantUncertaintyIsTheLargestPart) {
+  const struct {
+    double exp_stat, exp_sys, sim_stat, sim_bias;
+    UncertaintyPart dominant;
+    const char* name;
+  } cases[] = {
+      {0.02, 0.001, 0.002, 0.003, UncertaintyPart::kExperimentStatistical,
+       "experiment statistical"},
+      {0.0001, 0.008, 0.002, 0.003, UncertaintyPart::kExperimentSystematic,
+       "experiment systematic"},
+      {0.0001, 0.001, 0.009, 0.003, UncertaintyPart::kSimulationStatistical,
+       "simulation statistical"},
+      {0.0001, 0.001, 0.002, 0.01, UncertaintyPart::kSimulationBias, "simulation bias"},
+  };
+  for (const auto& k : cases) {
+    Comparison c;
+    c.experiment.mu_eff = {0.40, k.exp_stat};
+    c.experiment.mu_eff_systematic = k.exp_sys;
+    c.simulation_mu_eff = {0.42, k.sim_stat};
+    c.simulation_mu_eff_bias = k.sim_bias;
+    c.experiment.solid_fraction = {0.6, 0.001};
+    c.simulation_solid_fraction = {0.6, 0.001};
+    fill_differences(c);
+    const double error = std::sqrt(k.exp_stat * k.exp_stat + k.exp_sys * k.exp_sys +
+                                   k.sim_stat * k.sim_stat + k.sim_bias * k.sim_bias);
+    EXPECT_NEAR(c.z_mu_eff, 0.02 / error, 1e-12) << k.name;
+    EXPECT_EQ(c.dominant_mu_eff, k.dominant) << k.name;
+    EXPECT_EQ(to_message(c).dominant_uncertainty_mu_eff(), k.name);
+  }
+}
+
+// Measured: the nearest run's bias; interpolated: the largest bias of the runs used.
+TEST(Comparator, SimulationBiasFollowsTheRunsUsed) {
+  const KnownLaws laws;
+  std::vector<SteadyPoint> sims{point_on(laws, Source::kSimulation, 1, 0.005, 4.83),
+                                point_on(laws, Source::kSimulation, 2, 0.05, 4.83)};
+  sims[0].mu_eff_systematic = 0.009;
+  sims[1].mu_eff_systematic = 0.002;
+  sims[0].solid_fraction_systematic = 0.001;
+  sims[1].solid_fraction_systematic = 0.006;
+  const auto measured = compare(experiment_at(0.0051, 4.83, 0.3, 0.001, 0.6, 0.001), sims);
+  ASSERT_TRUE(measured);
+  EXPECT_EQ(measured->simulation_mu_eff_bias, 0.009);
+  EXPECT_EQ(measured->simulation_solid_fraction_bias, 0.001);
+  const auto interpolated = compare(experiment_at(0.015, 4.83, 0.3, 0.001, 0.6, 0.001), sims);
+  ASSERT_TRUE(interpolated);
+  EXPECT_EQ(interpolated->simulation_source, SimulationSource::kInterpolated);
+  EXPECT_EQ(interpolated->simulation_mu_eff_bias, 0.009);
+  EXPECT_EQ(interpolated->simulation_solid_fraction_bias, 0.006);
+}
+
+// finite_size / N, timestep f^2, stiffness / kappa in quadrature: the quick preset's 400 grains,
+// f = 0.1 and kappa = 1e3 with the shipped phi terms 1.4, 0.05, 5 give
+// sqrt(0.0035^2 + 0.0005^2 + 0.005^2) = 0.0061.
+TEST(PredictedBias, TermsInQuadratureForTheConfigurationThatRan) {
+  v1::ErrorTerms terms;
+  terms.set_statistics(100);  // not a bias: left out
+  terms.set_finite_size(1.4);
+  terms.set_timestep(0.05);
+  terms.set_stiffness(5);
+  const double expected = std::sqrt(0.0035 * 0.0035 + 0.0005 * 0.0005 + 0.005 * 0.005);
+  EXPECT_NEAR(predicted_bias(terms, 400, 0.1, 1e3), expected, 1e-15);
+  EXPECT_NEAR(predicted_bias(terms, 400, 0.1, 1e3), 0.00612, 0.00001);
+
+  v1::CostAndErrorModel model;
+  *model.mutable_solid_fraction() = terms;
+  model.mutable_mu_eff()->set_finite_size(3.5);
+  v1::Summary summary;
+  summary.set_particles(400);
+  summary.set_timestep_fraction(0.1);
+  summary.set_kappa(1e3);
+  SteadyPoint point;
+  add_predicted_bias(model, summary, point);
+  EXPECT_NEAR(point.solid_fraction_systematic, expected, 1e-15);
+  EXPECT_NEAR(point.mu_eff_systematic, 3.5 / 400, 1e-15);
+}
+
 }  // namespace
 }  // namespace meniscus::twin

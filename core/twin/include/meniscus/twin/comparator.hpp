@@ -41,6 +41,16 @@ bool same_reduced_pressure(const std::optional<double>& experiment,
 enum class SimulationSource { kMeasured, kInterpolated };
 std::string_view simulation_source_name(SimulationSource source);  // "measured", "interpolated"
 
+// The four parts of a difference's uncertainty; the largest is named in the comparison.
+enum class UncertaintyPart {
+  kExperimentStatistical,
+  kExperimentSystematic,
+  kSimulationStatistical,
+  kSimulationBias
+};
+// "experiment statistical", "experiment systematic", "simulation statistical", "simulation bias"
+std::string_view uncertainty_part_name(UncertaintyPart part);
+
 struct Comparison {
   SteadyPoint experiment;
   SimulationSource simulation_source = SimulationSource::kMeasured;
@@ -51,10 +61,16 @@ struct Comparison {
   std::optional<double> simulation_reduced_pressure;
   Estimate simulation_mu_eff;
   Estimate simulation_solid_fraction;
-  Estimate delta_mu_eff;  // simulation minus experiment, combined standard error
+  double simulation_mu_eff_bias = 0;  // the accuracy model's (interpolated: the largest used)
+  double simulation_solid_fraction_bias = 0;
+  // Simulation minus experiment; the error combines both statistical and both systematic parts
+  // in quadrature.
+  Estimate delta_mu_eff;
   Estimate delta_solid_fraction;
   double z_mu_eff = 0;  // delta / combined error (NaN when both errors are zero)
   double z_solid_fraction = 0;
+  UncertaintyPart dominant_mu_eff = UncertaintyPart::kExperimentStatistical;
+  UncertaintyPart dominant_solid_fraction = UncertaintyPart::kExperimentStatistical;
   bool agrees = false;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "meniscus/rheology/fits.hpp"
+#include "meniscus/v1/accuracy.pb.h"
 #include "meniscus/v1/result.pb.h"
 #include "meniscus/v1/scene.pb.h"
 
@@ -34,8 +35,12 @@ struct SteadyPoint {
   std::string material_name;  // the sample's or the scene's name, for selection by name
   double inertial_number = 0;
   std::optional<double> reduced_pressure;  // nullopt when dry
-  Estimate mu_eff;
+  Estimate mu_eff;                         // the standard error is the statistical part
   Estimate solid_fraction;
+  // One standard deviation of what the statistics do not see: an experiment's calibration budget
+  // (core/experiment/systematic_budget.hpp), a simulation's predicted bias (predicted_bias).
+  double mu_eff_systematic = 0;
+  double solid_fraction_systematic = 0;
 };
 
 // The material a scene simulates (grains, friction, capillary block).
@@ -44,5 +49,14 @@ MaterialKey material_of(const v1::Scene& scene);
 // The steady state of a finished simulation. Throws InputError when the summary is not "ok".
 SteadyPoint simulation_point(const v1::Scene& scene, const v1::Summary& summary,
                              std::uint64_t job_id);
+
+// The accuracy model's bias terms (accuracy.proto ErrorTerms) for the configuration that ran, in
+// quadrature: finite_size / N, timestep f^2, stiffness / kappa. The statistics term is left out:
+// the run measured its own standard error.
+double predicted_bias(const v1::ErrorTerms& terms, double particles, double timestep_fraction,
+                      double kappa);
+// The bias of mu_eff and phi of the run behind `summary`, into point's *_systematic.
+void add_predicted_bias(const v1::CostAndErrorModel& model, const v1::Summary& summary,
+                        SteadyPoint& point);
 
 }  // namespace meniscus::twin
