@@ -22,10 +22,18 @@ struct CompareArgs {
   double idle_timeout_s = 0;  // --follow: stop after this long without a comparison (0 = never)
 };
 
+// Each value is shown as "value ± statistical ± systematic" (the experiment's calibration budget,
+// the simulation's predicted bias); z combines all four, and the last columns name the largest.
 std::string table_header() {
-  return fmt::format("{:>4} {:>12} {:>9} {:>6}  {:>17} {:>17} {:>7}  {:>15} {:>15} {:>7}  {}",
-                     "run", "block", "I", "P*", "mu_eff exp", "mu_eff sim", "z_mu", "phi exp",
-                     "phi sim", "z_phi", "simulation");
+  return fmt::format(
+      "{:>4} {:>12} {:>9} {:>6}  {:>24} {:>24} {:>7}  {:>24} {:>24} {:>7}  {:<22} {:<22} {}", "run",
+      "block", "I", "P*", "mu_eff exp ± stat ± sys", "mu_eff sim ± stat ± bias", "z_mu",
+      "phi exp ± stat ± sys", "phi sim ± stat ± bias", "z_phi", "dominant (mu_eff)",
+      "dominant (phi)", "simulation");
+}
+
+std::string with_errors(double value, double statistical, double systematic) {
+  return fmt::format("{:.4f} ± {:.4f} ± {:.4f}", value, statistical, systematic);
 }
 
 // "Annular shear ... / Flow steps 1 / interval 5" -> "interval 5": the table keeps the step.
@@ -39,15 +47,19 @@ std::string table_row(const v1::Comparison& c) {
       c.simulation_source() == "measured"
           ? fmt::format("measured (job {})", c.job_id())
           : fmt::format("interpolated ({}, {} jobs)", c.method(), c.job_ids_size());
+  const auto& e = c.experiment();
+  const auto& m = c.simulation();
   return fmt::format(
-      "{:>4} {:>12} {:>9.3g} {:>6}  {:>8.4f} ± {:<6.4f} {:>8.4f} ± {:<6.4f} {:>+7.2f}  "
-      "{:>7.4f} ± {:<5.4f} {:>7.4f} ± {:<5.4f} {:>+7.2f}  {}",
+      "{:>4} {:>12} {:>9.3g} {:>6}  {:>24} {:>24} {:>+7.2f}  {:>24} {:>24} {:>+7.2f}  {:<22} "
+      "{:<22} {}",
       c.run_id(), short_block(c.block()), c.inertial_number(),
       c.has_reduced_pressure() ? fmt::format("{:.3g}", c.reduced_pressure()) : "dry",
-      c.experiment().mu_eff(), c.experiment().mu_eff_err(), c.simulation().mu_eff(),
-      c.simulation().mu_eff_err(), c.z_mu_eff(), c.experiment().solid_fraction(),
-      c.experiment().solid_fraction_err(), c.simulation().solid_fraction(),
-      c.simulation().solid_fraction_err(), c.z_solid_fraction(), source);
+      with_errors(e.mu_eff(), e.mu_eff_err(), e.mu_eff_systematic()),
+      with_errors(m.mu_eff(), m.mu_eff_err(), m.mu_eff_systematic()), c.z_mu_eff(),
+      with_errors(e.solid_fraction(), e.solid_fraction_err(), e.solid_fraction_systematic()),
+      with_errors(m.solid_fraction(), m.solid_fraction_err(), m.solid_fraction_systematic()),
+      c.z_solid_fraction(), c.dominant_uncertainty_mu_eff(),
+      c.dominant_uncertainty_solid_fraction(), source);
 }
 
 int list(const CompareArgs& args) {

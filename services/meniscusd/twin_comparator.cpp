@@ -6,7 +6,9 @@
 #include <cmath>
 #include <set>
 
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/proto/json.hpp"
+#include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/run_store.hpp"
 #include "meniscus/storage/twin_store.hpp"
@@ -34,6 +36,8 @@ twin::SteadyPoint experiment_point(const v1::BlockSteadyState& block, const v1::
   if (!s.dry() && p.material.wet()) p.reduced_pressure = s.reduced_pressure();
   p.mu_eff = {s.mu_eff(), s.mu_eff_err()};
   p.solid_fraction = {s.solid_fraction(), s.solid_fraction_err()};
+  p.mu_eff_systematic = s.mu_eff_systematic();
+  p.solid_fraction_systematic = s.solid_fraction_systematic();
   return p;
 }
 
@@ -87,7 +91,14 @@ void TwinComparator::on_experiment_steady_state(const v1::BlockSteadyState& stea
     spdlog::warn("run {}: no comparison, its sample cannot be read: {}", steady.run_id(), e.what());
     return;
   }
-  const twin::SteadyPoint experiment = experiment_point(steady, sample);
+  v1::BlockSteadyState with_budget = steady;
+  std::string problem;
+  twin::add_experiment_systematic(reader_, steady.run_id(), *with_budget.mutable_steady(),
+                                  &problem);
+  if (!problem.empty())
+    spdlog::warn("run {}: no systematic uncertainty, its cell or sample cannot be read: {}",
+                 steady.run_id(), problem);
+  const twin::SteadyPoint experiment = experiment_point(with_budget, sample);
   if (const auto compared = compare_and_publish(experiment)) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
     spdlog::info(
@@ -105,7 +116,13 @@ std::optional<v1::Comparison> TwinComparator::compare_and_publish(
   storage::SteadyStateFilter filter;
   filter.source = "simulation";
   const auto rows = storage::TwinStore(reader_).steady_states(filter);
-  const auto simulations = twin::steady_points(rows);
+  auto simulations = twin::steady_points(rows);
+  // The bias of each run from the model accuracy-targeted scenes are resolved with now (the
+  // newest stored, else the shipped one): a run's configuration is in its summary.
+  const auto stored_model = storage::AccuracyModelStore(reader_).active();
+  const v1::CostAndErrorModel model =
+      stored_model ? stored_model->model() : accuracy::default_model();
+  for (auto& simulation : simulations) twin::add_simulation_bias(reader_, model, simulation);
   const auto comparison = twin::compare(experiment, simulations, tolerances_);
   if (!comparison) return std::nullopt;
   v1::Comparison message = twin::to_message(*comparison);
@@ -193,8 +210,9 @@ void TwinComparator::on_simulation_result(std::uint64_t job_id, const v1::Summar
   storage::SteadyStateFilter filter;
   filter.source = "experiment";
   const auto rows = store.steady_states(filter);
-  for (const auto& experiment : twin::steady_points(rows)) {
+  for (auto& experiment : twin::steady_points(rows)) {
     if (compared.count(experiment.steady_state_id.value_or(0)) != 0) continue;
+    twin::add_experiment_systematic(reader_, experiment);
     if (const auto c = compare_and_publish(experiment)) {
       spdlog::info("run {} block {}: compared after job {} finished: z = {:+.2f} ({})",
                    experiment.owner_id, experiment.block, job_id, c->z_mu_eff(),

@@ -3,6 +3,6 @@
 meniscus_add_test(NAME twin_integration_tests LABEL integration TIMEOUT 600
   REQUIRES meniscusd meniscus meniscus::twin_store
   SOURCES ../daemon/daemon_harness.cpp report_test.cpp comparator_test.cpp scene_auto_test.cpp
-  LIBS meniscus::twin_store meniscus::bus meniscus::storage meniscus::runner meniscus::scene
+  LIBS meniscus::twin_store meniscus::accuracy meniscus::bus meniscus::storage meniscus::runner meniscus::scene
        Threads::Threads
   DEPENDS meniscusd meniscus)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "../daemon/daemon_harness.hpp"
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/client.hpp"
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/twin_store.hpp"
@@ -81,12 +82,16 @@ twin::Comparison recompute(const fs::path& db_path, const v1::Comparison& publis
   storage::TwinStore store(db);
   const auto experiment_row = store.steady_state(published.experiment_steady_state_id());
   EXPECT_TRUE(experiment_row);
-  const auto experiment = twin::steady_point(*experiment_row);
+  auto experiment = twin::steady_point(*experiment_row);
   EXPECT_TRUE(experiment);
+  twin::add_experiment_systematic(db, *experiment);
   storage::SteadyStateFilter filter;
   filter.source = "simulation";
   const auto rows = store.steady_states(filter);
-  const auto simulations = twin::steady_points(rows);
+  auto simulations = twin::steady_points(rows);
+  // No model was pushed to this daemon: it resolves with the shipped one.
+  for (auto& simulation : simulations)
+    twin::add_simulation_bias(db, accuracy::default_model(), simulation);
   const auto comparison = twin::compare(*experiment, simulations);
   EXPECT_TRUE(comparison);
   return *comparison;
@@ -109,6 +114,11 @@ void expect_same_numbers(const v1::Comparison& a, const v1::Comparison& b) {
   EXPECT_DOUBLE_EQ(a.delta_solid_fraction(), b.delta_solid_fraction());
   EXPECT_DOUBLE_EQ(a.z_mu_eff(), b.z_mu_eff());
   EXPECT_DOUBLE_EQ(a.z_solid_fraction(), b.z_solid_fraction());
+  EXPECT_DOUBLE_EQ(a.experiment().mu_eff_systematic(), b.experiment().mu_eff_systematic());
+  EXPECT_DOUBLE_EQ(a.simulation().solid_fraction_systematic(),
+                   b.simulation().solid_fraction_systematic());
+  EXPECT_EQ(a.dominant_uncertainty_mu_eff(), b.dominant_uncertainty_mu_eff());
+  EXPECT_EQ(a.dominant_uncertainty_solid_fraction(), b.dominant_uncertainty_solid_fraction());
 }
 
 std::vector<v1::Comparison> stored_comparisons(bus::Client& client, std::uint64_t run_id) {
