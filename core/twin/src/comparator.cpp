@@ -78,17 +78,10 @@ bool same_reduced_pressure(const std::optional<double>& experiment,
 }
 
 std::string_view uncertainty_part_name(UncertaintyPart part) {
-  switch (part) {
-    case UncertaintyPart::kExperimentStatistical:
-      return "experiment statistical";
-    case UncertaintyPart::kExperimentSystematic:
-      return "experiment systematic";
-    case UncertaintyPart::kSimulationStatistical:
-      return "simulation statistical";
-    case UncertaintyPart::kSimulationBias:
-      return "simulation bias";
-  }
-  return "";
+  // In the enum's order.
+  constexpr std::string_view kNames[] = {"experiment statistical", "experiment systematic",
+                                         "simulation statistical", "simulation bias"};
+  return kNames[static_cast<std::size_t>(part)];
 }
 
 std::string_view simulation_source_name(SimulationSource source) {
