@@ -1,7 +1,5 @@
 #include "job_folder.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "meniscus/common/atomic_file.hpp"
@@ -32,12 +30,7 @@ void JobFolder::write(const char* name, const google::protobuf::Message& message
 }
 
 std::optional<std::string> JobFolder::read(const char* name) const {
-  std::ifstream in(file(name), std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read " + file(name).string());
-  return bytes.str();
+  return read_whole_file(file(name));
 }
 
 std::runtime_error JobFolder::unreadable(const char* name, const std::string& type) const {

@@ -28,13 +28,6 @@ std::optional<std::uint64_t> read_slurm_id(const JobFolder& folder) {
   return parse_sbatch_id(*text);
 }
 
-// What the job will cost, for its time limit: the quote of an accuracy target, or the
-// prediction of a scene whose knobs are all given.
-double predicted_cpu_s(const v1::Scene& scene, const v1::CostAndErrorModel& model) {
-  if (scene.has_accuracy()) return accuracy::quote_scene(scene, model).predicted_cpu_s();
-  return accuracy::predict(scene, model).cpu_s;
-}
-
 }  // namespace
 
 std::string spool_folder(const DaemonConfig& config) {
@@ -127,8 +120,10 @@ void SlurmExecutor::take_over(const Assignment& assignment, storage::Database& r
   Tracked tracked;
   tracked.job_id = job_id;
   tracked.control = assignment.control;
+  // What the job will cost, for its time limit (the quote of a target, or of the given knobs).
   tracked.predicted_cpu_s =
-      predicted_cpu_s(scene::parse_scene_json(*scene_json, "job scene"), model);
+      accuracy::quote_scene(scene::parse_scene_json(*scene_json, "job scene"), model)
+          .predicted_cpu_s();
   const JobFolder folder(spool_, job_id);
   folder.create();
 
@@ -266,20 +261,21 @@ bool SlurmExecutor::follow(Tracked& job,
 }
 
 void SlurmExecutor::publish_progress(Tracked& job, const JobFolder& folder) {
-  const auto progress = folder.read_message<v1::JobProgress>(JobFolder::kProgress);
-  if (!progress) return;
-  std::string bytes = progress->SerializeAsString();
-  if (bytes == job.last_progress) return;
-  job.last_progress = std::move(bytes);
+  // Unchanged bytes: nothing new to publish, and nothing to parse.
+  auto bytes = folder.read(JobFolder::kProgress);
+  if (!bytes || *bytes == job.last_progress) return;
   v1::Event event;
-  *event.mutable_job_progress() = *progress;
+  if (!event.mutable_job_progress()->ParseFromString(*bytes))
+    throw std::runtime_error(folder.file(JobFolder::kProgress).string() + " is not readable");
+  job.last_progress = std::move(*bytes);
+  const v1::JobProgress progress = event.job_progress();
   events_.publish(bus::job_progress_topic(job.job_id), std::move(event));
   const auto now = Clock::now();
   if (now - job.progress_stored < std::chrono::duration<double>(config_.progress_store_interval_s))
     return;
   job.progress_stored = now;
   const std::uint64_t id = job.job_id;
-  write_in_background(writer_, id, "progress", [id, p = *progress](storage::Database& db) {
+  write_in_background(writer_, id, "progress", [id, p = progress](storage::Database& db) {
     storage::JobStore(db).update_progress(id, p.progress_fraction(), p.strain());
   });
 }

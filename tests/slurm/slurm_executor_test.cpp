@@ -15,27 +15,30 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Runs deploy/slurm-local.sh; returns its standard output.
-std::string slurm_local(const std::string& verb) {
-  const std::string command = "bash '" MENISCUS_SLURM_LOCAL "' " + verb + " 2>&1";
-  std::string out;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
+struct ShellResult {
+  int status = -1;
+  std::string out;  // standard output and error
+};
+
+ShellResult run_shell(const std::string& command) {
+  ShellResult result;
+  if (FILE* pipe = popen((command + " 2>&1").c_str(), "r")) {
     char buffer[4096];
-    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    const int status = pclose(pipe);
-    if (status != 0) throw std::runtime_error("slurm-local.sh " + verb + " failed:\n" + out);
+    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) result.out.append(buffer, n);
+    result.status = pclose(pipe);
   }
-  return out;
+  return result;
 }
 
 std::string shell_output(const std::string& command) {
-  std::string out;
-  if (FILE* pipe = popen((command + " 2>&1").c_str(), "r")) {
-    char buffer[4096];
-    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    pclose(pipe);
-  }
-  return out;
+  return run_shell(command).out;
+}
+
+// Runs deploy/slurm-local.sh; returns its output.
+std::string slurm_local(const std::string& verb) {
+  const ShellResult r = run_shell("bash '" MENISCUS_SLURM_LOCAL "' " + verb);
+  if (r.status != 0) throw std::runtime_error("slurm-local.sh " + verb + " failed:\n" + r.out);
+  return r.out;
 }
 
 // One local cluster for the whole suite; its SLURM_CONF is inherited by the daemons.

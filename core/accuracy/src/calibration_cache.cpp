@@ -1,8 +1,6 @@
 #include "meniscus/accuracy/calibration_cache.hpp"
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "meniscus/common/atomic_file.hpp"
 
@@ -30,11 +28,9 @@ fs::path calibration_cache_path() {
 }
 
 CachedCalibration load_cached_calibration(const fs::path& path, const MachineIdentity& machine) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, "no calibration cached at " + path.string()};
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  v1::CostCalibration calibration = calibration_from_json(bytes.str(), path.string());
+  const auto bytes = read_whole_file(path);
+  if (!bytes) return {std::nullopt, "no calibration cached at " + path.string()};
+  v1::CostCalibration calibration = calibration_from_json(*bytes, path.string());
   if (!measured_on(calibration, machine)) {
     return {std::nullopt, "the calibration at " + path.string() + " was measured on " +
                               calibration.machine() + " (" + calibration.cpu_model() +

@@ -1,6 +1,7 @@
 #include "meniscus/common/atomic_file.hpp"
 
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -24,6 +25,15 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     std::filesystem::remove(temporary, error);
     throw std::runtime_error("cannot write " + path.string());
   }
+}
+
+std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("cannot read " + path.string());
+  return bytes.str();
 }
 
 }  // namespace meniscus

@@ -1,9 +1,8 @@
 #include "meniscus/experiment/lab_files.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "meniscus/common/atomic_file.hpp"
 #include "meniscus/common/constants.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/proto/json.hpp"
@@ -45,12 +44,14 @@ v1::Sample parse_sample_json(std::string_view json, const std::string& source) {
 }
 
 std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw InputError(path, "cannot read the file");
-  return bytes.str();
+  std::optional<std::string> bytes;
+  try {
+    bytes = read_whole_file(path);
+  } catch (const std::runtime_error&) {
+    throw InputError(path, "cannot read the file");
+  }
+  if (!bytes) throw InputError(path, "cannot open the file");
+  return std::move(*bytes);
 }
 
 v1::Cell load_cell_file(const std::string& path) {
