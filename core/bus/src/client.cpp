@@ -90,6 +90,34 @@ v1::Job Client::cancel_job(std::uint64_t job_id) {
   return expect(std::move(request), v1::Reply::kCancelJob).cancel_job().job();
 }
 
+v1::SubmitCampaignReply Client::submit_campaign(v1::SubmitCampaign submit,
+                                               std::string request_id) {
+  v1::Request request;
+  request.set_request_id(std::move(request_id));
+  *request.mutable_submit_campaign() = std::move(submit);
+  return expect(std::move(request), v1::Reply::kSubmitCampaign).submit_campaign();
+}
+
+v1::CampaignStatus Client::get_campaign(std::uint64_t campaign_id) {
+  v1::Request request;
+  request.mutable_get_campaign()->set_campaign_id(campaign_id);
+  return expect(std::move(request), v1::Reply::kGetCampaign).get_campaign().campaign();
+}
+
+std::vector<v1::CampaignStatus> Client::list_campaigns(std::uint32_t limit) {
+  v1::Request request;
+  request.mutable_list_campaigns()->set_limit(limit);
+  auto campaigns =
+      expect(std::move(request), v1::Reply::kListCampaigns).list_campaigns().campaigns();
+  return {campaigns.begin(), campaigns.end()};
+}
+
+v1::CampaignStatus Client::cancel_campaign(std::uint64_t campaign_id) {
+  v1::Request request;
+  request.mutable_cancel_campaign()->set_campaign_id(campaign_id);
+  return expect(std::move(request), v1::Reply::kCancelCampaign).cancel_campaign().campaign();
+}
+
 v1::GetResultReply Client::get_result(std::uint64_t job_id, bool include_series,
                                       std::uint32_t max_points) {
   v1::Request request;

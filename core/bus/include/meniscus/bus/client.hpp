@@ -59,6 +59,10 @@ class Client {
   v1::GetResultReply get_result(std::uint64_t job_id, bool include_series = false,
                                 std::uint32_t max_points = 0);
   v1::Pong ping();
+  v1::SubmitCampaignReply submit_campaign(v1::SubmitCampaign submit, std::string request_id = {});
+  v1::CampaignStatus get_campaign(std::uint64_t campaign_id);
+  std::vector<v1::CampaignStatus> list_campaigns(std::uint32_t limit = 0);
+  v1::CampaignStatus cancel_campaign(std::uint64_t campaign_id);
 
   const ClientOptions& options() const { return options_; }
 
