@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   libcli11-dev
+  nlohmann-json3-dev # ordered JSON output (campaign status) and strict JSON checks
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
 )

@@ -41,8 +41,11 @@ target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
 # Scenes by the project's rules (`scene auto`: the twin's auto-simulation scene for a state).
 target_sources(meniscus PRIVATE cmd_scene.cpp)
 # Campaigns (`campaign submit`): grid, quotes and order in meniscus::campaign.
-target_sources(meniscus PRIVATE cmd_campaign.cpp)
-target_link_libraries(meniscus PRIVATE meniscus::campaign)
+# nlohmann-json writes the status JSON with the grid's axes in grid order (a protobuf Struct is a
+# map and prints in no fixed order).
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(meniscus PRIVATE cmd_campaign.cpp campaign_queries.cpp campaign_view.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::campaign nlohmann_json::nlohmann_json)
 # This machine's cost calibration (`calibrate`): the benchmark in meniscus::runner, the cache in
 # meniscus::accuracy.
 target_sources(meniscus PRIVATE cmd_calibrate.cpp)

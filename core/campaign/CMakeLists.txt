@@ -6,6 +6,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 meniscus_add_library(meniscus_campaign STATIC ALIAS meniscus::campaign INCLUDE include
   SOURCES src/json_message.cpp src/campaign_file.cpp src/grid.cpp src/scene_field.cpp
           src/scene_key.cpp src/campaign_quote.cpp src/cell_state.cpp src/cohesion_fit.cpp
+          src/campaign_status.cpp
   PUBLIC meniscus::proto meniscus::rheology meniscus::common
   PRIVATE meniscus::scene meniscus::accuracy meniscus::twin meniscus::experiment
           PkgConfig::SODIUM)

@@ -24,8 +24,13 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     child_process.cpp
     slurm_commands.cpp
     slurm_executor.cpp
+    refusal.cpp
+    job_admission.cpp
+    job_cancel.cpp
+    campaign_progress.cpp
+    campaign_requests.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
-         meniscus::experiment meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
+         meniscus::experiment meniscus::campaign meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
          meniscus::twin_store)
 target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
 

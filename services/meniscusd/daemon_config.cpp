@@ -45,6 +45,9 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
   app.add_option("--max-queued-per-client", config.max_queued_per_client,
                  "limit: queued jobs of one client")
       ->capture_default_str();
+  app.add_option("--max-campaign-cells", config.max_campaign_cells,
+                 "limit: cells of one campaign (its jobs count here, not in the queue limit)")
+      ->capture_default_str();
 
   app.add_option("--executor", config.executor,
                  "where jobs run: local (this machine's workers) or slurm (sbatch)")

@@ -26,6 +26,7 @@ struct DaemonConfig {
   std::uint32_t max_particles = 100000;
   std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
   std::uint32_t max_queued_per_client = 100;
+  std::uint32_t max_campaign_cells = 1000;  // the paper's grid is 6 P* x 6 I x 3-5 liquids
 
   // Where jobs run: "local" (the worker pool) or "slurm" (each job an sbatch job whose worker
   // reads and writes its folder on the spool).

@@ -48,6 +48,12 @@ void JobFinisher::publish_done(std::uint64_t job_id, v1::JobState state, const s
   done.set_message(message);
   if (summary != nullptr) *done.mutable_summary() = *summary;
   events_.publish(bus::job_done_topic(job_id), std::move(event));
+  if (!end_observer_) return;
+  try {
+    end_observer_(job_id);
+  } catch (const std::exception& e) {
+    spdlog::error("job {}: end observer: {}", job_id, e.what());
+  }
 }
 
 }  // namespace meniscus::daemon

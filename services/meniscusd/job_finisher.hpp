@@ -15,6 +15,7 @@
 namespace meniscus::daemon {
 
 using ResultObserver = std::function<void(std::uint64_t job_id, const v1::Summary&)>;
+using EndObserver = std::function<void(std::uint64_t job_id)>;
 
 class JobFinisher {
  public:
@@ -22,6 +23,8 @@ class JobFinisher {
 
   // Called after a job's result is stored and published. Set before any job runs.
   void set_result_observer(ResultObserver observer) { result_observer_ = std::move(observer); }
+  // Called after any final state is stored (done, failed, cancelled). Set before any job runs.
+  void set_end_observer(EndObserver observer) { end_observer_ = std::move(observer); }
 
   void done(std::uint64_t job_id, const v1::Summary& summary,
             const std::vector<v1::SeriesPoint>& series);
@@ -35,6 +38,7 @@ class JobFinisher {
   storage::Writer& writer_;
   EventPublisher& events_;
   ResultObserver result_observer_;
+  EndObserver end_observer_;
 };
 
 }  // namespace meniscus::daemon

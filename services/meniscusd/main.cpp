@@ -9,6 +9,8 @@
 #include <zmq.hpp>
 
 #include "api_server.hpp"
+#include "campaign_progress.hpp"
+#include "campaign_requests.hpp"
 #include "daemon_config.hpp"
 #include "event_publisher.hpp"
 #include "job_finisher.hpp"
@@ -54,6 +56,9 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   daemon::RequestHandler handler(config, writer, scheduler, &runs);
   daemon::TwinQueries twin_queries(config.db_path);
   handler.set_twin_queries(&twin_queries);
+  daemon::CampaignProgress campaign_progress(config, &events);
+  daemon::CampaignRequests campaign_requests(config, writer, scheduler, campaign_progress);
+  handler.set_campaign_requests(&campaign_requests);
   daemon::TwinComparator comparator(config, writer, events, [&handler](const v1::Request& r) {
     return handler.handle(r, "meniscusd-twin");
   });
@@ -65,6 +70,8 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   finisher.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
     comparator.on_simulation_result(job_id, summary);
   });
+  finisher.set_end_observer(
+      [&campaign_progress](std::uint64_t job_id) { campaign_progress.job_ended(job_id); });
   const daemon::ExecutorParts parts{config, scheduler, writer, events, finisher};
   std::optional<daemon::WorkerPool> workers;
   std::optional<daemon::SlurmExecutor> slurm;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "job_admission.hpp"
+#include "job_cancel.hpp"
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/framing.hpp"
@@ -11,6 +13,7 @@
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/job_store.hpp"
+#include "refusal.hpp"
 
 #ifndef MENISCUS_VERSION
 #define MENISCUS_VERSION "dev"
@@ -19,35 +22,10 @@
 namespace meniscus::daemon {
 namespace {
 
-// A request that cannot be served: carries the Error to answer with.
-class Refusal : public std::exception {
- public:
-  Refusal(v1::Error::Code code, std::string message, std::string field = {})
-      : error_(bus::make_error(code, std::move(message), std::move(field))) {}
-  const char* what() const noexcept override { return error_.message().c_str(); }
-  const v1::Error& error() const { return error_; }
-
- private:
-  v1::Error error_;
-};
-
-constexpr std::size_t kMaxNameLength = 200;
 constexpr std::size_t kMaxTags = 32;
 constexpr std::size_t kMaxTagLength = 64;
 constexpr std::uint32_t kDefaultListLimit = 1000;
 constexpr std::uint32_t kMaxListLimit = 10000;
-
-void check_text(std::string_view text, std::size_t max_length, const std::string& field) {
-  if (text.size() > max_length) {
-    throw Refusal(v1::Error::INVALID_ARGUMENT,
-                  field + " is longer than " + std::to_string(max_length) + " characters", field);
-  }
-  for (const unsigned char c : text) {
-    if (c < 0x20) {
-      throw Refusal(v1::Error::INVALID_ARGUMENT, field + " holds a control character", field);
-    }
-  }
-}
 
 }  // namespace
 
@@ -92,13 +70,12 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
         check_text(client, kMaxNameLength, "client");
         if (!handle_run_request(request, client, reply) &&
             !models_.handle(request, client, reply) &&
-            !(twin_ != nullptr && twin_->handle(request, reply))) {
-          throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
+            !(twin_ != nullptr && twin_->handle(request, reply)) &&
+            !(campaigns_ != nullptr && campaigns_->handle(request, client, reply))) {
+          throw IngestRefusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
       }
     }
-  } catch (const Refusal& refusal) {
-    *reply.mutable_error() = refusal.error();
   } catch (const IngestRefusal& refusal) {
     *reply.mutable_error() = bus::make_error(refusal.code(), refusal.what(), refusal.field());
   } catch (const std::exception& e) {
@@ -112,7 +89,8 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
                                               const std::string& request_id,
                                               const std::string& client) {
   if (request_id.empty()) {
-    throw Refusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id", "request_id");
+    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id",
+                        "request_id");
   }
   check_text(request_id, kMaxNameLength, "request_id");
   storage::JobStore reads(reader_);
@@ -126,11 +104,11 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   job.priority = submit.priority();
   check_text(job.name, kMaxNameLength, "name");
   if (static_cast<std::size_t>(submit.tags_size()) > kMaxTags) {
-    throw Refusal(v1::Error::INVALID_ARGUMENT,
-                  "at most " + std::to_string(kMaxTags) + " tags per job", "tags");
+    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
+                        "at most " + std::to_string(kMaxTags) + " tags per job", "tags");
   }
   for (const auto& tag : submit.tags()) {
-    if (tag.empty()) throw Refusal(v1::Error::INVALID_ARGUMENT, "a tag is empty", "tags");
+    if (tag.empty()) throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a tag is empty", "tags");
     check_text(tag, kMaxTagLength, "tags");
     job.tags.push_back(tag);
   }
@@ -143,54 +121,33 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
     return reply;
   }
 
-  scene::RunPlan plan;
   // The model is fixed now, so that the worker (and a resume) runs the configuration checked here.
-  std::optional<ActiveModel> model;
-  if (submit.scene().has_accuracy()) model = models_.active();
-  try {
-    // An accuracy target is checked and priced like the worker will resolve it.
-    const v1::Scene concrete =
-        model ? accuracy::resolve_accuracy(submit.scene(), model->model).scene : submit.scene();
-    plan = scene::plan_run(concrete, config_.threads_per_job);
-  } catch (const InputError& e) {
-    throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
-  }
-  const std::uint32_t particles = plan.engine.grains.count;
-  if (particles > config_.max_particles) {
-    throw Refusal(v1::Error::LIMIT_EXCEEDED,
-                  "grains.count = " + std::to_string(particles) +
-                      " is over the limit max_particles = " + std::to_string(config_.max_particles),
-                  "max_particles");
-  }
-  const double steps = plan.strain / (plan.shear_rate_per_s * plan.timestep_s);
-  if (!(steps <= static_cast<double>(config_.max_steps))) {
-    throw Refusal(v1::Error::LIMIT_EXCEEDED,
-                  "the sheared run needs about " + std::to_string(std::llround(steps)) +
-                      " steps, over the limit max_steps = " + std::to_string(config_.max_steps),
-                  "max_steps");
-  }
+  const ActiveModel model = models_.active();
+  const AdmittedScene admitted = admit_scene(submit.scene(), model, config_);
   const std::uint32_t queued = reads.count_jobs(client, v1::JOB_STATE_QUEUED);
   if (queued >= config_.max_queued_per_client) {
-    throw Refusal(v1::Error::LIMIT_EXCEEDED,
-                  client + " already has " + std::to_string(queued) +
-                      " queued jobs, the limit max_queued_per_client",
-                  "max_queued_per_client");
+    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED,
+                        client + " already has " + std::to_string(queued) +
+                            " queued jobs, the limit max_queued_per_client",
+                        "max_queued_per_client");
   }
 
   job.scene_json = scene::scene_to_json(submit.scene());
-  job.particles = particles;
-  job.target_strain = plan.strain;
-  if (model) {
-    job.accuracy_model_id = model->id;
-    job.accuracy_model = model->label;
+  job.particles = admitted.particles;
+  job.target_strain = admitted.target_strain;
+  job.scene_key = admitted.scene_key;
+  if (submit.scene().has_accuracy()) {
+    job.accuracy_model_id = model.id;
+    job.accuracy_model = model.label;
   }
   const storage::InsertedJob inserted =
       writer_.run([&](storage::Database& db) { return storage::JobStore(db).insert_job(job); });
   if (!inserted.duplicate) {
     scheduler_.enqueue(inserted.job_id, job.priority);
-    spdlog::info("job {} submitted by {}: '{}' ({} grains, strain {}, priority {}{})",
-                 inserted.job_id, client, job.name, particles, plan.strain, job.priority,
-                 model ? ", accuracy target resolved with the " + model->label : "");
+    spdlog::info(
+        "job {} submitted by {}: '{}' ({} grains, strain {}, priority {}{})", inserted.job_id,
+        client, job.name, job.particles, job.target_strain, job.priority,
+        submit.scene().has_accuracy() ? ", accuracy target resolved with the " + model.label : "");
   }
   *reply.mutable_job() = require_job(inserted.job_id);
   reply.set_duplicate(inserted.duplicate);
@@ -200,7 +157,7 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
 v1::Job RequestHandler::require_job(std::uint64_t job_id) {
   auto job = storage::JobStore(reader_).find_job(job_id);
   if (!job) {
-    throw Refusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
+    throw IngestRefusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
   }
   return *std::move(job);
 }
@@ -221,8 +178,8 @@ v1::ListJobsReply RequestHandler::list_jobs(const v1::ListJobs& list) {
   for (const int state : list.states()) {
     const auto typed = static_cast<v1::JobState>(state);
     if (!v1::JobState_IsValid(state) || typed == v1::JOB_STATE_UNSPECIFIED) {
-      throw Refusal(v1::Error::INVALID_ARGUMENT, "unknown job state " + std::to_string(state),
-                    "states");
+      throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "unknown job state " + std::to_string(state),
+                          "states");
     }
     filter.states.push_back(typed);
   }
@@ -241,20 +198,7 @@ v1::ListJobsReply RequestHandler::list_jobs(const v1::ListJobs& list) {
 v1::CancelJobReply RequestHandler::cancel_job(const v1::CancelJob& cancel) {
   const v1::Job job = require_job(cancel.job_id());
   v1::CancelJobReply reply;
-  switch (scheduler_.cancel(job.id())) {
-    case CancelOutcome::kDequeued:
-      writer_.run([&](storage::Database& db) {
-        return storage::JobStore(db).finish_job(job.id(), v1::JOB_STATE_CANCELLED,
-                                                "cancelled before it started");
-      });
-      spdlog::info("job {} cancelled while queued", job.id());
-      break;
-    case CancelOutcome::kSignalled:
-      spdlog::info("job {}: cancel requested", job.id());
-      break;
-    case CancelOutcome::kNotHere:
-      break;  // already final: cancelling again changes nothing
-  }
+  request_cancel(scheduler_, writer_, job.id());
   *reply.mutable_job() = require_job(job.id());
   return reply;
 }
@@ -278,7 +222,7 @@ v1::GetResultReply RequestHandler::get_result(const v1::GetResult& get) {
       }
       message += ": no result yet";
     }
-    throw Refusal(v1::Error::NOT_READY, message, "job_id");
+    throw IngestRefusal(v1::Error::NOT_READY, message, "job_id");
   }
   *reply.mutable_summary() = *std::move(summary);
   if (get.include_series()) {

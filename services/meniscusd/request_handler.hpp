@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "accuracy_models.hpp"
+#include "campaign_requests.hpp"
 #include "daemon_config.hpp"
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/writer.hpp"
@@ -28,6 +29,8 @@ class RequestHandler {
 
   // The twin's queries (ListComparisons, ListSteadyStates); not owned. Set before the api starts.
   void set_twin_queries(TwinQueries* twin) { twin_ = twin; }
+  // The campaign requests; not owned. Set before the api starts.
+  void set_campaign_requests(CampaignRequests* campaigns) { campaigns_ = campaigns; }
 
  private:
   v1::SubmitJobReply submit_job(const v1::SubmitJob& submit, const std::string& request_id,
@@ -47,6 +50,7 @@ class RequestHandler {
   Scheduler& scheduler_;
   RunIngest* runs_;
   TwinQueries* twin_ = nullptr;
+  CampaignRequests* campaigns_ = nullptr;
   storage::Database reader_;
   AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
 };

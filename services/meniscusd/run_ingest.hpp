@@ -14,22 +14,10 @@
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "meniscus/v1/bus.pb.h"
+#include "refusal.hpp"
 #include "steady_state_observer.hpp"
 
 namespace meniscus::daemon {
-
-// A request the ingest refuses: carries the Error's code, message and field.
-class IngestRefusal : public std::runtime_error {
- public:
-  IngestRefusal(v1::Error::Code code, const std::string& message, std::string field)
-      : std::runtime_error(message), code_(code), field_(std::move(field)) {}
-  v1::Error::Code code() const { return code_; }
-  const std::string& field() const { return field_; }
-
- private:
-  v1::Error::Code code_;
-  std::string field_;
-};
 
 class RunIngest {
  public:

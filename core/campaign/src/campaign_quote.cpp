@@ -20,7 +20,6 @@ accuracy::Resolved resolve(const v1::Scene& scene, const v1::CostAndErrorModel& 
 std::vector<PricedCell> price_cells(const std::vector<Cell>& cells,
                                     const v1::CostAndErrorModel& model) {
   std::vector<PricedCell> priced;
-  std::map<std::string, std::uint32_t> first_with_key;
   for (const Cell& cell : cells) {
     accuracy::Resolved resolved;
     try {
@@ -37,11 +36,19 @@ std::vector<PricedCell> price_cells(const std::vector<Cell>& cells,
     q.set_scene_key(scene_key(out.resolved));
     q.set_predicted_cpu_s(resolved.quote.predicted_cpu_s());
     *q.mutable_quote() = std::move(resolved.quote);
-    const auto [first, inserted] = first_with_key.emplace(q.scene_key(), cell.index);
-    if (!inserted) q.set_same_as(first->second);
     priced.push_back(std::move(out));
   }
+  mark_same_scenes(priced);
   return priced;
+}
+
+void mark_same_scenes(std::vector<PricedCell>& cells) {
+  std::map<std::string, std::uint32_t> first_with_key;
+  for (PricedCell& cell : cells) {
+    v1::CampaignCellQuote& q = cell.quote;
+    const auto [first, inserted] = first_with_key.emplace(q.scene_key(), q.index());
+    if (!inserted) q.set_same_as(first->second);
+  }
 }
 
 v1::CampaignQuote quote_campaign(const std::string& name, const std::vector<PricedCell>& cells) {

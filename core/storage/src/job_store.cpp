@@ -80,13 +80,21 @@ std::int64_t now_unix_ms() {
 
 InsertedJob JobStore::insert_job(const NewJob& job) {
   Transaction transaction(db_);
+  const InsertedJob inserted = insert_job_in_transaction(job);
+  transaction.commit();
+  return inserted;
+}
+
+InsertedJob JobStore::insert_job_in_transaction(const NewJob& job) {
   Statement insert = db_.prepare(
       "INSERT INTO jobs (request_id, client, name, priority, status, scene_json, particles, "
-      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model) "
-      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?) ON CONFLICT (request_id) DO NOTHING");
+      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model, scene_key) "
+      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, NULLIF(?, '')) "
+      "ON CONFLICT (request_id) DO NOTHING");
   insert
       .bind_all(job.request_id, job.client, job.name, job.priority, job.scene_json, job.particles,
-                job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model)
+                job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model,
+                job.scene_key)
       .run();
   if (db_.changes() == 0) {
     const auto existing = job_for_request(job.request_id);
@@ -99,8 +107,16 @@ InsertedJob JobStore::insert_job(const NewJob& job) {
     tag.reset();
     tag.bind_all(job_id, name).run();
   }
-  transaction.commit();
   return {job_id, false};
+}
+
+std::optional<std::uint64_t> JobStore::reusable_job(std::string_view scene_key) {
+  Statement statement = db_.prepare(
+      "SELECT job_id FROM jobs WHERE scene_key = ? AND status IN ('done', 'queued', 'running') "
+      "ORDER BY status = 'done' DESC, job_id DESC LIMIT 1");
+  statement.bind(1, scene_key);
+  if (!statement.step()) return std::nullopt;
+  return static_cast<std::uint64_t>(statement.column_int(0));
 }
 
 std::vector<std::string> JobStore::tags_of(std::uint64_t job_id) {

@@ -308,9 +308,41 @@ ALTER TABLE jobs ADD COLUMN accuracy_model_id INTEGER REFERENCES accuracy_models
 ALTER TABLE jobs ADD COLUMN accuracy_model TEXT NOT NULL DEFAULT '';  -- as Job.accuracy_model
 )sql";
 
+// Migration 5 (campaigns): a grid of states submitted as one, each cell following a job (its own,
+// another cell's with the same resolved scene, or one that ran before). Jobs remember the reuse
+// key of the scene they run (core/campaign's scene_key), so that a state is computed once.
+constexpr std::string_view kMigration5 = R"sql(
+ALTER TABLE jobs ADD COLUMN scene_key TEXT;  -- NULL: submitted before keys were kept
+CREATE INDEX jobs_by_scene_key ON jobs (scene_key, status);
+
+CREATE TABLE campaigns (
+  campaign_id        INTEGER PRIMARY KEY,
+  request_id         TEXT NOT NULL UNIQUE,  -- of the SubmitCampaign: a resend creates nothing
+  name               TEXT NOT NULL DEFAULT '',
+  client             TEXT NOT NULL,
+  campaign_json      TEXT NOT NULL DEFAULT '',  -- the file as given, for provenance
+  calibration        TEXT NOT NULL DEFAULT '',  -- which cost calibration priced its cells
+  submitted_unix_ms  INTEGER NOT NULL
+);
+
+CREATE TABLE campaign_cells (
+  campaign_id      INTEGER NOT NULL REFERENCES campaigns (campaign_id) ON DELETE CASCADE,
+  cell_index       INTEGER NOT NULL,  -- grid order
+  grid_json        TEXT NOT NULL,     -- the cell's axis values (a google.protobuf.Struct)
+  scene_key        TEXT NOT NULL,
+  predicted_cpu_s  REAL NOT NULL,
+  job_id           INTEGER NOT NULL REFERENCES jobs (job_id),
+  -- how the cell got its job: 'created' by this campaign, 'shared' with an earlier cell of the
+  -- same scene, 'reused' from a job that existed before the campaign
+  job_origin       TEXT NOT NULL CHECK (job_origin IN ('created', 'shared', 'reused')),
+  PRIMARY KEY (campaign_id, cell_index)
+);
+CREATE INDEX campaign_cells_by_job ON campaign_cells (job_id);
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 4> kMigrations = {kMigration1, kMigration2, kMigration3,
-                                                         kMigration4};
+constexpr std::array<std::string_view, 5> kMigrations = {kMigration1, kMigration2, kMigration3,
+                                                         kMigration4, kMigration5};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.

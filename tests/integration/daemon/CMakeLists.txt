@@ -12,6 +12,8 @@ meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 180
     limits_test.cpp
     accuracy_job_test.cpp
     accuracy_model_test.cpp
+    campaign_test.cpp
   LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::accuracy
+       meniscus::campaign
        Threads::Threads
   DEPENDS meniscusd meniscus)

@@ -21,6 +21,9 @@ struct PricedCell {
 std::vector<PricedCell> price_cells(const std::vector<Cell>& cells,
                                     const v1::CostAndErrorModel& model);
 
+// Sets `same_as` on every cell whose scene_key an earlier cell (in the vector's order) has.
+void mark_same_scenes(std::vector<PricedCell>& cells);
+
 // jobs and predicted_cpu_s count each reuse key once; cheapest_first filled.
 v1::CampaignQuote quote_campaign(const std::string& name, const std::vector<PricedCell>& cells);
 

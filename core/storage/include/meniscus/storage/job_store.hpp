@@ -35,6 +35,8 @@ struct NewJob {
   // default, or no target), and its label (Job.accuracy_model).
   std::optional<std::uint64_t> accuracy_model_id;
   std::string accuracy_model;
+  // Reuse key of the scene as it will run (core/campaign's scene_key); empty: none kept.
+  std::string scene_key;
 };
 
 struct InsertedJob {
@@ -70,6 +72,13 @@ class JobStore {
   // Idempotent on request_id: a second insert with the same request_id changes nothing and
   // returns the first job.
   InsertedJob insert_job(const NewJob& job);
+  // The same inside a transaction the caller holds (a campaign inserts its jobs and cells as one).
+  InsertedJob insert_job_in_transaction(const NewJob& job);
+
+  // The job whose result a scene with this reuse key can take: the newest done one, else the
+  // newest queued or running one (its result will come); nullopt when every such job failed or
+  // was cancelled, or none exists.
+  std::optional<std::uint64_t> reusable_job(std::string_view scene_key);
 
   std::optional<v1::Job> find_job(std::uint64_t job_id);
   std::optional<std::uint64_t> job_for_request(std::string_view request_id);
