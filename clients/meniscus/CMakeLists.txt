@@ -7,6 +7,13 @@ meniscus_add_library(meniscus_cli_outbox STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_D
   PUBLIC meniscus::proto
   PRIVATE meniscus::common meniscus::experiment)
 
+# The report files: figures through gnuplot with the CSV behind each, for `report`, `study
+# accuracy` and `campaign report`; a library of its own so that the writing is testable alone.
+meniscus_add_library(meniscus_cli_figures STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES gnuplot.cpp report_writer.cpp campaign_report_files.cpp
+  PUBLIC meniscus::twin meniscus::campaign meniscus::proto
+  PRIVATE meniscus::common fmt::fmt)
+
 add_executable(meniscus
   main.cpp
   cmd_run.cpp
@@ -31,8 +38,8 @@ target_link_libraries(meniscus PRIVATE meniscus::runner meniscus::accuracy menis
 target_link_libraries(meniscus PRIVATE meniscus::bus)
 target_link_libraries(meniscus PRIVATE meniscus::experiment meniscus_cli_outbox)
 # The twin's commands: report (and compare).
-target_sources(meniscus PRIVATE cmd_report.cpp report_writer.cpp cmd_compare.cpp gnuplot.cpp)
-target_link_libraries(meniscus PRIVATE meniscus::twin_store)
+target_sources(meniscus PRIVATE cmd_report.cpp cmd_compare.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::twin_store meniscus_cli_figures)
 # Accuracy studies (`study accuracy`): runs locally with the runner, logic in meniscus::accuracy.
 target_sources(meniscus PRIVATE cmd_study.cpp study_row.cpp study_runs.cpp study_table.cpp
   study_figures.cpp study_model.cpp)
@@ -40,8 +47,9 @@ target_sources(meniscus PRIVATE cmd_study.cpp study_row.cpp study_runs.cpp study
 target_sources(meniscus PRIVATE cmd_model.cpp model_push.cpp)
 # Scenes by the project's rules (`scene auto`: the twin's auto-simulation scene for a state).
 target_sources(meniscus PRIVATE cmd_scene.cpp)
-# Campaigns (`campaign submit`): grid, quotes and order in meniscus::campaign.
-target_sources(meniscus PRIVATE cmd_campaign.cpp)
+# Campaigns (`campaign submit`, `campaign report`): grid, quotes, order and the report's numbers
+# in meniscus::campaign.
+target_sources(meniscus PRIVATE cmd_campaign.cpp cmd_campaign_report.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::campaign)
 # This machine's cost calibration (`calibrate`): the benchmark in meniscus::runner, the cache in
 # meniscus::accuracy.

@@ -121,6 +121,7 @@ void register_campaign(CLI::App& app, Context& context) {
     context.exit_code =
         run_client_command("campaign submit", [&] { return submit_campaign(*submit_args); });
   });
+  add_campaign_report(*group, context);
 }
 
 }  // namespace meniscus::cli

@@ -37,10 +37,6 @@ std::string html_escape(const std::string& text) {
   return out;
 }
 
-std::string number(double value) {
-  return fmt::format("{:.10g}", value);
-}
-
 std::string plot_commands(const twin::FigureData& figure) {
   std::ostringstream s;
   if (figure.empty()) {
@@ -56,7 +52,7 @@ std::string plot_commands(const twin::FigureData& figure) {
     for (double x : series.x) low = std::min(low, x), high = std::max(high, x);
   if (low == high) {
     const double half = low != 0 ? 0.5 * std::abs(low) : 1.0;
-    s << fmt::format("set xrange [{}:{}]\n", number(low - half), number(high + half));
+    s << fmt::format("set xrange [{}:{}]\n", csv_number(low - half), csv_number(high + half));
   }
   s << "plot ";
   bool first = true;
@@ -79,14 +75,18 @@ std::string plot_commands(const twin::FigureData& figure) {
 
 }  // namespace
 
+std::string csv_number(double value) {
+  return fmt::format("{:.10g}", value);
+}
+
 std::string figure_csv(const twin::FigureData& figure) {
   std::ostringstream text;
   CsvWriter csv(text);
   csv.record({"series", "kind", "x", "y", "y_err"});
   for (const auto& series : figure.series) {
     for (std::size_t k = 0; k < series.x.size(); ++k) {
-      csv.record({series.label, series.line ? "line" : "points", number(series.x[k]),
-                  number(series.y[k]), number(series.y_err[k])});
+      csv.record({series.label, series.line ? "line" : "points", csv_number(series.x[k]),
+                  csv_number(series.y[k]), csv_number(series.y_err[k])});
     }
   }
   return text.str();
@@ -101,8 +101,8 @@ std::string gnuplot_script(const twin::FigureData& figure, const std::filesystem
     if (series.x.empty()) continue;
     s << "$series" << k << " << EOD\n";
     for (std::size_t i = 0; i < series.x.size(); ++i)
-      s << number(series.x[i]) << " " << number(series.y[i]) << " " << number(series.y_err[i])
-        << "\n";
+      s << csv_number(series.x[i]) << " " << csv_number(series.y[i]) << " "
+        << csv_number(series.y_err[i]) << "\n";
     s << "EOD\n";
   }
   s << "set title \"" << gnuplot_text(figure.title) << "\"\n"
@@ -119,6 +119,19 @@ std::string gnuplot_script(const twin::FigureData& figure, const std::filesystem
   return s.str();
 }
 
+std::vector<std::filesystem::path> write_figure(const std::filesystem::path& out_dir,
+                                                const twin::FigureData& figure,
+                                                const std::string& gnuplot) {
+  const auto csv = out_dir / (figure.name + ".csv");
+  const auto script = out_dir / (figure.name + ".gp");
+  const auto png = out_dir / (figure.name + ".png");
+  const auto svg = out_dir / (figure.name + ".svg");
+  write_file_atomically(csv, figure_csv(figure));
+  write_file_atomically(script, gnuplot_script(figure, png, svg));
+  run_gnuplot(script, gnuplot);
+  return {csv, script, png, svg};
+}
+
 ReportFiles write_report(const std::filesystem::path& out_dir,
                          std::span<const twin::FigureData> figures,
                          std::span<const v1::Comparison> comparisons, const std::string& heading,
@@ -132,14 +145,8 @@ ReportFiles write_report(const std::filesystem::path& out_dir,
        << "td,th{border:1px solid #999;padding:2px 6px;text-align:right}</style></head><body>\n"
        << "<h1>Meniscus report</h1>\n<p>" << html_escape(heading) << "</p>\n";
   for (const auto& figure : figures) {
-    const auto csv = out_dir / (figure.name + ".csv");
-    const auto script = out_dir / (figure.name + ".gp");
-    const auto png = out_dir / (figure.name + ".png");
-    const auto svg = out_dir / (figure.name + ".svg");
-    write_file_atomically(csv, figure_csv(figure));
-    write_file_atomically(script, gnuplot_script(figure, png, svg));
-    run_gnuplot(script, gnuplot);
-    files.written.insert(files.written.end(), {csv, script, png, svg});
+    const auto written = write_figure(out_dir, figure, gnuplot);
+    files.written.insert(files.written.end(), written.begin(), written.end());
     html << "<h2>" << html_escape(figure.title) << "</h2>\n<img src=\"" << figure.name
          << ".svg\" alt=\"" << html_escape(figure.title) << "\">\n<p><a href=\"" << figure.name
          << ".png\">PNG</a> · <a href=\"" << figure.name << ".svg\">SVG</a> · <a href=\""
@@ -157,14 +164,15 @@ ReportFiles write_report(const std::filesystem::path& out_dir,
        << "<th>mu_eff exp</th><th>mu_eff sim</th><th>z</th><th>phi exp</th><th>phi sim</th>"
        << "<th>z</th><th>simulation</th></tr>\n";
   for (const auto& c : comparisons) {
-    const std::string p_star = c.has_reduced_pressure() ? number(c.reduced_pressure()) : "";
-    csv.record({std::to_string(c.run_id()), c.block(), number(c.inertial_number()), p_star,
-                number(c.experiment().mu_eff()), number(c.experiment().mu_eff_err()),
-                number(c.simulation().mu_eff()), number(c.simulation().mu_eff_err()),
-                number(c.delta_mu_eff()), number(c.z_mu_eff()),
-                number(c.experiment().solid_fraction()), number(c.simulation().solid_fraction()),
-                number(c.delta_solid_fraction()), number(c.z_solid_fraction()),
-                c.simulation_source(), std::to_string(c.job_id())});
+    const std::string p_star = c.has_reduced_pressure() ? csv_number(c.reduced_pressure()) : "";
+    csv.record({std::to_string(c.run_id()), c.block(), csv_number(c.inertial_number()), p_star,
+                csv_number(c.experiment().mu_eff()), csv_number(c.experiment().mu_eff_err()),
+                csv_number(c.simulation().mu_eff()), csv_number(c.simulation().mu_eff_err()),
+                csv_number(c.delta_mu_eff()), csv_number(c.z_mu_eff()),
+                csv_number(c.experiment().solid_fraction()),
+                csv_number(c.simulation().solid_fraction()), csv_number(c.delta_solid_fraction()),
+                csv_number(c.z_solid_fraction()), c.simulation_source(),
+                std::to_string(c.job_id())});
     const std::string source = c.simulation_source() == "measured"
                                    ? fmt::format("measured (job {})", c.job_id())
                                    : c.simulation_source();

@@ -20,4 +20,7 @@ RegisterCommand register_run, register_submit, register_watch, register_jobs, re
     register_report, register_compare, register_study, register_model, register_scene,
     register_campaign, register_calibrate;
 
+// `campaign report`, on the `campaign` group that register_campaign creates.
+void add_campaign_report(CLI::App& campaign_group, Context& context);
+
 }  // namespace meniscus::cli

@@ -12,8 +12,9 @@ std::vector<CohesionFit> fit_cohesion(std::span<const CampaignPoint> points,
     if (!p.liquid_content || !p.reduced_pressure) continue;
     if (*p.reduced_pressure < min_reduced_pressure) continue;
     auto& by_pressure = lowest[*p.liquid_content];
-    const QuasistaticPoint candidate{*p.reduced_pressure, p.inertial_number, p.mu_eff,
-                                     p.mu_eff_err};
+    QuasistaticPoint candidate{*p.reduced_pressure, p.inertial_number, p.mu_eff, p.mu_eff_err};
+    candidate.solid_fraction = p.solid_fraction;
+    candidate.solid_fraction_err = p.solid_fraction_err;
     const auto [it, inserted] = by_pressure.emplace(*p.reduced_pressure, candidate);
     if (!inserted && p.inertial_number < it->second.inertial_number) it->second = candidate;
   }

@@ -14,10 +14,6 @@ namespace {
 
 using google::protobuf::Value;
 
-constexpr const char* kInertialNumber = "inertial_number";
-constexpr const char* kReducedPressure = "reduced_pressure";
-constexpr const char* kLiquidContent = "liquid_content";
-
 // Scene fields that the named axes set: another axis naming them would fight over the state.
 struct OwnedField {
   const char* path;

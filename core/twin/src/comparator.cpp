@@ -64,10 +64,13 @@ bool same_material(const MaterialKey& experiment, const MaterialKey& simulation,
       within_relative(simulation.diameter_m, experiment.diameter_m, tolerances.diameter_rel) &&
       within_relative(simulation.density_kg_m3, experiment.density_kg_m3, tolerances.density_rel);
   if (!grains || !experiment.wet()) return grains;
-  return within_relative(simulation.liquid_content, experiment.liquid_content,
-                         tolerances.liquid_content_rel) &&
+  return same_liquid_content(experiment.liquid_content, simulation.liquid_content, tolerances) &&
          within_relative(simulation.surface_tension_n_m, experiment.surface_tension_n_m,
                          tolerances.surface_tension_rel);
+}
+
+bool same_liquid_content(double experiment, double simulation, const MatchTolerances& tolerances) {
+  return within_relative(simulation, experiment, tolerances.liquid_content_rel);
 }
 
 bool same_reduced_pressure(const std::optional<double>& experiment,

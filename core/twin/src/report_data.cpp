@@ -74,24 +74,6 @@ std::string group_label(const SteadyPoint& p) {
          ", eps = " + format_number(p.material.liquid_content);
 }
 
-// Inverse-variance weighted mean (plain mean with the standard error when errors are missing).
-Estimate mean_of(const std::vector<Estimate>& values) {
-  bool weighted = !values.empty();
-  for (const auto& v : values) weighted = weighted && v.standard_error > 0;
-  double sum = 0, weights = 0;
-  for (const auto& v : values) {
-    const double w = weighted ? 1.0 / (v.standard_error * v.standard_error) : 1.0;
-    sum += w * v.value;
-    weights += w;
-  }
-  const double mean = sum / weights;
-  if (weighted) return {mean, std::sqrt(1.0 / weights)};
-  double scatter = 0;
-  for (const auto& v : values) scatter += (v.value - mean) * (v.value - mean);
-  const double n = static_cast<double>(values.size());
-  return {mean, n > 1 ? std::sqrt(scatter / (n - 1) / n) : 0.0};
-}
-
 std::vector<double> log_grid(double low, double high, int count) {
   std::vector<double> grid;
   for (int k = 0; k < count; ++k)
@@ -220,7 +202,8 @@ std::vector<QuasistaticGroup> quasistatic_groups(std::span<const SteadyPoint> po
       phi.push_back(p.solid_fraction);
       p_star += *p.reduced_pressure / static_cast<double>(group.size());
     }
-    groups.push_back({group.front().material.liquid_content, p_star, mean_of(mu), mean_of(phi)});
+    groups.push_back(
+        {group.front().material.liquid_content, p_star, mean_estimate(mu), mean_estimate(phi)});
   }
   return groups;
 }
@@ -233,7 +216,7 @@ std::optional<Estimate> dry_quasistatic_friction(std::span<const SteadyPoint> po
     if (!p.reduced_pressure && p.inertial_number <= options.quasistatic_max_inertial_number)
       mu.push_back(p.mu_eff);
   if (mu.empty()) return std::nullopt;
-  return mean_of(mu);
+  return mean_estimate(mu);
 }
 
 // mu_d(I) from the dry points: Jop's law with at least three, else the nearest in log I.
@@ -308,7 +291,7 @@ void add_cohesion_figures(std::span<const SteadyPoint> experiments,
                               : std::nullopt});
       }
       mohr.series.push_back(points);
-      const Estimate phi_0 = mean_of(phi);
+      const Estimate phi_0 = mean_estimate(phi);
       std::optional<Estimate> mu_d = dry_mu;
       if (data.size() >= 2) {
         bool all_errors = true;
@@ -317,14 +300,8 @@ void add_cohesion_figures(std::span<const SteadyPoint> experiments,
           for (auto& d : data) d.y_error.reset();
         try {
           const auto fit = rheology::fit_mohr_coulomb(data);
-          FigureSeries line{who + " Mohr-Coulomb eps = " + eps, true, {}, {}, {}};
-          for (int k = 0; k < options.line_points; ++k) {
-            const double u = 1.1 * max_inverse * k / (options.line_points - 1);
-            line.x.push_back(u);
-            line.y.push_back(fit.mu_mc.value + fit.cohesion.value * u);
-            line.y_err.push_back(0);
-          }
-          mohr.series.push_back(line);
+          mohr.series.push_back(mohr_coulomb_line(who + " Mohr-Coulomb eps = " + eps, fit,
+                                                  max_inverse, options.line_points));
           fitted.label = "C* (Mohr-Coulomb fit)";
           fitted.x.push_back(liquid.front().liquid_content);
           fitted.y.push_back(fit.cohesion.value);
@@ -397,6 +374,35 @@ bool FigureData::empty() const {
   for (const auto& s : series)
     if (!s.x.empty()) return false;
   return true;
+}
+
+Estimate mean_estimate(std::span<const Estimate> values) {
+  bool weighted = !values.empty();
+  for (const auto& v : values) weighted = weighted && v.standard_error > 0;
+  double sum = 0, weights = 0;
+  for (const auto& v : values) {
+    const double w = weighted ? 1.0 / (v.standard_error * v.standard_error) : 1.0;
+    sum += w * v.value;
+    weights += w;
+  }
+  const double mean = sum / weights;
+  if (weighted) return {mean, std::sqrt(1.0 / weights)};
+  double scatter = 0;
+  for (const auto& v : values) scatter += (v.value - mean) * (v.value - mean);
+  const double n = static_cast<double>(values.size());
+  return {mean, n > 1 ? std::sqrt(scatter / (n - 1) / n) : 0.0};
+}
+
+FigureSeries mohr_coulomb_line(std::string label, const rheology::MohrCoulombFit& fit,
+                               double max_inverse_reduced_pressure, int line_points) {
+  FigureSeries line{std::move(label), true, {}, {}, {}};
+  for (int k = 0; k < line_points; ++k) {
+    const double u = 1.1 * max_inverse_reduced_pressure * k / (line_points - 1);
+    line.x.push_back(u);
+    line.y.push_back(fit.mu_mc.value + fit.cohesion.value * u);
+    line.y_err.push_back(0);
+  }
+  return line;
 }
 
 std::vector<FigureData> report_figures(std::span<const SteadyPoint> experiments,

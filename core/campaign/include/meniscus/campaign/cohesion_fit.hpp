@@ -19,6 +19,9 @@ struct CampaignPoint {
   double inertial_number = 0;
   double mu_eff = 0;
   std::optional<double> mu_eff_err;  // give it for all points or none
+  // Carried to the quasistatic points for Rumpf's estimate (Eq. 10); not part of the fit.
+  std::optional<double> solid_fraction = std::nullopt;
+  std::optional<double> solid_fraction_err = std::nullopt;
 };
 
 struct QuasistaticPoint {
@@ -26,6 +29,8 @@ struct QuasistaticPoint {
   double inertial_number = 0;  // the lowest of its P*
   double mu_eff = 0;
   std::optional<double> mu_eff_err;
+  std::optional<double> solid_fraction = std::nullopt;
+  std::optional<double> solid_fraction_err = std::nullopt;
 };
 
 struct CohesionFit {

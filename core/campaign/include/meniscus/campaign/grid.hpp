@@ -32,6 +32,10 @@
 
 namespace meniscus::campaign {
 
+// The named axes' keys in a campaign's (and a cell's) grid.
+inline constexpr const char* kInertialNumber = "inertial_number";
+inline constexpr const char* kReducedPressure = "reduced_pressure";
+inline constexpr const char* kLiquidContent = "liquid_content";
 inline constexpr const char* kDryValue = "dry";
 
 struct Cell {

@@ -33,6 +33,8 @@ inline constexpr double kAgreementSigma = 2.0;
 
 bool same_material(const MaterialKey& experiment, const MaterialKey& simulation,
                    const MatchTolerances& tolerances);
+// Liquid contents (V_liquid / V_solid) within tolerance; 0 (dry) matches only 0.
+bool same_liquid_content(double experiment, double simulation, const MatchTolerances& tolerances);
 // Same dryness, and P* within tolerance when wet.
 bool same_reduced_pressure(const std::optional<double>& experiment,
                            const std::optional<double>& simulation,

@@ -44,6 +44,15 @@ struct ReportOptions {
   int line_points = 40;
 };
 
+// Inverse-variance weighted mean of one quantity's values (mu_0 or phi_0 of a group); the plain
+// mean with its standard error when a value has no error.
+Estimate mean_estimate(std::span<const Estimate> values);
+
+// The Eq. 9 line mu_MC + C* u of a fit, u = 1/P* from 0 to 1.1 times the largest 1/P* of its
+// points, in `line_points` steps.
+FigureSeries mohr_coulomb_line(std::string label, const rheology::MohrCoulombFit& fit,
+                               double max_inverse_reduced_pressure, int line_points);
+
 std::vector<FigureData> report_figures(std::span<const SteadyPoint> experiments,
                                        std::span<const SteadyPoint> simulations,
                                        std::span<const Comparison> comparisons,
