@@ -38,6 +38,11 @@ std::string liquid_content_label(double liquid_content) {
   return cell_label(grid);
 }
 
+FigureData figure_of(std::string name, std::string title, std::string x_label, std::string y_label,
+                     bool log_x) {
+  return {std::move(name), std::move(title), std::move(x_label), std::move(y_label), log_x, {}};
+}
+
 void add_point(FigureSeries& series, double x, double y, double y_err) {
   series.x.push_back(x);
   series.y.push_back(y);
@@ -50,18 +55,10 @@ void add_if_any(FigureData& figure, FigureSeries series) {
 
 void add_rheology_figures(const ReportCells& cells, const ExperimentMatches& experiments,
                           std::vector<FigureData>& figures) {
-  FigureData friction{.name = "fig6a",
-                      .title = "Effective friction against inertial number per P* (Fig. 6a)",
-                      .x_label = "I",
-                      .y_label = "mu_eff",
-                      .log_x = true,
-                      .series = {}};
-  FigureData solid_fraction{.name = "fig6b",
-                            .title = "Solid fraction against inertial number per P* (Fig. 6b)",
-                            .x_label = "I",
-                            .y_label = "phi",
-                            .log_x = true,
-                            .series = {}};
+  FigureData friction = figure_of(
+      "fig6a", "Effective friction against inertial number per P* (Fig. 6a)", "I", "mu_eff", true);
+  FigureData solid_fraction = figure_of(
+      "fig6b", "Solid fraction against inertial number per P* (Fig. 6b)", "I", "phi", true);
   for (std::size_t s = 0; s < cells.series.size(); ++s) {
     const CellSeries& series = cells.series[s];
     FigureSeries mu{with_label("simulation", series.label), false, {}, {}, {}};
@@ -122,18 +119,12 @@ std::vector<FigureSeries> quasistatic_experiments(const ReportCells& cells,
 void add_cohesion_figures(const ReportCells& cells, std::span<const CohesionRow> cohesion,
                           const ExperimentMatches& experiments, int line_points,
                           std::vector<FigureData>& figures) {
-  FigureData mohr{
-      .name = "fig8",
-      .title = "Quasistatic friction mu*_0 against 1/P* with Mohr-Coulomb (Fig. 8: Eq. 9)",
-      .x_label = "1/P*",
-      .y_label = "mu*_0",
-      .series = {}};
-  FigureData rumpf{
-      .name = "fig9",
-      .title = "Dimensionless cohesion C* against liquid content with Rumpf (Fig. 9: Eq. 10)",
-      .x_label = "liquid content",
-      .y_label = "C*",
-      .series = {}};
+  FigureData mohr =
+      figure_of("fig8", "Quasistatic friction mu*_0 against 1/P* with Mohr-Coulomb (Fig. 8: Eq. 9)",
+                "1/P*", "mu*_0", false);
+  FigureData rumpf = figure_of(
+      "fig9", "Dimensionless cohesion C* against liquid content with Rumpf (Fig. 9: Eq. 10)",
+      "liquid content", "C*", false);
   FigureSeries fitted{"C* (Eq. 9 fit)", false, {}, {}, {}};
   FigureSeries estimated{"Rumpf mu_d Z phi / pi (Eq. 10)", true, {}, {}, {}};
   for (const CohesionRow& row : cohesion) {
