@@ -107,6 +107,7 @@ void register_campaign(CLI::App& app, Context& context) {
   group->require_subcommand(1);
   add_submit(*group, context);
   add_campaign_queries(*group, context);
+  add_campaign_report(*group, context);
 }
 
 }  // namespace meniscus::cli

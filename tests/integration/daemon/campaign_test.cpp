@@ -114,6 +114,14 @@ TEST(Campaign, CellsRunCheapestFirstAndEqualLocalRunsThenASecondSubmissionReuses
       << json.out;
   EXPECT_NE(json.out.find(R"("state":"done")"), std::string::npos) << json.out;
 
+  // The report of a dry grid: Fig. 6a/6b from the daemon's cells (no liquid, so no Eq. 9 fit).
+  const auto out = dir.path() / "report";
+  const CommandResult report = run_cli(
+      {"campaign", "report", std::to_string(id), "--out", out.string(), "--api", daemon.api()});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string fig6a = read_text(out / "fig6a.csv");
+  EXPECT_EQ(std::count(fig6a.begin(), fig6a.end(), '\n'), 5) << fig6a;  // header + 4 cells
+
   // After a restart the campaigns are still there.
   EXPECT_EQ(daemon.terminate(), 0);
   daemon.start();
