@@ -1,29 +1,52 @@
 #include "meniscus/common/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <system_error>
 
 namespace meniscus {
 
+namespace {
+
+// Writes all of TEXT to the open file and syncs it; false (errno set) at the first failure. A
+// full disk or a lost network share may only show at fsync or close, hence both are checked.
+bool write_all_and_sync(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t written = ::write(fd, text.data(), text.size());
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+  return ::fsync(fd) == 0;
+}
+
+}  // namespace
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
   std::filesystem::path temporary = path;
   temporary += ".tmp";
-  bool written = false;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    out.close();
-    written = !out.fail();
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw FileWriteError(path, std::system_category().message(errno));
+  bool written = write_all_and_sync(fd, text);
+  int saved_errno = errno;
+  if (::close(fd) != 0 && written) {
+    written = false;
+    saved_errno = errno;
   }
   std::error_code error;
   if (written) std::filesystem::rename(temporary, path, error);
   if (!written || error) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write " + path.string());
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw FileWriteError(path,
+                         written ? error.message() : std::system_category().message(saved_errno));
   }
 }
 

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+
+#include "support/small_tmpfs.hpp"
 
 namespace meniscus {
 namespace {
@@ -60,6 +64,44 @@ TEST_F(AtomicFile, FailureThrowsAndKeepsThePreviousFile) {
     write_file_atomically(missing_dir, "x");
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write " + missing_dir.string());
+  }
+}
+
+// A full disk (the temporary is /dev/full): an error naming the file and the reason, and no file
+// left behind, never an empty one.
+TEST_F(AtomicFile, FullDiskIsAnErrorWithThePathAndTheReason) {
+  const fs::path path = dir_ / "summary.json";
+  fs::create_symlink("/dev/full", dir_ / "summary.json.tmp");
+  try {
+    write_file_atomically(path, "{}\n");
+    ADD_FAILURE() << "the write to a full disk succeeded";
+  } catch (const FileWriteError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + path.string());
+    EXPECT_EQ(e.reason(), std::system_category().message(ENOSPC));
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json.tmp"));
+}
+
+// A real filesystem that fills up while the file is written: the previous version stays whole.
+TEST_F(AtomicFile, FilesystemFullKeepsThePreviousFile) {
+  const test_support::SmallTmpfs disk(dir_ / "disk", "size=64k");
+  if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
+  const fs::path path = disk.path() / "timeseries.csv";
+  write_file_atomically(path, "previous\n");
+  EXPECT_THROW(write_file_atomically(path, std::string(1 << 20, 'x')), FileWriteError);
+  EXPECT_EQ(read(path), "previous\n");
+  EXPECT_FALSE(fs::exists(disk.path() / "timeseries.csv.tmp"));
+}
+
+TEST_F(AtomicFile, ReadOnlyFilesystemIsAnError) {
+  const test_support::SmallTmpfs disk(dir_ / "disk", "ro,size=64k");
+  if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
+  try {
+    write_file_atomically(disk.path() / "summary.json", "{}\n");
+    ADD_FAILURE() << "the write to a read-only filesystem succeeded";
+  } catch (const FileWriteError& e) {
+    EXPECT_EQ(e.reason(), std::system_category().message(EROFS));
   }
 }
 

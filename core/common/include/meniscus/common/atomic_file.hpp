@@ -3,13 +3,26 @@
 // previous file (or none), never a truncated one that a resumed study would take for a result.
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace meniscus {
 
-// Writes TEXT to PATH.tmp, flushes and checks it, then renames it over PATH (bytes as given, no
-// newline translation). Throws std::runtime_error("cannot write PATH") and removes the
+// A file that could not be written: what() is "cannot write PATH"; reason() says why (the
+// system's words: "No space left on device", "Read-only file system").
+class FileWriteError : public std::runtime_error {
+ public:
+  FileWriteError(const std::filesystem::path& path, std::string reason)
+      : std::runtime_error("cannot write " + path.string()), reason_(std::move(reason)) {}
+  const std::string& reason() const noexcept { return reason_; }
+
+ private:
+  std::string reason_;
+};
+
+// Writes TEXT to PATH.tmp, flushes it to the disk (fsync) and checks every step, then renames it
+// over PATH (bytes as given, no newline translation). Throws FileWriteError and removes the
 // temporary when any step fails.
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
 

@@ -1,0 +1,12 @@
+#pragma once
+// Text from a user's file or request made safe to print in a message or a log line: control
+// characters (a terminal's escape sequences, a newline that would forge a log line) and bytes
+// that are not UTF-8 become \xNN, so the message shows what was there without acting on it.
+#include <string>
+#include <string_view>
+
+namespace meniscus {
+
+std::string printable(std::string_view text);
+
+}  // namespace meniscus
