@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   libcli11-dev
+  nlohmann-json3-dev # core/scene: strict JSON (protobuf's parser accepts trailing commas)
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
 )

@@ -7,12 +7,31 @@
 #include "meniscus/common/constants.hpp"
 #include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/common/printable.hpp"
 #include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/restitution.hpp"
 
 namespace meniscus::scene {
 
 namespace {
+
+// Bounds outside which a scene describes no granular material and the numbers lose their meaning
+// (an overflowing mass, a time step no clock resolves): grains from 0.1 um (below, Brownian motion
+// and surface forces that the model lacks take over) to 1 m; densities from aerogels to beyond
+// osmium; confinement up to 10 GPa, above the crushing strength of any grain.
+constexpr double kMinDiameterM = 1e-7;
+constexpr double kMaxDiameterM = 1.0;
+constexpr double kMinDensityKgM3 = 1.0;
+constexpr double kMaxDensityKgM3 = 1e5;
+constexpr double kMaxNormalStressPa = 1e10;
+// Liquids: molten metals reach a surface tension of ~2 N/m; above 1e6 Pa s (pitch, bitumen) a
+// "liquid" bridge is a solid over any sheared run.
+constexpr double kMaxSurfaceTensionNM = 10.0;
+constexpr double kMaxViscosityPaS = 1e6;
+// Stiffness levels, given or from the Young modulus: below 10 the grains overlap by ~d/10 under
+// the confinement; above 1e9 (kappa of steel at 0.01 Pa) the steps per strain grow out of reach.
+constexpr double kMinStiffnessLevel = 10.0;
+constexpr double kMaxStiffnessLevel = 1e9;
 
 std::string number(double v) {
   std::ostringstream s;
@@ -48,10 +67,12 @@ void plan_grains(const v1::Grains& g, dem::GrainParams& out) {
     throw InputError("grains.count", "must be in [50, 5000000] (got " + number(out.count) + ")");
   out.diameter_m =
       require_positive(g.has_diameter_m(), g.diameter_m(), "grains.diameter_m", "metres");
+  check_range(out.diameter_m, kMinDiameterM, kMaxDiameterM, "grains.diameter_m");
   out.polydispersity = g.has_polydispersity() ? g.polydispersity() : 0.0;
   check_range(out.polydispersity, 0.0, 0.5, "grains.polydispersity");
   out.density_kg_m3 =
       require_positive(g.has_density_kg_m3(), g.density_kg_m3(), "grains.density_kg_m3", "kg/m^3");
+  check_range(out.density_kg_m3, kMinDensityKgM3, kMaxDensityKgM3, "grains.density_kg_m3");
 }
 
 // The contact law; the Young modulus may still be replaced by a stiffness level (plan_stiffness).
@@ -80,6 +101,8 @@ void plan_capillary(const v1::Capillary& c, double d, RunPlan& plan) {
   dem::CapillaryParams cap;
   cap.surface_tension_n_m = require_positive(c.has_surface_tension_n_m(), c.surface_tension_n_m(),
                                              "effects.capillary.surface_tension_n_m", "N/m");
+  check_range(cap.surface_tension_n_m, 0.0, kMaxSurfaceTensionNM,
+              "effects.capillary.surface_tension_n_m", true);
   const double angle_deg = c.has_contact_angle_deg() ? c.contact_angle_deg() : 0.0;
   check_range(angle_deg, 0.0, 89.0, "effects.capillary.contact_angle_deg");
   cap.contact_angle_rad = angle_deg * kPi / 180.0;
@@ -102,7 +125,7 @@ void plan_capillary(const v1::Capillary& c, double d, RunPlan& plan) {
     cap.law = dem::CapillaryLaw::kWillett;
   } else {
     throw InputError("effects.capillary.law",
-                     "must be \"maugis\" or \"willett\" (got \"" + law + "\")");
+                     "must be \"maugis\" or \"willett\" (got \"" + printable(law) + "\")");
   }
   plan.engine.effects.capillary = cap;
   plan.capillary_force_n =
@@ -119,6 +142,8 @@ dem::ViscousBridgeParams plan_viscous_bridge(const v1::ViscousBridge& v, double 
   dem::ViscousBridgeParams visc;
   visc.viscosity_pa_s = require_positive(v.has_viscosity_pa_s(), v.viscosity_pa_s(),
                                          "effects.viscous_bridge.viscosity_pa_s", "Pa s");
+  check_range(visc.viscosity_pa_s, 0.0, kMaxViscosityPaS, "effects.viscous_bridge.viscosity_pa_s",
+              true);
   const double h_min = v.has_min_gap_over_d() ? v.min_gap_over_d() : 1e-3;
   check_range(h_min, 1e-6, 0.1, "effects.viscous_bridge.min_gap_over_d");
   visc.min_gap_m = h_min * d;
@@ -173,6 +198,13 @@ double planned_normal_stress(const v1::Shear& s, const RunPlan& plan) {
                        : "is required for a dry scene (the imposed normal stress, Pa)");
 }
 
+// The scene field the imposed normal stress comes from.
+const char* normal_stress_field(const v1::Shear& s) {
+  if (s.has_reduced_pressure()) return "shear.reduced_pressure";
+  if (s.has_normal_stress_pa()) return "shear.normal_stress_pa";
+  return "shear.shear_rate_per_s";  // constant volume: Bagnold's scale from the rate
+}
+
 // The state: (I or shear rate) x (sigma_n or P*), or shear rate + solid fraction; all four
 // numbers of the state are then known (physics.md section 1).
 void plan_state(const v1::Shear& s, RunPlan& plan) {
@@ -200,6 +232,10 @@ void plan_state(const v1::Shear& s, RunPlan& plan) {
   plan.normal_stress_pa = planned_normal_stress(s, plan);
   if (plan.normal_stress_pa < 1e-6)
     throw InputError("shear.normal_stress_pa", "the normal stress is too small (< 1 uPa)");
+  if (!(plan.normal_stress_pa <= kMaxNormalStressPa))
+    throw InputError(normal_stress_field(s), "the normal stress of " +
+                                                 number(plan.normal_stress_pa) +
+                                                 " Pa is above 1e10 Pa (no grain bears it)");
   plan.inertial_time_s = d / std::sqrt(plan.normal_stress_pa / rho);
   if (s.has_inertial_number()) {
     check_range(s.inertial_number(), 1e-6, 1.0, "shear.inertial_number");
@@ -230,12 +266,20 @@ void plan_state(const v1::Shear& s, RunPlan& plan) {
 void plan_stiffness(const v1::Material& mat, RunPlan& plan) {
   dem::ContactParams& contact = plan.engine.contact;
   if (mat.has_stiffness_level()) {
-    check_range(mat.stiffness_level(), 10.0, 1e9, "material.stiffness_level");
+    check_range(mat.stiffness_level(), kMinStiffnessLevel, kMaxStiffnessLevel,
+                "material.stiffness_level");
     contact.young_modulus_pa = formulas::young_modulus_from_stiffness_level(
         mat.stiffness_level(), contact.poisson_ratio, plan.normal_stress_pa);
   }
   plan.kappa = formulas::stiffness_level(contact.young_modulus_pa, contact.poisson_ratio,
                                          plan.normal_stress_pa);
+  if (!mat.has_stiffness_level() &&
+      !(plan.kappa >= kMinStiffnessLevel && plan.kappa <= kMaxStiffnessLevel))
+    throw InputError("material.young_modulus_pa",
+                     "gives a stiffness level kappa = " + number(plan.kappa) + " at " +
+                         number(plan.normal_stress_pa) + " Pa, outside [" +
+                         number(kMinStiffnessLevel) + ", " + number(kMaxStiffnessLevel) +
+                         "]; material.stiffness_level chooses kappa instead");
 }
 
 // dt = f sqrt(m_min / k_ref), k_ref the Hertz stiffness carrying F_ref.
