@@ -37,6 +37,8 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# Hashes (checkpoint checksums, reuse keys, SHA-256 of exports); already under libzmq.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(cppzmq REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -1,8 +1,7 @@
 # Campaigns: a grid of states around one scene (the seed paper's Fig. 6, 8 and 9). Reading the
 # campaign file, expanding it into full scenes, their reuse keys, the quote of the whole grid and
 # its cheapest-first order, and the Eq. 9 fit of its points. Pure library: no storage, no bus.
-# libsodium (already under libzmq) hashes the reuse keys.
-pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# libsodium hashes the reuse keys.
 meniscus_add_library(meniscus_campaign STATIC ALIAS meniscus::campaign INCLUDE include
   SOURCES src/json_message.cpp src/campaign_file.cpp src/grid.cpp src/scene_field.cpp
           src/scene_key.cpp src/campaign_quote.cpp src/cell_state.cpp src/cohesion_fit.cpp

@@ -1,5 +1,8 @@
 #include "run_state.hpp"
 
+#include <sodium.h>
+
+#include <array>
 #include <stdexcept>
 
 #include "meniscus/common/error.hpp"
@@ -8,9 +11,34 @@
 namespace meniscus::runner {
 
 namespace {
-// v2 adds the (possibly extended) target of sheared steps; v1 checkpoints still load.
-constexpr const char* kMagic = "meniscus-run-checkpoint-v2";
+// v3 ends with a checksum of everything before it; v2 adds the (possibly extended) target of
+// sheared steps. v1 and v2 checkpoints, which have no checksum, still load as they are.
+constexpr const char* kMagic = "meniscus-run-checkpoint-v3";
+constexpr const char* kMagicV2 = "meniscus-run-checkpoint-v2";
 constexpr const char* kMagicV1 = "meniscus-run-checkpoint-v1";
+
+using Checksum = std::array<unsigned char, crypto_generichash_BYTES>;
+// The checksum's place at the end: its length (as put_string writes it), then its bytes.
+constexpr std::size_t kChecksumTrailer = sizeof(std::uint64_t) + crypto_generichash_BYTES;
+
+// BLAKE2b-256 (libsodium): catches a checkpoint damaged on disk or in the database, which would
+// otherwise load and fail later as a numerical failure.
+std::string checksum_of(const char* bytes, std::size_t size) {
+  if (sodium_init() < 0) throw std::runtime_error("libsodium could not be initialised");
+  Checksum digest{};
+  crypto_generichash(digest.data(), digest.size(), reinterpret_cast<const unsigned char*>(bytes),
+                     size, nullptr, 0);
+  return std::string(reinterpret_cast<const char*>(digest.data()), digest.size());
+}
+
+bool checksum_matches(const std::string& checkpoint) {
+  if (checkpoint.size() < kChecksumTrailer) return false;
+  const std::size_t body = checkpoint.size() - kChecksumTrailer;
+  const std::string stored = checkpoint.substr(body + sizeof(std::uint64_t));
+  std::uint64_t length = 0;
+  checkpoint.copy(reinterpret_cast<char*>(&length), sizeof length, body);
+  return length == crypto_generichash_BYTES && stored == checksum_of(checkpoint.data(), body);
+}
 
 // The run's fields in file order (between the scene and the engine), each with the format
 // version that added it.
@@ -22,6 +50,23 @@ void for_each_field(State& s, Visit&& visit) {
   visit(s.target_shear_steps, 2);
   since_v1(s.series, s.extras);
 }
+
+int version_of(const std::string& magic) {
+  if (magic == kMagic) return 3;
+  if (magic == kMagicV2) return 2;
+  if (magic == kMagicV1) return 1;
+  return 0;
+}
+
+// The magic string, or "" when the bytes do not even start like a checkpoint.
+std::string magic_of(const std::string& checkpoint) {
+  try {
+    dem::BinaryReader r(checkpoint);
+    return r.get_string();
+  } catch (const std::runtime_error&) {
+    return "";
+  }
+}
 }  // namespace
 
 std::string save_run_state(const std::string& scene_bytes, const RunState& s,
@@ -31,19 +76,21 @@ std::string save_run_state(const std::string& scene_bytes, const RunState& s,
   w.put_string(scene_bytes);
   for_each_field(s, [&w](const auto& field, int) { w.put_field(field); });
   w.put_string(engine_bytes);
+  w.put_string(checksum_of(w.bytes().data(), w.bytes().size()));
   return w.take();
 }
 
 void load_run_state(const std::string& checkpoint, const std::string& scene_bytes, RunState& s,
                     std::string& engine_bytes) {
+  const int version = version_of(magic_of(checkpoint));
+  if (version == 0) throw InputError("checkpoint", "not a run checkpoint, or a corrupt one");
+  if (version >= 3 && !checksum_matches(checkpoint))
+    throw InputError("checkpoint", "corrupt: its checksum does not match its contents");
   try {
     dem::BinaryReader r(checkpoint);
-    const std::string magic = r.get_string();
-    if (magic != kMagic && magic != kMagicV1)
-      throw InputError("checkpoint", "not a run checkpoint");
+    r.get_string();  // the magic
     if (r.get_string() != scene_bytes)
       throw InputError("checkpoint", "the checkpoint belongs to another scene");
-    const int version = magic == kMagic ? 2 : 1;
     for_each_field(s, [&r, version](auto& field, int since) {
       if (since <= version)
         r.get_field(field);
@@ -51,6 +98,7 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
         field = {};  // target_shear_steps 0 in v1: the plan's
     });
     engine_bytes = r.get_string();
+    if (version >= 3) r.get_string();  // the checksum, checked above
     if (!r.at_end()) throw InputError("checkpoint", "trailing bytes: corrupt checkpoint");
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;

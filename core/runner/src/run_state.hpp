@@ -33,9 +33,11 @@ struct RunState {
   std::vector<SampleExtras> extras;
 };
 
+// The checkpoint ends with a BLAKE2b checksum of its bytes; older checkpoints without one load.
 std::string save_run_state(const std::string& scene_bytes, const RunState& state,
                            const std::string& engine_bytes);
-// Throws meniscus::InputError when the checkpoint is corrupt or belongs to another scene.
+// Throws meniscus::InputError (field "checkpoint") when the checkpoint is corrupt (its checksum
+// does not match, or it does not parse) or belongs to another scene.
 void load_run_state(const std::string& checkpoint, const std::string& scene_bytes, RunState& state,
                     std::string& engine_bytes);
 

@@ -1,5 +1,6 @@
 #include "meniscus/runner/runner.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
@@ -17,6 +18,7 @@
 #include "meniscus/rheology/steady_state.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_bytes.hpp"
+#include "meniscus/scene/step_limits.hpp"
 #include "run_state.hpp"
 
 namespace meniscus::runner {
@@ -24,6 +26,17 @@ namespace meniscus::runner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Without a limit from the caller, a run still needs step counts that its 64-bit counters (and
+// the rounding of doubles to them) hold, with room to extend the run towards a target.
+constexpr std::uint64_t kMaxCountableSteps = 1'000'000'000'000'000'000;
+
+// Refuses the plan before any step when its sheared run or preparation is over the limit.
+void check_step_limit(const scene::RunPlan& plan, const RunOptions& options) {
+  if (const auto excess =
+          scene::step_limit_excess(plan, options.max_steps.value_or(kMaxCountableSteps)))
+    throw InputError("max_steps", *excess);
+}
 
 // CPU time of this run: the calling thread's when the engine runs on it alone (a daemon runs
 // several jobs in one process), the whole process's when OpenMP threads share the work.
@@ -73,6 +86,7 @@ class Run {
         key_(scene::deterministic_bytes(resolved.scene)),
         quote_(std::move(resolved.quote)),
         model_(std::move(resolved.model)) {
+    check_step_limit(plan_, options);
     dem::Packing packing = dem::random_packing(
         plan_.engine.grains, plan_.engine.preparation.initial_solid_fraction, plan_.seed);
     engine_ = dem::make_engine(plan_.engine, std::move(packing.grains), packing.box,
@@ -146,6 +160,8 @@ class Run {
     double total_mass = 0;
     for (double m : engine_->particles().mass) total_mass += m;
     const double d = plan_.engine.grains.diameter_m;
+    // The time cap in steps too: a clock that a tiny step no longer advances would never reach it.
+    const double step_cap = 2 * scene::preparation_steps(plan_) + static_cast<double>(chunk);
     auto last_progress = Clock::now() - std::chrono::hours(1);
     engine_->set_phase(dem::Phase::kPreparation);
     while (true) {
@@ -173,6 +189,11 @@ class Run {
             plan_.preparation_max_time_s, pressure, v_rms);
         break;
       }
+      if (static_cast<double>(state_.prep_steps) > step_cap)
+        throw NumericalError(
+            fmt::format("the preparation did not reach its time cap of {:.3g} s in {} steps of "
+                        "{:.3g} s: the clock no longer advances by so small a step",
+                        plan_.preparation_max_time_s, state_.prep_steps, plan_.timestep_s));
       if (seconds_since(last_progress) >= options_.progress_interval_s) {
         last_progress = Clock::now();
         report("preparation", 0, m);

@@ -56,6 +56,9 @@ struct RunOptions {
   std::optional<std::string> resume_from;
   // Stop (and checkpoint) after this many steps of the sheared run: for tests of resumption.
   std::optional<std::uint64_t> stop_after_steps;
+  // Refuse, before any step, a scene whose sheared run or preparation needs more steps than this
+  // (InputError naming max_steps). Absent: only counts beyond what a step counter holds.
+  std::optional<std::uint64_t> max_steps;
   // Book the energy balance of the sheared run (a slower instantiation of the engine).
   bool energy_audit = false;
   // The cost and error model that resolves accuracy-targeted scenes (absent: the shipped one).
