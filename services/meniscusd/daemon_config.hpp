@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "meniscus/scene/step_limits.hpp"
 #include "slurm_commands.hpp"
 
 namespace meniscus::daemon {
@@ -24,7 +25,7 @@ struct DaemonConfig {
 
   // Limits; a request over one gets an Error naming it.
   std::uint32_t max_particles = 100000;
-  std::uint64_t max_steps = 2'000'000'000;  // of the sheared run
+  std::uint64_t max_steps = scene::kDefaultMaxSteps;  // of the sheared run and the preparation
   std::uint32_t max_queued_per_client = 100;
 
   // Where jobs run: "local" (the worker pool) or "slurm" (each job an sbatch job whose worker

@@ -10,6 +10,7 @@
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
+#include "meniscus/scene/step_limits.hpp"
 #include "meniscus/storage/job_store.hpp"
 
 #ifndef MENISCUS_VERSION
@@ -162,13 +163,8 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
                       " is over the limit max_particles = " + std::to_string(config_.max_particles),
                   "max_particles");
   }
-  const double steps = plan.strain / (plan.shear_rate_per_s * plan.timestep_s);
-  if (!(steps <= static_cast<double>(config_.max_steps))) {
-    throw Refusal(v1::Error::LIMIT_EXCEEDED,
-                  "the sheared run needs about " + std::to_string(std::llround(steps)) +
-                      " steps, over the limit max_steps = " + std::to_string(config_.max_steps),
-                  "max_steps");
-  }
+  if (const auto excess = scene::step_limit_excess(plan, config_.max_steps))
+    throw Refusal(v1::Error::LIMIT_EXCEEDED, *excess, "max_steps");
   const std::uint32_t queued = reads.count_jobs(client, v1::JOB_STATE_QUEUED);
   if (queued >= config_.max_queued_per_client) {
     throw Refusal(v1::Error::LIMIT_EXCEEDED,

@@ -78,5 +78,22 @@ TEST(Limits, AnInvalidSceneIsRefusedWithItsFieldNamed) {
   EXPECT_EQ(daemon.terminate(), 0);
 }
 
+// A time step of 1e-30 s needs ~1e28 steps: the refusal says so, no longer a negative count
+// from an overflowing integer.
+TEST(Limits, AStepCountBeyondAnyIntegerIsReportedWithoutOverflow) {
+  StartedDaemon started;
+  auto& [dir, daemon, client] = started;
+  v1::Scene scene = tiny_scene();
+  scene.mutable_run()->clear_timestep_fraction();
+  scene.mutable_run()->set_timestep_s(1e-30);
+  const v1::Error error = submit_error(client, scene);
+  EXPECT_EQ(error.code(), v1::Error::LIMIT_EXCEEDED);
+  EXPECT_EQ(error.field(), "max_steps");
+  EXPECT_NE(error.message().find("the sheared run needs about 3.4e+28 steps"), std::string::npos)
+      << error.message();
+  EXPECT_EQ(error.message().find("-9223372036854775808"), std::string::npos) << error.message();
+  EXPECT_EQ(daemon.terminate(), 0);
+}
+
 }  // namespace
 }  // namespace meniscus::testing

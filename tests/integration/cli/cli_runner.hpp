@@ -1,0 +1,40 @@
+#pragma once
+// Runs `meniscus run` as a user would and keeps what the user sees: the exit code, stdout and
+// stderr, and how long it took. Each test gets a fresh folder.
+#include <filesystem>
+#include <string>
+
+#include "meniscus/v1/scene.pb.h"
+
+namespace meniscus::cli_test {
+
+struct Outcome {
+  int exit_code = -1;  // -1: killed (by the 120 s guard) or not run
+  std::string out;
+  std::string err;
+  double seconds = 0;
+};
+
+// `meniscus run ARGS` with a 120 s guard, so a hang fails the test instead of stalling it.
+Outcome run_meniscus(const std::string& args, const std::filesystem::path& work_dir);
+
+class TempFolder {
+ public:
+  TempFolder();
+  ~TempFolder();
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A scene written as JSON into `dir`; returns its path.
+std::filesystem::path write_scene(const std::filesystem::path& dir, const std::string& name,
+                                  const v1::Scene& scene);
+// tests/data/scenes/small-dry.json: 150 grains, strain 0.3, a second or two.
+v1::Scene small_dry_scene();
+std::string quoted(const std::filesystem::path& path);
+
+}  // namespace meniscus::cli_test
