@@ -1,5 +1,6 @@
 #include "strict_json.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -18,6 +19,7 @@ using Json = nlohmann::json;
 // of each open object to find a repeated one, and nlohmann's message for a grammar error.
 class StrictReader : public nlohmann::json_sax<Json> {
  public:
+  explicit StrictReader(std::string_view text) : text_(text) {}
   bool null() override { return true; }
   bool boolean(bool) override { return true; }
   bool number_integer(number_integer_t) override { return true; }
@@ -51,12 +53,15 @@ class StrictReader : public nlohmann::json_sax<Json> {
     open_.pop_back();
     return true;
   }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& e) override {
     // "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ...": the
     // bracketed id is nlohmann's, not the user's.
     error_ = e.what();
     if (const auto id_end = error_.find("] "); error_.starts_with("[json.exception."))
       error_.erase(0, id_end + 2);
+    // A number too large for a double is reported without its place: add it.
+    if (error_.find(" at line ") == std::string::npos) error_ += " at " + place(position);
     return false;
   }
   const std::string& error() const { return error_; }
@@ -67,6 +72,16 @@ class StrictReader : public nlohmann::json_sax<Json> {
     std::set<std::string> keys;
     std::string last_key;
   };
+  // "line L, column C" of the byte POSITION (counted from 1, as nlohmann counts).
+  std::string place(std::size_t position) const {
+    const std::string_view before = text_.substr(0, std::min(position, text_.size()));
+    const std::size_t line_start = before.rfind('\n');
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t column =
+        line_start == std::string_view::npos ? before.size() : before.size() - line_start - 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+  }
   std::string path() const {
     std::string dotted;
     for (const Open& level : open_) {
@@ -77,6 +92,7 @@ class StrictReader : public nlohmann::json_sax<Json> {
     return dotted;
   }
 
+  std::string_view text_;
   std::vector<Open> open_;
   std::string error_;
 };
@@ -84,7 +100,7 @@ class StrictReader : public nlohmann::json_sax<Json> {
 }  // namespace
 
 void check_strict_json(std::string_view text, std::string_view source) {
-  StrictReader reader;
+  StrictReader reader(text);
   if (!Json::sax_parse(text.begin(), text.end(), &reader))
     throw InputError(printable(source), "not valid JSON: " + printable(reader.error()));
 }

@@ -107,5 +107,20 @@ TEST(RunBadScenes, MaxStepsIsTheCallersLimit) {
   }
 }
 
+// A scene's name is free text; escape codes in it reach summary.json and stdout as JSON escapes.
+TEST(RunBadScenes, EscapeCodesInTheNameNeverReachTheTerminal) {
+  TempFolder dir;
+  v1::Scene scene = small_dry_scene();
+  scene.set_name("\x1b[2J\x1b[31mred\nforged");
+  scene.mutable_run()->set_strain(0.02);
+  scene.mutable_run()->set_sample_every_strain(0.01);
+  const Outcome o = run_with(scene, dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(o.out.find('\x1b'), std::string::npos);
+  EXPECT_EQ(o.err.find('\x1b'), std::string::npos);
+  EXPECT_NE(o.out.find(R"("scene_name": "\u001b[2J\u001b[31mred\nforged")"), std::string::npos)
+      << o.out;
+}
+
 }  // namespace
 }  // namespace meniscus::cli_test

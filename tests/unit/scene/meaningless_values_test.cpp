@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,12 @@ std::vector<Meaningless> cases() {
   s = dry_scene();
   s.mutable_shear()->set_inertial_number(1e300);
   add("inertial number 1e300", s, "shear.inertial_number");
+  s = wet_scene();
+  s.mutable_effects()->mutable_capillary()->set_surface_tension_n_m(1e300);
+  add("surface tension 1e300", s, "effects.capillary.surface_tension_n_m");
+  s = wet_scene();
+  s.mutable_effects()->mutable_viscous_bridge()->set_viscosity_pa_s(1e300);
+  add("viscosity 1e300", s, "effects.viscous_bridge.viscosity_pa_s");
   s = dry_scene();
   s.mutable_grains()->set_diameter_m(std::numeric_limits<double>::quiet_NaN());
   add("diameter NaN", s, "grains.diameter_m");

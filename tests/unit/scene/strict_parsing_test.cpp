@@ -87,9 +87,16 @@ TEST(StrictParsing, AByteOrderMarkIsSkipped) {
   EXPECT_EQ(scene::parse_scene_json("\xEF\xBB\xBF" + kValid).grains().count(), 60u);
 }
 
+// Valid JSON that protobuf's JSON mapping reads as a number: accepted, as the mapping says.
+TEST(StrictParsing, AQuotedNumberIsANumber) {
+  EXPECT_EQ(
+      scene::parse_scene_json(R"({"grains": {"diameter_m": "0.0005"}})").grains().diameter_m(),
+      0.0005);
+}
+
 TEST(StrictParsing, NumberOverflowIsRefused) {
-  EXPECT_NE(parse_error(R"({"run": {"strain": 1e400}})").find("number overflow parsing '1e400'"),
-            std::string::npos);
+  EXPECT_EQ(parse_error("{\"run\": {\n  \"strain\": 1e400}}"),
+            "scene.json: not valid JSON: number overflow parsing '1e400' at line 2, column 17");
 }
 
 TEST(StrictParsing, JsonThatIsNoSceneNamesWhatIsWrong) {
