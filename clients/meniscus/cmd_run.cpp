@@ -42,7 +42,11 @@ void prepare_output_folder(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir, error);
   if (error) throw FileWriteError(dir, "cannot create the folder: " + error.message());
   const std::filesystem::path probe = dir / ".meniscus-write-check";
-  write_file_atomically(probe, "meniscus run checks that it can write here\n");
+  try {
+    write_file_atomically(probe, "meniscus run checks that it can write here\n");
+  } catch (const FileWriteError& e) {
+    throw FileWriteError(dir, e.reason());  // the folder is what the user named
+  }
   std::filesystem::remove(probe, error);
 }
 

@@ -69,8 +69,9 @@ TEST(RunOutputs, AReadOnlyFilesystemIsRefused) {
   TempFolder dir;
   const test_support::SmallTmpfs disk(dir.path() / "ro", "ro,size=64k");
   if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
-  expect_refused_before_running(run_into(dir, long_scene(), disk.path()),
-                                ": Read-only file system");
+  expect_refused_before_running(
+      run_into(dir, long_scene(), disk.path()),
+      "meniscus run: cannot write " + disk.path().string() + ": Read-only file system");
   expect_refused_before_running(run_into(dir, long_scene(), disk.path() / "out"),
                                 "cannot create the folder: Read-only file system");
 }
@@ -80,8 +81,9 @@ TEST(RunOutputs, AFullDiskIsRefusedBeforeRunning) {
   const test_support::SmallTmpfs disk(dir.path() / "full", "size=64k");
   if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
   disk.fill();
-  expect_refused_before_running(run_into(dir, long_scene(), disk.path()),
-                                ": No space left on device");
+  expect_refused_before_running(
+      run_into(dir, long_scene(), disk.path()),
+      "meniscus run: cannot write " + disk.path().string() + ": No space left on device");
 }
 
 // Room for the write check and summary.json, not for timeseries.csv (300 rows, ~50 kB).

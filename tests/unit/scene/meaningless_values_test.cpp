@@ -96,6 +96,14 @@ TEST(MeaninglessValues, EachIsRefusedByItsFieldAtOnce) {
   }
 }
 
+// A value echoed in a message keeps its escape codes out of the terminal.
+TEST(MeaninglessValues, AnEchoedValueHasItsControlCharactersEscaped) {
+  v1::Scene s = wet_scene();
+  s.mutable_effects()->mutable_capillary()->set_law("\x1b[31mx");
+  const std::string error = test_support::error_text([&] { (void)scene::plan_run(s, 1); });
+  EXPECT_EQ(error, R"(effects.capillary.law: must be "maugis" or "willett" (got "\x1b[31mx"))");
+}
+
 // A Young modulus that a stiffness level replaces does not matter; kappa is then the level's.
 TEST(MeaninglessValues, AYoungModulusReplacedByAStiffnessLevelIsAccepted) {
   v1::Scene s = dry_scene();
