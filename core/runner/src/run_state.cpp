@@ -2,8 +2,10 @@
 
 #include <sodium.h>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <string_view>
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/dem/binary_io.hpp"
@@ -13,9 +15,10 @@ namespace meniscus::runner {
 namespace {
 // v3 ends with a checksum of everything before it; v2 adds the (possibly extended) target of
 // sheared steps. v1 and v2 checkpoints, which have no checksum, still load as they are.
-constexpr const char* kMagic = "meniscus-run-checkpoint-v3";
-constexpr const char* kMagicV2 = "meniscus-run-checkpoint-v2";
-constexpr const char* kMagicV1 = "meniscus-run-checkpoint-v1";
+constexpr std::string_view kMagic = "meniscus-run-checkpoint-v3";
+// The magic of each format version, v1 first: version = index + 1.
+constexpr std::array<std::string_view, 3> kMagics = {"meniscus-run-checkpoint-v1",
+                                                     "meniscus-run-checkpoint-v2", kMagic};
 
 using Checksum = std::array<unsigned char, crypto_generichash_BYTES>;
 // The checksum's place at the end: its length (as put_string writes it), then its bytes.
@@ -51,11 +54,10 @@ void for_each_field(State& s, Visit&& visit) {
   since_v1(s.series, s.extras);
 }
 
+// 0 for no known format.
 int version_of(const std::string& magic) {
-  if (magic == kMagic) return 3;
-  if (magic == kMagicV2) return 2;
-  if (magic == kMagicV1) return 1;
-  return 0;
+  const auto known = std::find(kMagics.begin(), kMagics.end(), magic);
+  return known == kMagics.end() ? 0 : static_cast<int>(known - kMagics.begin()) + 1;
 }
 
 // The magic string, or "" when the bytes do not even start like a checkpoint.
@@ -72,7 +74,7 @@ std::string magic_of(const std::string& checkpoint) {
 std::string save_run_state(const std::string& scene_bytes, const RunState& s,
                            const std::string& engine_bytes) {
   dem::BinaryWriter w;
-  w.put_string(kMagic);
+  w.put_string(std::string(kMagic));
   w.put_string(scene_bytes);
   for_each_field(s, [&w](const auto& field, int) { w.put_field(field); });
   w.put_string(engine_bytes);

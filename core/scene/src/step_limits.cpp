@@ -22,19 +22,22 @@ std::string step_count_text(double steps) {
 std::optional<std::string> step_limit_excess(const RunPlan& plan, std::uint64_t max_steps) {
   const double limit = static_cast<double>(max_steps);
   const double sheared = sheared_steps(plan);
-  // Written as !(<=) so that a NaN count is over the limit too.
-  if (!(sheared <= limit))
-    return fmt::format(
-        "the sheared run needs about {} steps (run.strain {:g} at {:.3g} s per step), over the "
-        "limit max_steps = {}",
-        step_count_text(sheared), plan.strain, plan.timestep_s, max_steps);
   const double preparation = preparation_steps(plan);
-  if (!(preparation <= limit))
-    return fmt::format(
+  // Written as !(<=) so that a NaN count is over the limit too.
+  std::string need;
+  if (!(sheared <= limit)) {
+    need =
+        fmt::format("the sheared run needs about {} steps (run.strain {:g} at {:.3g} s per step)",
+                    step_count_text(sheared), plan.strain, plan.timestep_s);
+  } else if (!(preparation <= limit)) {
+    need = fmt::format(
         "the preparation may need up to {} steps (its time cap of {:.3g} s, "
-        "preparation.max_time_over_inertial, at {:.3g} s per step), over the limit max_steps = {}",
-        step_count_text(preparation), plan.preparation_max_time_s, plan.timestep_s, max_steps);
-  return std::nullopt;
+        "preparation.max_time_over_inertial, at {:.3g} s per step)",
+        step_count_text(preparation), plan.preparation_max_time_s, plan.timestep_s);
+  } else {
+    return std::nullopt;
+  }
+  return need + ", over the limit max_steps = " + std::to_string(max_steps);
 }
 
 }  // namespace meniscus::scene

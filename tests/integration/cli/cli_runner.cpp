@@ -3,9 +3,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -45,16 +45,15 @@ Outcome run_meniscus(const std::string& args, const std::filesystem::path& work_
   return outcome;
 }
 
-TempFolder::TempFolder() {
-  static std::atomic<int> counter{0};
-  path_ = std::filesystem::temp_directory_path() /
-          ("meniscus-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::filesystem::create_directories(path_);
+void CliTest::SetUp() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "meniscus-cli-XXXXXX").string();
+  ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+  dir_ = pattern;
 }
 
-TempFolder::~TempFolder() {
+void CliTest::TearDown() {
   std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
+  std::filesystem::remove_all(dir_, ignored);
 }
 
 std::filesystem::path write_scene(const std::filesystem::path& dir, const std::string& name,

@@ -1,6 +1,8 @@
 #pragma once
 // Runs `meniscus run` as a user would and keeps what the user sees: the exit code, stdout and
-// stderr, and how long it took. Each test gets a fresh folder.
+// stderr, and how long it took.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
 
@@ -18,16 +20,15 @@ struct Outcome {
 // `meniscus run ARGS` with a 120 s guard, so a hang fails the test instead of stalling it.
 Outcome run_meniscus(const std::string& args, const std::filesystem::path& work_dir);
 
-class TempFolder {
- public:
-  TempFolder();
-  ~TempFolder();
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
+// A fresh folder for each test (mkdtemp), removed after it.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  const std::filesystem::path& dir() const { return dir_; }
 
  private:
-  std::filesystem::path path_;
+  std::filesystem::path dir_;
 };
 
 // A scene written as JSON into `dir`; returns its path.

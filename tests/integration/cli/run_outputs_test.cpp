@@ -12,6 +12,8 @@
 namespace meniscus::cli_test {
 namespace {
 
+using RunOutputs = CliTest;
+
 namespace fs = std::filesystem;
 
 // A scene that would run for minutes: refusing it quickly shows the check came first.
@@ -21,9 +23,9 @@ v1::Scene long_scene() {
   return scene;
 }
 
-Outcome run_into(const TempFolder& dir, const v1::Scene& scene, const fs::path& out) {
-  const auto path = write_scene(dir.path(), "scene.json", scene);
-  return run_meniscus(quoted(path) + " --quiet --out " + quoted(out), dir.path());
+Outcome run_into(const fs::path& dir, const v1::Scene& scene, const fs::path& out) {
+  const auto path = write_scene(dir, "scene.json", scene);
+  return run_meniscus(quoted(path) + " --quiet --out " + quoted(out), dir);
 }
 
 void expect_refused_before_running(const Outcome& o, const std::string& words) {
@@ -33,10 +35,9 @@ void expect_refused_before_running(const Outcome& o, const std::string& words) {
   EXPECT_EQ(o.err.find("wrote"), std::string::npos) << o.err;
 }
 
-TEST(RunOutputs, MissingFoldersAreMadeAndTheFilesWritten) {
-  TempFolder dir;
-  const fs::path out = dir.path() / "a" / "b" / "out";
-  const Outcome o = run_into(dir, small_dry_scene(), out);
+TEST_F(RunOutputs, MissingFoldersAreMadeAndTheFilesWritten) {
+  const fs::path out = dir() / "a" / "b" / "out";
+  const Outcome o = run_into(dir(), small_dry_scene(), out);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.err.find("wrote " + (out / "summary.json").string()), std::string::npos) << o.err;
   EXPECT_GT(fs::file_size(out / "summary.json"), 100u);
@@ -45,12 +46,11 @@ TEST(RunOutputs, MissingFoldersAreMadeAndTheFilesWritten) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
 }
 
-TEST(RunOutputs, AFileInThePlaceOfTheFolderIsRefused) {
-  TempFolder dir;
-  const fs::path out = dir.path() / "out";
+TEST_F(RunOutputs, AFileInThePlaceOfTheFolderIsRefused) {
+  const fs::path out = dir() / "out";
   std::ofstream(out) << "keep me\n";
   expect_refused_before_running(
-      run_into(dir, long_scene(), out),
+      run_into(dir(), long_scene(), out),
       "meniscus run: cannot write " + out.string() + ": it exists and is not a folder");
   std::ifstream in(out);
   std::string line;
@@ -58,43 +58,39 @@ TEST(RunOutputs, AFileInThePlaceOfTheFolderIsRefused) {
   EXPECT_EQ(line, "keep me");
 }
 
-TEST(RunOutputs, AFileInThePlaceOfAParentIsRefused) {
-  TempFolder dir;
-  std::ofstream(dir.path() / "parent") << "a file\n";
-  expect_refused_before_running(run_into(dir, long_scene(), dir.path() / "parent" / "out"),
+TEST_F(RunOutputs, AFileInThePlaceOfAParentIsRefused) {
+  std::ofstream(dir() / "parent") << "a file\n";
+  expect_refused_before_running(run_into(dir(), long_scene(), dir() / "parent" / "out"),
                                 "cannot create the folder: Not a directory");
 }
 
-TEST(RunOutputs, AReadOnlyFilesystemIsRefused) {
-  TempFolder dir;
-  const test_support::SmallTmpfs disk(dir.path() / "ro", "ro,size=64k");
+TEST_F(RunOutputs, AReadOnlyFilesystemIsRefused) {
+  const test_support::SmallTmpfs disk(dir() / "ro", "ro,size=64k");
   if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
   expect_refused_before_running(
-      run_into(dir, long_scene(), disk.path()),
+      run_into(dir(), long_scene(), disk.path()),
       "meniscus run: cannot write " + disk.path().string() + ": Read-only file system");
-  expect_refused_before_running(run_into(dir, long_scene(), disk.path() / "out"),
+  expect_refused_before_running(run_into(dir(), long_scene(), disk.path() / "out"),
                                 "cannot create the folder: Read-only file system");
 }
 
-TEST(RunOutputs, AFullDiskIsRefusedBeforeRunning) {
-  TempFolder dir;
-  const test_support::SmallTmpfs disk(dir.path() / "full", "size=64k");
+TEST_F(RunOutputs, AFullDiskIsRefusedBeforeRunning) {
+  const test_support::SmallTmpfs disk(dir() / "full", "size=64k");
   if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
   disk.fill();
   expect_refused_before_running(
-      run_into(dir, long_scene(), disk.path()),
+      run_into(dir(), long_scene(), disk.path()),
       "meniscus run: cannot write " + disk.path().string() + ": No space left on device");
 }
 
 // Room for the write check and summary.json, not for timeseries.csv (300 rows, ~50 kB).
-TEST(RunOutputs, ADiskThatFillsUpIsAnErrorWithThePathNeverWrote) {
-  TempFolder dir;
-  const test_support::SmallTmpfs disk(dir.path() / "small", "size=64k");
+TEST_F(RunOutputs, ADiskThatFillsUpIsAnErrorWithThePathNeverWrote) {
+  const test_support::SmallTmpfs disk(dir() / "small", "size=64k");
   if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
   std::ofstream(disk.path() / "filler", std::ios::binary) << std::string(52 * 1024, 'x');
   v1::Scene scene = small_dry_scene();
   scene.mutable_run()->set_sample_every_strain(0.001);
-  const Outcome o = run_into(dir, scene, disk.path());
+  const Outcome o = run_into(dir(), scene, disk.path());
   EXPECT_EQ(o.exit_code, 1) << o.err;
   EXPECT_NE(o.err.find("meniscus run: cannot write " + (disk.path() / "timeseries.csv").string() +
                        ": No space left on device"),

@@ -11,6 +11,7 @@
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "support/input_error.hpp"
+#include "support/meaningless_values.hpp"
 
 namespace meniscus {
 namespace {
@@ -29,69 +30,12 @@ std::string refused_field(const v1::Scene& scene) {
   return field_of_error([&] { (void)scene::plan_run(scene, 1); });
 }
 
-struct Meaningless {
-  std::string label;
-  v1::Scene scene;
-  std::string field;
-};
-
-std::vector<Meaningless> cases() {
-  std::vector<Meaningless> out;
-  auto add = [&out](std::string label, v1::Scene scene, std::string field) {
-    out.push_back({std::move(label), std::move(scene), std::move(field)});
-  };
-  v1::Scene s = dry_scene();
-  s.mutable_grains()->set_diameter_m(1e300);
-  add("diameter 1e300", s, "grains.diameter_m");
-  s = dry_scene();
-  s.mutable_grains()->set_diameter_m(1e-300);
-  add("diameter 1e-300", s, "grains.diameter_m");
-  s = dry_scene();
-  s.mutable_grains()->set_density_kg_m3(1e300);
-  add("density 1e300", s, "grains.density_kg_m3");
-  s = dry_scene();
-  s.mutable_grains()->set_density_kg_m3(1e-300);
-  add("density 1e-300", s, "grains.density_kg_m3");
-  s = dry_scene();
-  s.mutable_shear()->set_normal_stress_pa(1e300);
-  add("normal stress 1e300", s, "shear.normal_stress_pa");
-  s = wet_scene();
-  s.mutable_shear()->set_reduced_pressure(1e300);
-  add("reduced pressure 1e300", s, "shear.reduced_pressure");
-  s = dry_scene();
-  s.mutable_material()->clear_stiffness_level();
-  s.mutable_material()->set_young_modulus_pa(1e300);
-  add("Young modulus 1e300 without a stiffness level", s, "material.young_modulus_pa");
-  s = dry_scene();
-  s.mutable_material()->clear_stiffness_level();
-  s.mutable_material()->set_young_modulus_pa(1.0);
-  add("Young modulus 1 Pa without a stiffness level (kappa < 10)", s, "material.young_modulus_pa");
-  s = dry_scene();
-  s.mutable_material()->set_stiffness_level(1e300);
-  add("stiffness level 1e300", s, "material.stiffness_level");
-  s = dry_scene();
-  s.mutable_shear()->set_inertial_number(1e300);
-  add("inertial number 1e300", s, "shear.inertial_number");
-  s = wet_scene();
-  s.mutable_effects()->mutable_capillary()->set_surface_tension_n_m(1e300);
-  add("surface tension 1e300", s, "effects.capillary.surface_tension_n_m");
-  s = wet_scene();
-  s.mutable_effects()->mutable_viscous_bridge()->set_viscosity_pa_s(1e300);
-  add("viscosity 1e300", s, "effects.viscous_bridge.viscosity_pa_s");
-  s = dry_scene();
-  s.mutable_grains()->set_diameter_m(std::numeric_limits<double>::quiet_NaN());
-  add("diameter NaN", s, "grains.diameter_m");
-  s = dry_scene();
-  s.mutable_shear()->set_normal_stress_pa(std::numeric_limits<double>::infinity());
-  add("normal stress infinite", s, "shear.normal_stress_pa");
-  return out;
-}
-
 TEST(MeaninglessValues, EachIsRefusedByItsFieldAtOnce) {
-  for (const Meaningless& c : cases()) {
+  for (const test_support::MeaninglessValue& c : test_support::kMeaninglessValues) {
     SCOPED_TRACE(c.label);
+    const v1::Scene scene = test_support::scene_with(c);
     const auto start = std::chrono::steady_clock::now();
-    EXPECT_EQ(refused_field(c.scene), c.field);
+    EXPECT_EQ(refused_field(scene), c.field);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
   }
 }
