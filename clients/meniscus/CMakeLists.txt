@@ -50,7 +50,6 @@ target_sources(meniscus PRIVATE cmd_scene.cpp)
 # Campaigns (`campaign submit|status|list|cancel|report`): grid, quotes, order and the report's
 # numbers in meniscus::campaign. nlohmann-json writes the status JSON with the grid's axes in grid
 # order (a protobuf Struct is a map and prints in no fixed order).
-find_package(nlohmann_json 3 REQUIRED)
 target_sources(meniscus PRIVATE cmd_campaign.cpp campaign_queries.cpp campaign_view.cpp
   cmd_campaign_report.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::campaign nlohmann_json::nlohmann_json)

@@ -2,12 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/campaign/scene_key.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
+#include "meniscus/scene/step_limits.hpp"
 #include "refusal.hpp"
 
 namespace meniscus::daemon {
