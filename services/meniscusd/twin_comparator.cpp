@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -156,6 +157,19 @@ bool TwinComparator::auto_simulation_pending(const twin::SteadyPoint& experiment
   return false;
 }
 
+int TwinComparator::cheapest_first_priority(const v1::Scene& scene) {
+  v1::Request request;
+  *request.mutable_quote_scene()->mutable_scene() = scene;
+  const v1::Reply reply = submit_(request);
+  if (!reply.has_quote_scene()) return 0;
+  // Blocks arrive in log order, often lowest I (the most expensive state) first: a priority that
+  // falls with the quoted cost runs the cheap states first among the auto-simulations, so their
+  // comparisons arrive as early as they can. Whole CPU seconds keep the order; jobs the user
+  // submits at the default priority 0 still come first.
+  const double cpu_s = reply.quote_scene().quote().predicted_cpu_s();
+  return -static_cast<int>(std::clamp(std::ceil(cpu_s), 0.0, 1e9));
+}
+
 void TwinComparator::maybe_auto_simulate(const twin::SteadyPoint& experiment,
                                          const v1::BlockSteadyState& steady) {
   if (!auto_preset_) {
@@ -187,6 +201,7 @@ void TwinComparator::maybe_auto_simulate(const twin::SteadyPoint& experiment,
       twin::auto_simulation_scene(twin::sample_description(sample), state, *auto_preset_);
   submit.add_tags(kAutoSimulationTag);
   submit.add_tags(fmt::format("run-{}", experiment.owner_id));
+  submit.set_priority(cheapest_first_priority(submit.scene()));
   const v1::Reply reply = submit_(request);
   if (reply.has_error()) {
     spdlog::warn("run {} block {}: auto-simulation refused: {}", experiment.owner_id,

@@ -42,6 +42,9 @@ class TwinComparator : public SteadyStateObserver {
 
  private:
   std::optional<v1::Comparison> compare_and_publish(const twin::SteadyPoint& experiment);
+  // The priority of an auto-simulation job: cheaper states first (priced by the daemon's own
+  // QuoteScene; 0 when it cannot be priced).
+  int cheapest_first_priority(const v1::Scene& scene);
   void maybe_auto_simulate(const twin::SteadyPoint& experiment, const v1::BlockSteadyState& steady);
   bool auto_simulation_pending(const twin::SteadyPoint& experiment);
 

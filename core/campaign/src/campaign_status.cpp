@@ -32,6 +32,7 @@ void take_result(v1::CampaignCell& cell, const v1::Summary& summary) {
   if (summary.has_reduced_pressure())
     cell.set_measured_reduced_pressure(summary.reduced_pressure());
   cell.set_cpu_s(summary.cpu_s());
+  cell.set_worker_wall_s(summary.prep_wall_s() + summary.wall_s());
 }
 
 // The quoted CPU time a cell's job still needs: all of it while queued, the part beyond its
@@ -62,6 +63,8 @@ v1::CampaignStatus campaign_status(v1::CampaignStatus header, std::vector<CellRe
     const CellState state = cell_state_of(record.job.state());
     cell.set_state(std::string(cell_state_name(state)));
     cell.set_progress_fraction(state == CellState::kDone ? 1.0 : record.job.progress_fraction());
+    cell.set_job_started_unix_ms(record.job.started_unix_ms());
+    cell.set_job_finished_unix_ms(record.job.finished_unix_ms());
     if (state == CellState::kFailed || state == CellState::kCancelled)
       cell.set_message(record.job.message());
     if (state == CellState::kDone && record.summary) take_result(cell, *record.summary);

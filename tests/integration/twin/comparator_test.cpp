@@ -5,6 +5,8 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -198,6 +200,12 @@ TEST(Comparator, AutoSimulateSubmitsExactlyOneSimulationThenCompares) {
       << "printed:\n"
       << printed.DebugString() << "submitted:\n"
       << submitted.DebugString();
+  // Cheapest first among auto-simulations: the priority is minus its quoted CPU seconds.
+  v1::Request quote;
+  *quote.mutable_quote_scene()->mutable_scene() = submitted;
+  const double quoted_cpu_s = client.call(quote).quote_scene().quote().predicted_cpu_s();
+  EXPECT_LT(jobs[0].priority(), 0);
+  EXPECT_EQ(jobs[0].priority(), -static_cast<int>(std::ceil(quoted_cpu_s)));
 
   const auto received = wait_for_comparison(events, std::chrono::seconds(300));
   ASSERT_TRUE(received) << daemon.log();
