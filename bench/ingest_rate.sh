@@ -36,8 +36,10 @@ rates=()
 for ((r = 1; r <= repeats; r++)); do
   rm -f "$work"/m.db* "$work/outbox"
   port=$(( (RANDOM % 20000) + 30000 ))
+  # --calibrate off: a fresh database would start the cost benchmark beside the ingest it measures.
   "$build/services/meniscusd/meniscusd" --db "$work/m.db" --api "tcp://127.0.0.1:$port" \
-    --events "tcp://127.0.0.1:$((port + 1))" --workers 1 --log-level warn 2> "$work/daemon.log" &
+    --events "tcp://127.0.0.1:$((port + 1))" --workers 1 --log-level warn --calibrate off \
+    2> "$work/daemon.log" &
   daemon_pid=$!
   sleep 1
   load=$(cut -d' ' -f1 /proc/loadavg)

@@ -10,5 +10,6 @@ meniscus_add_library(meniscus_storage STATIC ALIAS meniscus::storage INCLUDE inc
     src/writer.cpp
     src/run_store.cpp
     src/accuracy_model_store.cpp
+    src/calibration_store.cpp
   PUBLIC meniscus::proto PkgConfig::SQLITE3 Threads::Threads
   PRIVATE fmt::fmt)

@@ -24,6 +24,9 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     child_process.cpp
     slurm_commands.cpp
     slurm_executor.cpp
+    slurm_calibration.cpp
+    machine_calibration.cpp
+    job_pricing.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
          meniscus::experiment meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
          meniscus::twin_store)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "meniscus/accuracy/calibration.hpp"
+#include "meniscus/accuracy/calibration_cache.hpp"
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/error.hpp"
@@ -40,9 +42,21 @@ AccuracyModels::AccuracyModels(const std::string& db_path, storage::Writer& writ
     : writer_(writer), reader_(storage::Database::open(db_path)) {}
 
 ActiveModel AccuracyModels::active() {
-  if (auto stored = storage::AccuracyModelStore(reader_).active())
-    return {stored->model(), stored->id(), model_label(*stored)};
-  return {accuracy::default_model(), std::nullopt, "shipped default"};
+  ActiveModel active;
+  if (auto stored = storage::AccuracyModelStore(reader_).active()) {
+    active.model = std::move(*stored->mutable_model());
+    active.id = stored->id();
+    active.label = model_label(*stored);
+  } else {
+    active.model = accuracy::default_model();
+    active.label = "shipped default";
+  }
+  CalibrationInUse in_use{std::nullopt, accuracy::kShippedCoefficients};
+  if (calibration_ != nullptr) in_use = calibration_->in_use();
+  if (in_use.calibration) active.model = accuracy::calibrated(active.model, *in_use.calibration);
+  active.calibration = std::move(in_use.calibration);
+  active.calibration_label = std::move(in_use.label);
+  return active;
 }
 
 bool AccuracyModels::handle(const v1::Request& request, const std::string& client,
@@ -114,6 +128,7 @@ v1::QuoteSceneReply AccuracyModels::quote(const v1::QuoteScene& quote) {
   v1::QuoteSceneReply reply;
   try {
     *reply.mutable_quote() = accuracy::quote_scene(quote.scene(), model.model);
+    reply.mutable_quote()->set_calibration(model.calibration_label);
   } catch (const InputError& e) {
     throw IngestRefusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
   }

@@ -32,6 +32,14 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
       ->capture_default_str()
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
   ranged("--threads-per-job", config.threads_per_job, "threads of one simulation", 1, 1024);
+  // The last one given wins, so that a test harness's "off" can be overridden.
+  app.add_option("--calibrate", config.calibrate,
+                 "on: measure the cost calibration of the machine (or Slurm partition) that runs "
+                 "the jobs when the database has none (the benchmark of `meniscus calibrate`, in "
+                 "the background); off: price with the stored one, else the cached or shipped one")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   ranged("--checkpoint-interval", config.checkpoint_interval_s,
          "seconds of wall time between checkpoints of a running job (0 = only on stop)", 0.0, 1e6);
   ranged("--progress-interval", config.progress_interval_s,

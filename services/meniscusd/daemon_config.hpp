@@ -15,6 +15,8 @@ struct DaemonConfig {
   std::string events_endpoint;  // default bus::kDefaultEventsEndpoint
   int workers = 1;              // default: cores - 1, at least 1
   std::string log_level = "info";
+  // "on": measure the cost calibration of the machine that runs the jobs when none is stored.
+  std::string calibrate = "on";
 
   // Jobs.
   int threads_per_job = 1;

@@ -1,9 +1,11 @@
 #pragma once
 // What an executor (the local worker pool or the Slurm executor) works with: the settings, the
-// queue it takes jobs from, the writer, the events, and the finisher that ends its jobs.
+// queue it takes jobs from, the writer, the events, the finisher that ends its jobs, and the cost
+// calibration of the machine that runs them.
 #include "daemon_config.hpp"
 #include "event_publisher.hpp"
 #include "job_finisher.hpp"
+#include "machine_calibration.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "scheduler.hpp"
 
@@ -15,6 +17,7 @@ struct ExecutorParts {
   storage::Writer& writer;
   EventPublisher& events;
   JobFinisher& finisher;
+  const MachineCalibration& calibration;  // of the machine the jobs run on
 };
 
 }  // namespace meniscus::daemon

@@ -22,6 +22,8 @@ class JobFolder {
   static constexpr const char* kProgress = "progress.pb";       // worker: v1::JobProgress
   static constexpr const char* kCheckpoint = "checkpoint.bin";  // worker: the run's state
   static constexpr const char* kOutcome = "outcome.pb";         // worker: v1::WorkerOutcome
+  // worker --calibrate: v1::CostCalibration as JSON (slurm_calibration.hpp)
+  static constexpr const char* kCalibration = "calibration.json";
 
   JobFolder(const std::filesystem::path& spool, std::uint64_t job_id);
   // A folder named directly (the worker is given its folder, not the spool).

@@ -12,12 +12,14 @@
 #include "daemon_config.hpp"
 #include "event_publisher.hpp"
 #include "job_finisher.hpp"
+#include "machine_calibration.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "request_handler.hpp"
 #include "run_ingest.hpp"
 #include "scheduler.hpp"
 #include "shutdown_signal.hpp"
+#include "slurm_calibration.hpp"
 #include "slurm_executor.hpp"
 #include "twin_comparator.hpp"
 #include "twin_queries.hpp"
@@ -51,7 +53,12 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   daemon::Scheduler scheduler;
   daemon::EventPublisher events(context, config.events_endpoint);
   daemon::RunIngest runs(config.db_path, writer, &events);
+  const bool on_slurm = config.executor == "slurm";
+  daemon::MachineCalibration calibration(
+      config, writer, on_slurm ? daemon::benchmark_on_slurm(config) : daemon::benchmark_here());
+  calibration.start();  // measures in the background when none is stored
   daemon::RequestHandler handler(config, writer, scheduler, &runs);
+  handler.set_calibration(&calibration);
   daemon::TwinQueries twin_queries(config.db_path);
   handler.set_twin_queries(&twin_queries);
   daemon::TwinComparator comparator(config, writer, events, [&handler](const v1::Request& r) {
@@ -62,13 +69,15 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   daemon::ApiServer api(context, config.api_endpoint, handler);
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::JobFinisher finisher(writer, events);
-  finisher.set_result_observer([&comparator](std::uint64_t job_id, const v1::Summary& summary) {
-    comparator.on_simulation_result(job_id, summary);
-  });
-  const daemon::ExecutorParts parts{config, scheduler, writer, events, finisher};
+  finisher.set_result_observer(
+      [&comparator, &calibration](std::uint64_t job_id, const v1::Summary& summary) {
+        calibration.fold_in(job_id, summary);
+        comparator.on_simulation_result(job_id, summary);
+      });
+  const daemon::ExecutorParts parts{config, scheduler, writer, events, finisher, calibration};
   std::optional<daemon::WorkerPool> workers;
   std::optional<daemon::SlurmExecutor> slurm;
-  if (config.executor == "slurm") {
+  if (on_slurm) {
     slurm.emplace(parts);
     slurm->start();
   } else {
@@ -92,6 +101,7 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   scheduler.shutdown();
   if (workers) workers->join();
   if (slurm) slurm->join();  // Slurm's jobs run on; the next start follows them again
+  calibration.stop();
   events.stop();
   writer.stop();  // after the workers: their last checkpoints are committed first
   spdlog::info("stopped");
@@ -105,9 +115,12 @@ int main(int argc, char** argv) {
   daemon::DaemonConfig config;
   daemon::add_daemon_options(app, config);
   std::string job_dir;
+  bool calibrate = false;
   CLI::App* worker = app.add_subcommand(
       "worker", "run one job from its folder on the spool (what a Slurm batch job runs)");
   worker->add_option("--job-dir", job_dir, "the job's folder")->required();
+  worker->add_flag("--calibrate", calibrate,
+                   "measure this node's cost calibration into DIR/calibration.json instead");
   CLI11_PARSE(app, argc, argv);
 
   auto logger = spdlog::stderr_color_mt("meniscusd");
@@ -124,7 +137,8 @@ int main(int argc, char** argv) {
       });
 
   try {
-    if (*worker) return daemon::run_worker(job_dir);
+    if (*worker)
+      return calibrate ? daemon::run_calibration_worker(job_dir) : daemon::run_worker(job_dir);
     daemon::ShutdownSignal shutdown;  // before any thread starts
     return serve(config, shutdown);
   } catch (const std::exception& e) {

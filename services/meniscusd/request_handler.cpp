@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "meniscus/accuracy/calibration.hpp"
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/framing.hpp"
@@ -183,6 +184,8 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   if (model) {
     job.accuracy_model_id = model->id;
     job.accuracy_model = model->label;
+    if (model->calibration)
+      job.cost_calibration_json = accuracy::calibration_to_json(*model->calibration);
   }
   const storage::InsertedJob inserted =
       writer_.run([&](storage::Database& db) { return storage::JobStore(db).insert_job(job); });

@@ -28,6 +28,10 @@ class RequestHandler {
 
   // The twin's queries (ListComparisons, ListSteadyStates); not owned. Set before the api starts.
   void set_twin_queries(TwinQueries* twin) { twin_ = twin; }
+  // The calibration that prices quotes and accuracy targets; not owned. Set before the api starts.
+  void set_calibration(const MachineCalibration* calibration) {
+    models_.set_calibration(calibration);
+  }
 
  private:
   v1::SubmitJobReply submit_job(const v1::SubmitJob& submit, const std::string& request_id,

@@ -58,10 +58,14 @@ int time_limit_minutes(double predicted_cpu_s, int attempt, const SlurmSettings&
   return static_cast<int>(std::min(limit, 525600.0));
 }
 
+std::string slurm_job_name(std::uint64_t job_id) {
+  return "meniscus-" + std::to_string(job_id);
+}
+
 std::string batch_script(const BatchJob& job, const SlurmSettings& settings) {
   std::ostringstream s;
   s << "#!/bin/sh\n";
-  s << "#SBATCH --job-name=meniscus-" << job.job_id << "\n";
+  s << "#SBATCH --job-name=" << (job.name.empty() ? slurm_job_name(job.job_id) : job.name) << "\n";
   s << "#SBATCH --output=" << job.job_dir << "/slurm.out\n";
   s << "#SBATCH --open-mode=append\n";
   s << "#SBATCH --requeue\n";

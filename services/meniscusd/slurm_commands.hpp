@@ -30,11 +30,16 @@ struct SlurmSettings {
 // reach the worker itself, and no child outlives a killed batch shell).
 struct BatchJob {
   std::uint64_t job_id = 0;
+  std::string name;                      // empty: slurm_job_name(job_id)
   std::string job_dir;                   // on the shared filesystem
   std::vector<std::string> worker_argv;  // the program and its arguments
   int time_limit_min = 5;
 };
 std::string batch_script(const BatchJob& job, const SlurmSettings& settings);
+
+// The Slurm job name of a meniscusd job ("meniscus-<id>"): it tells ours from a job that got the
+// same Slurm id after Slurm lost its state.
+std::string slurm_job_name(std::uint64_t job_id);
 
 // The time limit of a job quoted at `predicted_cpu_s` on `attempt` (1 = first): minutes.
 int time_limit_minutes(double predicted_cpu_s, int attempt, const SlurmSettings& settings);

@@ -5,11 +5,9 @@
 #include <filesystem>
 
 #include "background_write.hpp"
-#include "meniscus/accuracy/choose.hpp"
-#include "meniscus/accuracy/model.hpp"
+#include "job_pricing.hpp"
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/scene/scene_io.hpp"
-#include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/v1/executor.pb.h"
 
@@ -17,10 +15,6 @@ namespace meniscus::daemon {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string job_name(std::uint64_t job_id) {
-  return "meniscus-" + std::to_string(job_id);
-}
 
 std::optional<std::uint64_t> read_slurm_id(const JobFolder& folder) {
   const auto text = folder.read(JobFolder::kSlurmId);
@@ -36,12 +30,18 @@ std::string spool_folder(const DaemonConfig& config) {
   return std::filesystem::absolute(spool).lexically_normal().string();
 }
 
+std::string worker_program(const DaemonConfig& config) {
+  if (!config.worker_command.empty()) return config.worker_command;
+  return std::filesystem::read_symlink("/proc/self/exe").string();
+}
+
 SlurmExecutor::SlurmExecutor(const ExecutorParts& parts)
     : config_(parts.config),
       scheduler_(parts.scheduler),
       writer_(parts.writer),
       events_(parts.events),
       finisher_(parts.finisher),
+      calibration_(parts.calibration),
       slurm_(parts.config.slurm),
       spool_(spool_folder(parts.config)) {
   std::error_code error;
@@ -69,9 +69,7 @@ void SlurmExecutor::join() {
 }
 
 std::vector<std::string> SlurmExecutor::worker_argv(const JobFolder& folder) const {
-  std::string program = config_.worker_command;
-  if (program.empty()) program = std::filesystem::read_symlink("/proc/self/exe").string();
-  return {program, "worker", "--job-dir", folder.path().string()};
+  return {worker_program(config_), "worker", "--job-dir", folder.path().string()};
 }
 
 void SlurmExecutor::dispatch() {
@@ -109,21 +107,16 @@ void SlurmExecutor::take_over(const Assignment& assignment, storage::Database& r
   request.set_threads(static_cast<std::uint32_t>(config_.slurm.cpus_per_job));
   request.set_checkpoint_interval_s(config_.checkpoint_interval_s);
   request.set_progress_interval_s(config_.progress_interval_s);
-  v1::CostAndErrorModel model = accuracy::default_model();
-  if (job->accuracy_model_id() != 0) {
-    auto stored = storage::AccuracyModelStore(reader).find(job->accuracy_model_id());
-    if (!stored) throw std::runtime_error("its " + job->accuracy_model() + " is not stored");
-    model = stored->model();
-    *request.mutable_accuracy_model() = model;
-  }
+  const v1::CostAndErrorModel model = submitted_model(reader, *job);
+  *request.mutable_accuracy_model() = model;
 
   Tracked tracked;
   tracked.job_id = job_id;
   tracked.control = assignment.control;
-  // What the job will cost, for its time limit (the quote of a target, or of the given knobs).
-  tracked.predicted_cpu_s =
-      accuracy::quote_scene(scene::parse_scene_json(*scene_json, "job scene"), model)
-          .predicted_cpu_s();
+  // What the job will cost, for its time limit: its configuration priced with the partition's
+  // calibration as it is now.
+  tracked.predicted_cpu_s = predicted_job_cpu_s(scene::parse_scene_json(*scene_json, "job scene"),
+                                                model, calibration_.in_use().calibration);
   const JobFolder folder(spool_, job_id);
   folder.create();
 
@@ -232,7 +225,7 @@ bool SlurmExecutor::follow(Tracked& job,
   std::string state;
   const auto entry = queue->find(job.slurm_id);
   // Slurm numbers jobs afresh when its state is lost: the name tells ours from another's.
-  if (entry != queue->end() && entry->second.name == job_name(job.job_id))
+  if (entry != queue->end() && entry->second.name == slurm_job_name(job.job_id))
     state = entry->second.state;
   if (!state.empty() && slurm_state_is_active(state)) {
     if (state != job.slurm_state) spdlog::info("job {}: Slurm {}", job.job_id, state);

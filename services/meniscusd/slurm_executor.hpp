@@ -72,6 +72,7 @@ class SlurmExecutor {
   storage::Writer& writer_;
   EventPublisher& events_;
   JobFinisher& finisher_;
+  const MachineCalibration& calibration_;
   SlurmCommands slurm_;
   std::string spool_;
 
@@ -85,5 +86,7 @@ class SlurmExecutor {
 
 // The spool of a configuration: --spool, or the database path + ".spool".
 std::string spool_folder(const DaemonConfig& config);
+// The meniscusd that batch scripts run: --worker-command, or this one.
+std::string worker_program(const DaemonConfig& config);
 
 }  // namespace meniscus::daemon

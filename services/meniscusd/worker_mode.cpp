@@ -4,11 +4,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "job_folder.hpp"
 #include "job_messages.hpp"
+#include "meniscus/accuracy/calibration.hpp"
+#include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/runner/calibrate.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/v1/executor.pb.h"
@@ -27,17 +31,32 @@ v1::WorkerOutcome failed_outcome(std::uint64_t job_id, const std::string& messag
   return outcome;
 }
 
+// Raised by SIGTERM or SIGINT (Slurm's warning before the time limit, a preemption, a cancel).
+// Constructed before any thread, so that the signals reach its own thread only; that thread
+// shares the state, so it may outlive the worker function until the process ends.
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    std::thread([state = state_] {
+      const int signal = state->signals.wait();
+      spdlog::info("signal {}: stopping", signal);
+      state->stop = true;
+    }).detach();
+  }
+  bool requested() const { return state_->stop.load(); }
+
+ private:
+  struct State {
+    ShutdownSignal signals;
+    std::atomic<bool> stop{false};
+  };
+  std::shared_ptr<State> state_ = std::make_shared<State>();
+};
+
 }  // namespace
 
 int run_worker(const std::filesystem::path& job_dir) {
-  ShutdownSignal signals;  // before any thread: SIGTERM is taken by the thread below only
-  std::atomic<bool> stop{false};
-  std::thread([&signals, &stop] {
-    const int signal = signals.wait();
-    spdlog::info("signal {}: checkpointing and stopping", signal);
-    stop = true;
-  }).detach();
-
+  const StopOnSignal stop;
   const JobFolder folder(job_dir);
   const auto stored_request = folder.read_message<v1::WorkerRequest>(JobFolder::kRequest);
   if (!stored_request)
@@ -72,7 +91,7 @@ int run_worker(const std::filesystem::path& job_dir) {
     folder.write(JobFolder::kCheckpoint, bytes);
   };
   options.poll_control = [&stop] {
-    return stop.load() ? runner::Control::kSuspend : runner::Control::kContinue;
+    return stop.requested() ? runner::Control::kSuspend : runner::Control::kContinue;
   };
 
   runner::RunResult result;
@@ -105,6 +124,24 @@ int run_worker(const std::filesystem::path& job_dir) {
   for (auto& point : series_points(result.series)) *outcome.add_series() = std::move(point);
   folder.write(JobFolder::kOutcome, outcome);
   spdlog::info("job {} done", job_id);
+  return 0;
+}
+
+int run_calibration_worker(const std::filesystem::path& dir) {
+  const StopOnSignal stop;
+  const JobFolder folder(dir);
+  try {
+    const v1::CostCalibration calibration = runner::measure_cost_calibration(
+        accuracy::default_model(),
+        [](const std::string& label, double cpu_s) {
+          spdlog::info("benchmark {}: {:.2f} CPU s", label, cpu_s);
+        },
+        [&stop] { return stop.requested(); });
+    folder.write(JobFolder::kCalibration, accuracy::calibration_to_json(calibration));
+  } catch (const runner::CalibrationStopped&) {
+    return kWorkerStopped;
+  }
+  spdlog::info("cost calibration written to {}", folder.file(JobFolder::kCalibration).string());
   return 0;
 }
 

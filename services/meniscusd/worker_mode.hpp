@@ -14,4 +14,9 @@ inline constexpr int kWorkerStopped = 75;  // EX_TEMPFAIL
 
 int run_worker(const std::filesystem::path& job_dir);
 
+// `meniscusd worker --calibrate --job-dir DIR`: the cost calibration benchmark
+// (runner/calibrate.hpp) on this node, written to DIR/calibration.json for the daemon
+// (slurm_calibration.hpp). Exit codes as above, without an outcome file.
+int run_calibration_worker(const std::filesystem::path& dir);
+
 }  // namespace meniscus::daemon

@@ -6,12 +6,12 @@
 
 #include "background_write.hpp"
 #include "job_messages.hpp"
+#include "job_pricing.hpp"
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/runner/series.hpp"
 #include "meniscus/scene/scene_io.hpp"
-#include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
 
 namespace meniscus::daemon {
@@ -66,12 +66,12 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
 
   runner::RunOptions options;
   options.threads = config_.threads_per_job;
-  if (job->accuracy_model_id() != 0) {
-    // The model chosen at submission, also after a restart: a newer one could pick another
-    // configuration than the one checked against the limits and checkpointed.
-    auto stored = storage::AccuracyModelStore(reader).find(job->accuracy_model_id());
-    if (!stored) return finisher_.failed(job_id, "its " + job->accuracy_model() + " is not stored");
-    options.accuracy_model = std::move(*stored->mutable_model());
+  try {
+    // The model and calibration chosen at submission, also after a restart: newer ones could pick
+    // another configuration than the one checked against the limits and checkpointed.
+    options.accuracy_model = submitted_model(reader, *job);
+  } catch (const JobModelMissing& e) {
+    return finisher_.failed(job_id, e.what());
   }
   options.progress_interval_s = config_.progress_interval_s;
   options.checkpoint_interval_s = config_.checkpoint_interval_s;

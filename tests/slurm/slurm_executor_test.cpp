@@ -1,7 +1,7 @@
 // meniscusd with `--executor slurm` against a real single-node Slurm (deploy/slurm-local.sh,
 // started once for these tests and stopped after them): results equal to local runs, a cancel
 // that reaches Slurm, a job killed under Slurm that resumes from its checkpoint, and a daemon
-// restart that loses no job.
+// restart that loses no job; and the partition's cost calibration, measured as a Slurm job.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -115,8 +115,10 @@ std::uint64_t wait_until_running_under_slurm(bus::Client& client,
 class SlurmExecutor : public ::testing::Test {
  protected:
   std::filesystem::path spool() const { return dir_.path() / "spool"; }
-  void start_daemon() {
-    daemon_.emplace(dir_.path(), slurm_args(spool()));
+  void start_daemon(const std::vector<std::string>& extra_args = {}) {
+    std::vector<std::string> args = slurm_args(spool());
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
+    daemon_.emplace(dir_.path(), args);
     daemon_->start();
     client_.emplace(daemon_->client_options());
   }
@@ -141,6 +143,7 @@ class SlurmExecutor : public ::testing::Test {
         << "mu_eff " << remote.mu_eff() << " vs " << local.summary.mu_eff();
   }
   std::string log() const { return daemon_->log(); }
+  std::filesystem::path db_path() const { return daemon_->db_path(); }
 
  private:
   TempDir dir_;
@@ -205,6 +208,39 @@ TEST_F(SlurmExecutor, ADaemonRestartedWhileJobsRunLosesNone) {
   start_daemon();
   for (std::size_t i = 0; i < ids.size(); ++i) expect_done_as_locally(ids[i], scenes[i]);
   EXPECT_NE(log().find("following Slurm job"), std::string::npos) << log();
+  stop_daemon();
+}
+
+TEST_F(SlurmExecutor, ThePartitionIsCalibratedByASlurmJobAndRefinedByItsJobs) {
+  start_daemon({"--calibrate", "on", "--slurm-partition", "debug"});
+  const auto measured = wait_for_calibration(
+      db_path(), "slurm:debug", [](const v1::CostCalibration&) { return true; }, 180s);
+  ASSERT_TRUE(measured.has_value()) << log();
+  EXPECT_GT(measured->benchmark_cpu_s(), 0);
+  // It ran as a Slurm job of its own name, and its folder is gone once stored.
+  const std::string text = log();
+  const std::string said = "the benchmark submitted to Slurm as job ";
+  const auto at = text.find(said);
+  ASSERT_NE(at, std::string::npos) << text;
+  const auto id_at = at + said.size();
+  const std::string slurm_id = text.substr(id_at, text.find('\n', id_at) - id_at);
+  const std::string record = shell_output("scontrol show job -o " + slurm_id);
+  EXPECT_NE(record.find("JobName=meniscus-calibration"), std::string::npos) << record;
+  EXPECT_FALSE(std::filesystem::exists(spool() / "calibration-debug"));
+
+  v1::Request quote;
+  *quote.mutable_quote_scene()->mutable_scene() = tiny_scene();
+  const std::string label = client().call(quote).quote_scene().quote().calibration();
+  EXPECT_EQ(label.rfind("slurm:debug (", 0), 0u) << label;
+
+  const std::uint64_t job_id = submit(tiny_scene());
+  const v1::Job job = wait_for_job(client(), job_id, is_final, 120s);
+  ASSERT_EQ(job.state(), v1::JOB_STATE_DONE) << job.message() << log();
+  EXPECT_TRUE(wait_for_calibration(
+                  db_path(), "slurm:debug",
+                  [](const v1::CostCalibration& c) { return c.jobs_folded_in() == 1; }, 10s)
+                  .has_value())
+      << log();
   stop_daemon();
 }
 

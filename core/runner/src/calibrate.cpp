@@ -51,10 +51,16 @@ void make_wet(v1::Scene& scene) {
   scene.mutable_shear()->set_reduced_pressure(1.0);
 }
 
-double measured_cpu_s(const v1::Scene& scene) {
+double measured_cpu_s(const v1::Scene& scene, const std::function<bool()>& stop_requested) {
   RunOptions options;
   options.threads = 1;
+  if (stop_requested) {
+    options.poll_control = [&stop_requested] {
+      return stop_requested() ? Control::kCancel : Control::kContinue;
+    };
+  }
   const RunResult result = run_scene(scene, options);
+  if (result.summary.status() == "cancelled") throw CalibrationStopped();
   if (result.summary.status() != "ok")
     throw NumericalError("cost calibration run " + scene.name() + ": " + result.summary.status());
   return result.summary.cpu_s();
@@ -109,11 +115,12 @@ v1::CostCalibration calibration_from_measurements(const v1::CostAndErrorModel& r
 }
 
 v1::CostCalibration measure_cost_calibration(const v1::CostAndErrorModel& reference,
-                                             const CalibrationProgress& on_run) {
+                                             const CalibrationProgress& on_run,
+                                             const std::function<bool()>& stop_requested) {
   const auto scenes = calibration_scenes();
   std::vector<double> measured;
   for (const auto& [label, scene] : scenes) {
-    measured.push_back(measured_cpu_s(scene));
+    measured.push_back(measured_cpu_s(scene, stop_requested));
     if (on_run) on_run(label, measured.back());
   }
   return calibration_from_measurements(reference, scenes, measured);

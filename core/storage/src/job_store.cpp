@@ -82,11 +82,13 @@ InsertedJob JobStore::insert_job(const NewJob& job) {
   Transaction transaction(db_);
   Statement insert = db_.prepare(
       "INSERT INTO jobs (request_id, client, name, priority, status, scene_json, particles, "
-      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model) "
-      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?) ON CONFLICT (request_id) DO NOTHING");
+      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model, "
+      "cost_calibration_json) "
+      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (request_id) DO NOTHING");
   insert
       .bind_all(job.request_id, job.client, job.name, job.priority, job.scene_json, job.particles,
-                job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model)
+                job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model,
+                job.cost_calibration_json)
       .run();
   if (db_.changes() == 0) {
     const auto existing = job_for_request(job.request_id);

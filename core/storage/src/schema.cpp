@@ -308,9 +308,25 @@ ALTER TABLE jobs ADD COLUMN accuracy_model_id INTEGER REFERENCES accuracy_models
 ALTER TABLE jobs ADD COLUMN accuracy_model TEXT NOT NULL DEFAULT '';  -- as Job.accuracy_model
 )sql";
 
+// Migration 6 (cost calibration): the CPU cost coefficients measured on each machine that runs
+// jobs (meniscus.v1.CostCalibration as protobuf JSON; the machine is a host name, or
+// "slurm:<partition>"), refined by the CPU time of the jobs it finishes; and, per job, the
+// calibration its accuracy target was priced with at submission, so that a resume plans the
+// configuration that was checked and checkpointed even after the calibration moved.
+constexpr std::string_view kMigration6 = R"sql(
+CREATE TABLE cost_calibrations (
+  machine           TEXT PRIMARY KEY,
+  calibration_json  TEXT NOT NULL,
+  updated_unix_ms   INTEGER NOT NULL
+);
+
+-- Empty: priced with the shipped coefficients (or submitted before calibrations were kept).
+ALTER TABLE jobs ADD COLUMN cost_calibration_json TEXT NOT NULL DEFAULT '';
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 4> kMigrations = {kMigration1, kMigration2, kMigration3,
-                                                         kMigration4};
+constexpr std::array<std::string_view, 5> kMigrations = {kMigration1, kMigration2, kMigration3,
+                                                         kMigration4, kMigration6};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "meniscus/scene/scene_io.hpp"
+#include "meniscus/storage/calibration_store.hpp"
 
 namespace meniscus::testing {
 namespace {
@@ -98,6 +99,9 @@ void Daemon::start() {
   std::vector<std::string> args = {
       kDaemonBinary, "--db", db_path().string(), "--api", api(), "--events", events(),
       "--workers",   "1",    "--log-level",      "debug"};
+  // No calibration benchmark unless a test asks for it (--calibrate on: the last one wins): it
+  // would cost every test seconds of CPU and move the quotes that tests compare.
+  args.insert(args.end(), {"--calibrate", "off"});
   args.insert(args.end(), extra_args_.begin(), extra_args_.end());
   pid_ = spawn(args, log_path(), log_path());
   bus::ClientOptions options = client_options();
@@ -220,6 +224,19 @@ v1::Job wait_for_job(bus::Client& client, std::uint64_t job_id,
     job = client.get_job(job_id);
   }
   return job;
+}
+
+std::optional<v1::CostCalibration> wait_for_calibration(
+    const std::filesystem::path& db_path, const std::string& machine,
+    const std::function<bool(const v1::CostCalibration&)>& ready, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  storage::Database db = storage::Database::open(db_path.string());
+  for (;;) {
+    auto stored = storage::CalibrationStore(db).find(machine);
+    if (stored && ready(*stored)) return stored;
+    if (std::chrono::steady_clock::now() > deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 }
 
 CommandResult run_cli(const std::vector<std::string>& args) {

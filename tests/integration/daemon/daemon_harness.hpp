@@ -15,6 +15,7 @@
 #include "meniscus/bus/client.hpp"
 #include "meniscus/proto/json.hpp"
 #include "meniscus/runner/runner.hpp"
+#include "meniscus/v1/accuracy.pb.h"
 #include "meniscus/v1/scene.pb.h"
 
 namespace meniscus::testing {
@@ -37,7 +38,8 @@ int free_port();
 
 class Daemon {
  public:
-  // Picks free ports; the database lives in `dir`.
+  // Picks free ports; the database lives in `dir`. The daemon runs with --calibrate off unless
+  // `extra_args` say --calibrate on.
   explicit Daemon(const std::filesystem::path& dir, std::vector<std::string> extra_args = {});
   ~Daemon();  // kills the process if it still runs
   Daemon(const Daemon&) = delete;
@@ -109,6 +111,12 @@ v1::Job wait_for_job(bus::Client& client, std::uint64_t job_id,
                      const std::function<bool(const v1::Job&)>& done,
                      std::chrono::milliseconds timeout = std::chrono::seconds(60));
 bool is_final(const v1::Job& job);
+
+// Polls the daemon's database (a connection of its own) until the cost calibration stored for
+// `machine` satisfies `ready`; nullopt at the timeout.
+std::optional<v1::CostCalibration> wait_for_calibration(
+    const std::filesystem::path& db_path, const std::string& machine,
+    const std::function<bool(const v1::CostCalibration&)>& ready, std::chrono::seconds timeout);
 
 struct CommandResult {
   int exit_code = -1;

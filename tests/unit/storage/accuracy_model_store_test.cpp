@@ -7,6 +7,7 @@
 #include "meniscus/storage/accuracy_model_store.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "meniscus/storage/schema.hpp"
+#include "old_database.hpp"
 #include "temp_database.hpp"
 
 namespace meniscus::storage {
@@ -140,14 +141,8 @@ TEST(AccuracyModelStore, JobsRecordTheModelThatResolvedThem) {
 
 TEST(AccuracyModelStore, AFileFromBeforeTheModelsOpensWithItsJobs) {
   testing::TempDatabase temp;
-  {
-    Database db = Database::open(temp.path());
-    migrate_to(db, 3);  // the schema before cost and error models were stored
-    db.prepare(
-          "INSERT INTO jobs (request_id, client, name, status, scene_json, particles, "
-          "submitted_unix_ms) VALUES ('old', 'c', 'old job', 'done', '{}', 250, 1)")
-        .run();
-  }
+  // The schema before cost and error models were stored.
+  testing::write_old_database(temp.path(), 3, "done");
   Database db = Database::open(temp.path());
   EXPECT_EQ(migrate(db), 3);
   EXPECT_EQ(schema_version(db), latest_schema_version());

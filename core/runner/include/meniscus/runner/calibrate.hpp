@@ -5,6 +5,7 @@
 // ratios scale the reference's coefficients, so a quote priced with the calibration reproduces
 // the benchmark's CPU times, preparation included, as quotes of real jobs must.
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,16 @@ meniscus::v1::CostCalibration calibration_from_measurements(
     const meniscus::v1::CostAndErrorModel& reference, const std::vector<CalibrationScene>& scenes,
     const std::vector<double>& measured_cpu_s);
 
+// Thrown by measure_cost_calibration when `stop_requested` turned true (a daemon stopping).
+class CalibrationStopped : public std::runtime_error {
+ public:
+  CalibrationStopped() : std::runtime_error("the calibration benchmark was stopped") {}
+};
+
 // Runs the benchmark here; `reference` supplies the error terms and the coefficients scaled.
+// `stop_requested` is polled as the runs go (about every 0.1 s).
 meniscus::v1::CostCalibration measure_cost_calibration(
-    const meniscus::v1::CostAndErrorModel& reference, const CalibrationProgress& on_run = {});
+    const meniscus::v1::CostAndErrorModel& reference, const CalibrationProgress& on_run = {},
+    const std::function<bool()>& stop_requested = {});
 
 }  // namespace meniscus::runner

@@ -35,6 +35,9 @@ struct NewJob {
   // default, or no target), and its label (Job.accuracy_model).
   std::optional<std::uint64_t> accuracy_model_id;
   std::string accuracy_model;
+  // The cost calibration that priced the target (v1::CostCalibration as protobuf JSON; empty:
+  // the shipped coefficients). Read back with CalibrationStore::of_job.
+  std::string cost_calibration_json;
 };
 
 struct InsertedJob {
