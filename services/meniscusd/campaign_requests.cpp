@@ -6,6 +6,7 @@
 #include <map>
 
 #include "job_admission.hpp"
+#include "meniscus/accuracy/calibration.hpp"
 #include "job_cancel.hpp"
 #include "meniscus/campaign/campaign_quote.hpp"
 #include "meniscus/campaign/grid.hpp"
@@ -37,6 +38,8 @@ storage::NewJob new_cell_job(const v1::SubmitCampaign& submit, std::uint32_t ind
   if (scene.has_accuracy()) {
     job.accuracy_model_id = model.id;
     job.accuracy_model = model.label;
+    if (model.calibration)
+      job.cost_calibration_json = accuracy::calibration_to_json(*model.calibration);
   }
   return job;
 }
@@ -44,13 +47,16 @@ storage::NewJob new_cell_job(const v1::SubmitCampaign& submit, std::uint32_t ind
 }  // namespace
 
 CampaignRequests::CampaignRequests(const DaemonConfig& config, storage::Writer& writer,
-                                   Scheduler& scheduler, CampaignProgress& progress)
+                                   Scheduler& scheduler, CampaignProgress& progress,
+                                   const MachineCalibration* calibration)
     : config_(config),
       writer_(writer),
       scheduler_(scheduler),
       progress_(progress),
       models_(config.db_path, writer),
-      reader_(storage::Database::open(config.db_path)) {}
+      reader_(storage::Database::open(config.db_path)) {
+  models_.set_calibration(calibration);
+}
 
 bool CampaignRequests::handle(const v1::Request& request, const std::string& client,
                               v1::Reply& reply) {
@@ -151,7 +157,7 @@ v1::SubmitCampaignReply CampaignRequests::submit(const v1::SubmitCampaign& submi
   stored.name = submit.name();
   stored.client = client;
   stored.campaign_json = submit.campaign_json();
-  stored.calibration = priced.front().quote.quote().calibration();
+  stored.calibration = model.calibration_label;
   storage::JobStore jobs(reader_);
   auto stored_cell = [&](std::uint32_t index) {
     storage::NewCampaignCell cell;

@@ -18,8 +18,9 @@ namespace meniscus::daemon {
 
 class CampaignRequests {
  public:
+  // `calibration` prices the cells (not owned; null: the shipped coefficients).
   CampaignRequests(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler,
-                   CampaignProgress& progress);
+                   CampaignProgress& progress, const MachineCalibration* calibration);
 
   // False when the request is not a campaign request. Throws IngestRefusal for a bad one.
   bool handle(const v1::Request& request, const std::string& client, v1::Reply& reply);

@@ -31,6 +31,10 @@ class RequestHandler {
   void set_twin_queries(TwinQueries* twin) { twin_ = twin; }
   // The campaign requests; not owned. Set before the api starts.
   void set_campaign_requests(CampaignRequests* campaigns) { campaigns_ = campaigns; }
+  // The calibration that prices quotes and accuracy targets; not owned. Set before the api starts.
+  void set_calibration(const MachineCalibration* calibration) {
+    models_.set_calibration(calibration);
+  }
 
  private:
   v1::SubmitJobReply submit_job(const v1::SubmitJob& submit, const std::string& request_id,

@@ -88,13 +88,14 @@ InsertedJob JobStore::insert_job(const NewJob& job) {
 InsertedJob JobStore::insert_job_in_transaction(const NewJob& job) {
   Statement insert = db_.prepare(
       "INSERT INTO jobs (request_id, client, name, priority, status, scene_json, particles, "
-      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model, scene_key) "
-      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, NULLIF(?, '')) "
+      "target_strain, submitted_unix_ms, accuracy_model_id, accuracy_model, scene_key, "
+      "cost_calibration_json) "
+      "VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, NULLIF(?, ''), ?) "
       "ON CONFLICT (request_id) DO NOTHING");
   insert
       .bind_all(job.request_id, job.client, job.name, job.priority, job.scene_json, job.particles,
                 job.target_strain, now_unix_ms(), job.accuracy_model_id, job.accuracy_model,
-                job.scene_key)
+                job.scene_key, job.cost_calibration_json)
       .run();
   if (db_.changes() == 0) {
     const auto existing = job_for_request(job.request_id);

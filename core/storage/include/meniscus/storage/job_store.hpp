@@ -37,6 +37,9 @@ struct NewJob {
   std::string accuracy_model;
   // Reuse key of the scene as it will run (core/campaign's scene_key); empty: none kept.
   std::string scene_key;
+  // The cost calibration that priced the target (v1::CostCalibration as protobuf JSON; empty:
+  // the shipped coefficients). Read back with CalibrationStore::of_job.
+  std::string cost_calibration_json;
 };
 
 struct InsertedJob {
