@@ -6,8 +6,8 @@
 #include <map>
 
 #include "job_admission.hpp"
-#include "meniscus/accuracy/calibration.hpp"
 #include "job_cancel.hpp"
+#include "meniscus/accuracy/calibration.hpp"
 #include "meniscus/campaign/campaign_quote.hpp"
 #include "meniscus/campaign/grid.hpp"
 #include "meniscus/scene/scene_io.hpp"

@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-
 #include "meniscus/accuracy/choose.hpp"
 #include "meniscus/campaign/scene_key.hpp"
 #include "meniscus/common/error.hpp"
@@ -45,14 +44,8 @@ AdmittedScene admit_scene(const v1::Scene& scene, const ActiveModel& model,
             " is over the limit max_particles = " + std::to_string(config.max_particles),
         "max_particles");
   }
-  const double steps = plan.strain / (plan.shear_rate_per_s * plan.timestep_s);
-  if (!(steps <= static_cast<double>(config.max_steps))) {
-    throw IngestRefusal(
-        v1::Error::LIMIT_EXCEEDED,
-        "the sheared run needs about " + std::to_string(std::llround(steps)) +
-            " steps, over the limit max_steps = " + std::to_string(config.max_steps),
-        "max_steps");
-  }
+  if (const auto excess = scene::step_limit_excess(plan, config.max_steps))
+    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED, *excess, "max_steps");
   admitted.target_strain = plan.strain;
   admitted.scene_key = campaign::scene_key(admitted.resolved);
   return admitted;

@@ -151,17 +151,30 @@ class SlurmExecutor : public ::testing::Test {
   std::optional<bus::Client> client_;
 };
 
-TEST_F(SlurmExecutor, FourJobsEndWithTheResultsOfLocalRuns) {
+TEST_F(SlurmExecutor, AFourCellCampaignEndsWithTheResultsOfLocalRuns) {
   start_daemon();
+  v1::SubmitCampaign campaign;
+  campaign.set_name("four tiny cells on Slurm");
   std::vector<v1::Scene> scenes;
-  std::vector<std::uint64_t> ids;
   for (int i = 0; i < 4; ++i) {
     v1::Scene scene = tiny_scene(0.6 + 0.2 * i);
     scene.mutable_run()->set_seed(static_cast<std::uint32_t>(1 + i));
     scenes.push_back(scene);
-    ids.push_back(submit(scene));
+    v1::CampaignCellScene& cell = *campaign.add_cells();
+    (*cell.mutable_grid()->mutable_fields())["run.strain"].set_number_value(0.6 + 0.2 * i);
+    *cell.mutable_scene() = scene;
   }
-  for (int i = 0; i < 4; ++i) expect_done_as_locally(ids[i], scenes[i]);
+  const v1::SubmitCampaignReply submitted = client().submit_campaign(campaign);
+  ASSERT_EQ(submitted.campaign().cells_size(), 4);
+  for (int i = 0; i < 4; ++i)
+    expect_done_as_locally(submitted.campaign().cells(i).job(),
+                           scenes[static_cast<std::size_t>(i)]);
+  const v1::CampaignStatus status = client().get_campaign(submitted.campaign().id());
+  EXPECT_EQ(status.done(), 4u);
+  for (const auto& cell : status.cells()) {
+    EXPECT_EQ(cell.state(), "done");
+    EXPECT_GT(cell.job_finished_unix_ms(), cell.job_started_unix_ms());
+  }
   EXPECT_FALSE(std::filesystem::exists(spool() / "job-1")) << "the spool kept a finished job";
   stop_daemon();
 }
