@@ -3,7 +3,9 @@
 # and the Slurm executor on the private single-node Slurm of deploy/slurm-local.sh (as root).
 # Prints, per executor, the campaign's wall time and, per job, the executor's overhead: the time
 # from the job's start (taken from the queue; for Slurm, sbatch) to its stored result, minus the
-# worker's own preparation and shear wall time. CSV on stdout, progress on stderr.
+# worker's own preparation and shear wall time (with Slurm this includes the wait in Slurm's queue,
+# since every job is submitted at once). The Slurm path's cost per job is best read from the two
+# campaign rows: (Slurm wall - local wall) x CPUs / jobs. CSV on stdout, progress on stderr.
 #
 #   bench/campaign_executors.sh [CAMPAIGN.json]   (default examples/campaigns/seed-fig6-quick.json)
 #   BUILD=build WORKERS=2 (local workers; the Slurm node has 2 CPUs, one per job)
@@ -33,7 +35,9 @@ run_campaign() {
   api_port=$(free_port)
   events_port=$(free_port)
   local api=tcp://127.0.0.1:$api_port
-  "$daemon" --db "$tmp/$name.db" --api "$api" --events "tcp://127.0.0.1:$events_port" "$@" \
+  # --calibrate off: the calibration benchmark would take a CPU from the campaign it measures.
+  "$daemon" --db "$tmp/$name.db" --api "$api" --events "tcp://127.0.0.1:$events_port" \
+    --calibrate off "$@" \
     >"$tmp/$name.log" 2>&1 &
   daemon_pid=$!
   for _ in $(seq 100); do "$m" jobs --api "$api" --timeout 0.2 >/dev/null 2>&1 && break; sleep 0.1; done

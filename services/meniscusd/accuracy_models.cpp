@@ -10,25 +10,16 @@
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/storage/accuracy_model_store.hpp"
-#include "run_ingest.hpp"
+#include "refusal.hpp"
 
 namespace meniscus::daemon {
 namespace {
 
 constexpr std::uint32_t kDefaultLimit = 100;
 constexpr std::uint32_t kMaxLimit = 10000;
-constexpr std::size_t kMaxTextLength = 1000;  // names and paths
+// Names and paths; control characters would break the one-per-line storage of fitted_on.
+constexpr std::size_t kMaxTextLength = 1000;
 constexpr int kMaxFittedOn = 64;
-
-void check_text(const std::string& text, const std::string& field) {
-  if (text.size() > kMaxTextLength)
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                        field + " is longer than " + std::to_string(kMaxTextLength) + " characters",
-                        field);
-  // Control characters would break the one-per-line storage of fitted_on and the tables.
-  if (std::any_of(text.begin(), text.end(), [](unsigned char c) { return c < 0x20; }))
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, field + " holds a control character", field);
-}
 
 }  // namespace
 
@@ -86,9 +77,9 @@ v1::PutAccuracyModelReply AccuracyModels::put(const v1::PutAccuracyModel& put,
     const std::string field = "model." + problem->field;
     throw IngestRefusal(v1::Error::INVALID_ARGUMENT, field + " " + problem->message, field);
   }
-  check_text(request_id, "request_id");
-  check_text(put.name(), "name");
-  check_text(put.origin(), "origin");
+  check_text(request_id, kMaxTextLength, "request_id");
+  check_text(put.name(), kMaxTextLength, "name");
+  check_text(put.origin(), kMaxTextLength, "origin");
   if (put.fitted_on_size() > kMaxFittedOn)
     throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
                         "at most " + std::to_string(kMaxFittedOn) + " fitted_on entries",
@@ -99,7 +90,7 @@ v1::PutAccuracyModelReply AccuracyModels::put(const v1::PutAccuracyModel& put,
   row.name = put.name();
   row.origin = put.origin();
   for (const auto& scene : put.fitted_on()) {
-    check_text(scene, "fitted_on");
+    check_text(scene, kMaxTextLength, "fitted_on");
     row.fitted_on.push_back(scene);
   }
   row.model = put.model();
