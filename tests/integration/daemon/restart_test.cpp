@@ -52,7 +52,8 @@ void expect_database_sound(const std::filesystem::path& db_path, std::uint64_t j
 
 TEST(Restart, AJobKilledWithSigkillFinishesAfterRestartWithTheSameResult) {
   TempDir dir;
-  const v1::Scene scene = tiny_scene();
+  // Long enough that an idle machine cannot finish it between two polls of its progress.
+  const v1::Scene scene = tiny_scene(3.0);
   const std::vector<std::string> flags = {"--checkpoint-interval", "0.2",
                                           "--progress-store-interval", "0.1"};
   std::uint64_t job_id = 0;
