@@ -10,8 +10,11 @@
 namespace meniscus::runner {
 namespace {
 
-// 1000 grains sheared over strain 0.4 at I = 0.02: about a second of CPU per dry run on a current
-// core, long enough for the sheared run to outweigh the preparation.
+// 1000 grains sheared over strain 0.4 at I = 0.02, at the timestep fraction and stiffness that
+// accuracy targets resolve to (0.2, kappa 1e3): the cost per particle-step depends on them (a
+// wet step costs 205 us there against 145 us at 0.05 and 1e4) and the model's costs carry no
+// such term, so the benchmark must measure where the quotes will be used. About a second of CPU
+// per run on a current core.
 constexpr unsigned kParticles = 1000;
 constexpr double kStrain = 0.4;
 constexpr double kInertialNumber = 0.02;
@@ -30,12 +33,12 @@ v1::Scene base_scene() {
   material.set_poisson_ratio(0.35);
   material.set_friction(0.09);
   material.set_restitution(0.5);
-  material.set_stiffness_level(1e4);
+  material.set_stiffness_level(1e3);
   scene.mutable_shear()->set_inertial_number(kInertialNumber);
   scene.mutable_shear()->set_normal_stress_pa(129.4);
   auto& run = *scene.mutable_run();
   run.set_strain(kStrain);
-  run.set_timestep_fraction(0.05);
+  run.set_timestep_fraction(0.2);
   run.set_seed(1);
   run.set_sample_every_strain(kStrain / 10);
   return scene;
