@@ -2,8 +2,8 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <set>
 
+#include "meniscus/campaign/grid.hpp"
 #include "meniscus/proto/json.hpp"
 
 namespace meniscus::cli {
@@ -42,23 +42,6 @@ OrderedJson ordered(const google::protobuf::Message& message, const std::vector<
 
 }  // namespace
 
-std::vector<std::string> grid_axes(const std::vector<const google::protobuf::Struct*>& grids) {
-  const std::vector<std::string> named = {"reduced_pressure", "liquid_content", "inertial_number"};
-  std::vector<std::string> axes;
-  for (const auto& axis : named)
-    for (const auto* grid : grids)
-      if (grid->fields().count(axis) > 0) {
-        axes.push_back(axis);
-        break;
-      }
-  std::set<std::string> others;
-  for (const auto* grid : grids)
-    for (const auto& [axis, value] : grid->fields())
-      if (axis != named[0] && axis != named[1] && axis != named[2]) others.insert(axis);
-  axes.insert(axes.end(), others.begin(), others.end());
-  return axes;
-}
-
 std::string axis_value_text(const google::protobuf::Struct& grid, const std::string& axis) {
   const auto it = grid.fields().find(axis);
   if (it == grid.fields().end()) return "-";
@@ -76,7 +59,7 @@ std::string cpu_time_text(double cpu_s) {
 }
 
 void print_quote_table(const v1::CampaignQuote& quote) {
-  const std::vector<std::string> axes = grid_axes(grids_of(quote.cells()));
+  const std::vector<std::string> axes = campaign::grid_axes(grids_of(quote.cells()));
   std::printf("%5s", "cell");
   for (const auto& axis : axes) std::printf("  %16s", axis.c_str());
   std::printf("  %9s  %7s  %15s\n", "particles", "strain", "predicted_cpu_s");
@@ -106,7 +89,7 @@ std::string status_line(const v1::CampaignStatus& status) {
 }
 
 void print_status_table(const v1::CampaignStatus& status) {
-  const std::vector<std::string> axes = grid_axes(grids_of(status.cells()));
+  const std::vector<std::string> axes = campaign::grid_axes(grids_of(status.cells()));
   std::printf("%5s", "cell");
   for (const auto& axis : axes) std::printf("  %16s", axis.c_str());
   std::printf("  %9s  %6s  %17s  %17s\n", "state", "job", "mu_eff", "solid_fraction");
@@ -127,11 +110,11 @@ void print_status_table(const v1::CampaignStatus& status) {
 }
 
 std::string quote_json(const v1::CampaignQuote& quote) {
-  return ordered(quote, grid_axes(grids_of(quote.cells())), false).dump();
+  return ordered(quote, campaign::grid_axes(grids_of(quote.cells())), false).dump();
 }
 
 std::string status_json(const v1::CampaignStatus& status) {
-  return ordered(status, grid_axes(grids_of(status.cells())), true).dump();
+  return ordered(status, campaign::grid_axes(grids_of(status.cells())), true).dump();
 }
 
 }  // namespace meniscus::cli

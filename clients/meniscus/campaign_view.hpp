@@ -11,9 +11,6 @@
 
 namespace meniscus::cli {
 
-// reduced_pressure, liquid_content, inertial_number (those present), then the others by name.
-std::vector<std::string> grid_axes(const std::vector<const google::protobuf::Struct*>& grids);
-
 // "0.01", "dry", or "-" when the cell has no value on that axis.
 std::string axis_value_text(const google::protobuf::Struct& grid, const std::string& axis);
 

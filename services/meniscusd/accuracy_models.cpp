@@ -72,18 +72,17 @@ v1::PutAccuracyModelReply AccuracyModels::put(const v1::PutAccuracyModel& put,
                                               const std::string& request_id,
                                               const std::string& client) {
   if (!put.has_model())
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a PutAccuracyModel needs a model", "model");
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "a PutAccuracyModel needs a model", "model");
   if (const auto problem = accuracy::check_model(put.model())) {
     const std::string field = "model." + problem->field;
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, field + " " + problem->message, field);
+    throw Refusal(v1::Error::INVALID_ARGUMENT, field + " " + problem->message, field);
   }
   check_text(request_id, kMaxTextLength, "request_id");
   check_text(put.name(), kMaxTextLength, "name");
   check_text(put.origin(), kMaxTextLength, "origin");
   if (put.fitted_on_size() > kMaxFittedOn)
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                        "at most " + std::to_string(kMaxFittedOn) + " fitted_on entries",
-                        "fitted_on");
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  "at most " + std::to_string(kMaxFittedOn) + " fitted_on entries", "fitted_on");
   storage::NewAccuracyModel row;
   row.request_id = request_id;
   row.client = client;
@@ -121,7 +120,7 @@ v1::QuoteSceneReply AccuracyModels::quote(const v1::QuoteScene& quote) {
     *reply.mutable_quote() = accuracy::quote_scene(quote.scene(), model.model);
     reply.mutable_quote()->set_calibration(model.calibration_label);
   } catch (const InputError& e) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
+    throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
   }
   reply.set_accuracy_model_id(model.id.value_or(0));
   reply.set_accuracy_model(model.label);

@@ -34,7 +34,7 @@ class AccuracyModels {
   // The model a scene submitted now is resolved with.
   ActiveModel active();
 
-  // False when the request is not one of these. Throws IngestRefusal for a bad request.
+  // False when the request is not one of these. Throws Refusal for a bad request.
   bool handle(const v1::Request& request, const std::string& client, v1::Reply& reply);
 
  private:

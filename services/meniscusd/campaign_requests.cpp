@@ -89,8 +89,8 @@ bool CampaignRequests::handle(const v1::Request& request, const std::string& cli
 v1::CampaignStatus CampaignRequests::require(std::uint64_t campaign_id) {
   auto status = progress_.status(campaign_id);
   if (!status) {
-    throw IngestRefusal(v1::Error::NOT_FOUND, "no campaign " + std::to_string(campaign_id),
-                        "campaign_id");
+    throw Refusal(v1::Error::NOT_FOUND, "no campaign " + std::to_string(campaign_id),
+                  "campaign_id");
   }
   return *std::move(status);
 }
@@ -99,8 +99,7 @@ v1::SubmitCampaignReply CampaignRequests::submit(const v1::SubmitCampaign& submi
                                                  const std::string& request_id,
                                                  const std::string& client) {
   if (request_id.empty()) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a SubmitCampaign needs a request_id",
-                        "request_id");
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "a SubmitCampaign needs a request_id", "request_id");
   }
   check_text(request_id, kMaxNameLength, "request_id");
   check_text(submit.name(), kMaxNameLength, "name");
@@ -112,13 +111,12 @@ v1::SubmitCampaignReply CampaignRequests::submit(const v1::SubmitCampaign& submi
   }
   const auto cell_count = static_cast<std::uint32_t>(submit.cells_size());
   if (cell_count == 0)
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a campaign needs at least one cell", "cells");
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "a campaign needs at least one cell", "cells");
   if (cell_count > config_.max_campaign_cells) {
-    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED,
-                        std::to_string(cell_count) +
-                            " cells is over the limit max_campaign_cells = " +
-                            std::to_string(config_.max_campaign_cells),
-                        "max_campaign_cells");
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  std::to_string(cell_count) + " cells is over the limit max_campaign_cells = " +
+                      std::to_string(config_.max_campaign_cells),
+                  "max_campaign_cells");
   }
 
   // Every cell is admitted like a job and priced with the model fixed now.
@@ -131,11 +129,11 @@ v1::SubmitCampaignReply CampaignRequests::submit(const v1::SubmitCampaign& submi
     try {
       check_text(cell.scene().name(), kMaxNameLength, "scene.name");
       admitted.push_back(admit_scene(cell.scene(), model, config_));
-    } catch (const IngestRefusal& e) {
-      throw IngestRefusal(e.code(),
-                          "cell " + std::to_string(index) + " (" +
-                              campaign::cell_label(cell.grid()) + "): " + e.what(),
-                          where + "." + e.field());
+    } catch (const Refusal& e) {
+      throw Refusal(e.code(),
+                    "cell " + std::to_string(index) + " (" + campaign::cell_label(cell.grid()) +
+                        "): " + e.what(),
+                    where + "." + e.field());
     }
     campaign::PricedCell out;
     out.resolved = admitted.back().resolved;

@@ -22,7 +22,7 @@ class CampaignRequests {
   CampaignRequests(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler,
                    CampaignProgress& progress, const MachineCalibration* calibration);
 
-  // False when the request is not a campaign request. Throws IngestRefusal for a bad one.
+  // False when the request is not a campaign request. Throws Refusal for a bad one.
   bool handle(const v1::Request& request, const std::string& client, v1::Reply& reply);
 
  private:

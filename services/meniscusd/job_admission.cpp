@@ -25,7 +25,7 @@ AdmittedScene admit_scene(const v1::Scene& scene, const ActiveModel& model,
     }
     plan = scene::plan_run(admitted.resolved, config.threads_per_job);
   } catch (const InputError& e) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
+    throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
   }
   if (!scene.has_accuracy()) {
     // A scene with its own knobs runs whether or not the model can price it (an effect the
@@ -38,14 +38,13 @@ AdmittedScene admit_scene(const v1::Scene& scene, const ActiveModel& model,
   }
   admitted.particles = plan.engine.grains.count;
   if (admitted.particles > config.max_particles) {
-    throw IngestRefusal(
-        v1::Error::LIMIT_EXCEEDED,
-        "grains.count = " + std::to_string(admitted.particles) +
-            " is over the limit max_particles = " + std::to_string(config.max_particles),
-        "max_particles");
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  "grains.count = " + std::to_string(admitted.particles) +
+                      " is over the limit max_particles = " + std::to_string(config.max_particles),
+                  "max_particles");
   }
   if (const auto excess = scene::step_limit_excess(plan, config.max_steps))
-    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED, *excess, "max_steps");
+    throw Refusal(v1::Error::LIMIT_EXCEEDED, *excess, "max_steps");
   admitted.target_strain = plan.strain;
   admitted.scene_key = campaign::scene_key(admitted.resolved);
   return admitted;

@@ -21,7 +21,7 @@ struct AdmittedScene {
   double target_strain = 0;
 };
 
-// Throws IngestRefusal: INVALID_ARGUMENT (the scene's field) for a scene that cannot run or a
+// Throws Refusal: INVALID_ARGUMENT (the scene's field) for a scene that cannot run or a
 // target no configuration meets, LIMIT_EXCEEDED (max_particles, max_steps) over a limit.
 AdmittedScene admit_scene(const v1::Scene& scene, const ActiveModel& model,
                           const DaemonConfig& config);

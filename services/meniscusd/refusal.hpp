@@ -11,9 +11,9 @@
 
 namespace meniscus::daemon {
 
-class IngestRefusal : public std::runtime_error {
+class Refusal : public std::runtime_error {
  public:
-  IngestRefusal(v1::Error::Code code, const std::string& message, std::string field = {})
+  Refusal(v1::Error::Code code, const std::string& message, std::string field = {})
       : std::runtime_error(message), code_(code), field_(std::move(field)) {}
   v1::Error::Code code() const { return code_; }
   const std::string& field() const { return field_; }

@@ -73,11 +73,11 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
             !models_.handle(request, client, reply) &&
             !(twin_ != nullptr && twin_->handle(request, reply)) &&
             !(campaigns_ != nullptr && campaigns_->handle(request, client, reply))) {
-          throw IngestRefusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
+          throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
       }
     }
-  } catch (const IngestRefusal& refusal) {
+  } catch (const Refusal& refusal) {
     *reply.mutable_error() = bus::make_error(refusal.code(), refusal.what(), refusal.field());
   } catch (const std::exception& e) {
     spdlog::error("request {}: {}", request.request_id(), e.what());
@@ -90,8 +90,7 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
                                               const std::string& request_id,
                                               const std::string& client) {
   if (request_id.empty()) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id",
-                        "request_id");
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id", "request_id");
   }
   check_text(request_id, kMaxNameLength, "request_id");
   storage::JobStore reads(reader_);
@@ -105,11 +104,11 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   job.priority = submit.priority();
   check_text(job.name, kMaxNameLength, "name");
   if (static_cast<std::size_t>(submit.tags_size()) > kMaxTags) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                        "at most " + std::to_string(kMaxTags) + " tags per job", "tags");
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  "at most " + std::to_string(kMaxTags) + " tags per job", "tags");
   }
   for (const auto& tag : submit.tags()) {
-    if (tag.empty()) throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "a tag is empty", "tags");
+    if (tag.empty()) throw Refusal(v1::Error::INVALID_ARGUMENT, "a tag is empty", "tags");
     check_text(tag, kMaxTagLength, "tags");
     job.tags.push_back(tag);
   }
@@ -127,10 +126,10 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   const AdmittedScene admitted = admit_scene(submit.scene(), model, config_);
   const std::uint32_t queued = reads.count_jobs(client, v1::JOB_STATE_QUEUED);
   if (queued >= config_.max_queued_per_client) {
-    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED,
-                        client + " already has " + std::to_string(queued) +
-                            " queued jobs, the limit max_queued_per_client",
-                        "max_queued_per_client");
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  client + " already has " + std::to_string(queued) +
+                      " queued jobs, the limit max_queued_per_client",
+                  "max_queued_per_client");
   }
 
   job.scene_json = scene::scene_to_json(submit.scene());
@@ -160,7 +159,7 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
 v1::Job RequestHandler::require_job(std::uint64_t job_id) {
   auto job = storage::JobStore(reader_).find_job(job_id);
   if (!job) {
-    throw IngestRefusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
+    throw Refusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
   }
   return *std::move(job);
 }
@@ -181,8 +180,8 @@ v1::ListJobsReply RequestHandler::list_jobs(const v1::ListJobs& list) {
   for (const int state : list.states()) {
     const auto typed = static_cast<v1::JobState>(state);
     if (!v1::JobState_IsValid(state) || typed == v1::JOB_STATE_UNSPECIFIED) {
-      throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "unknown job state " + std::to_string(state),
-                          "states");
+      throw Refusal(v1::Error::INVALID_ARGUMENT, "unknown job state " + std::to_string(state),
+                    "states");
     }
     filter.states.push_back(typed);
   }
@@ -225,7 +224,7 @@ v1::GetResultReply RequestHandler::get_result(const v1::GetResult& get) {
       }
       message += ": no result yet";
     }
-    throw IngestRefusal(v1::Error::NOT_READY, message, "job_id");
+    throw Refusal(v1::Error::NOT_READY, message, "job_id");
   }
   *reply.mutable_summary() = *std::move(summary);
   if (get.include_series()) {

@@ -60,7 +60,7 @@ RunIngest::RunIngest(const std::string& db_path, storage::Writer& writer, EventP
 
 v1::ExperimentRun RunIngest::require_run(std::uint64_t run_id) {
   auto run = storage::RunStore(reader_).find_run(run_id);
-  if (!run) throw IngestRefusal(v1::Error::NOT_FOUND, "no run " + std::to_string(run_id), "run_id");
+  if (!run) throw Refusal(v1::Error::NOT_FOUND, "no run " + std::to_string(run_id), "run_id");
   return *std::move(run);
 }
 
@@ -77,13 +77,13 @@ RunIngest::RunContext& RunIngest::context(std::uint64_t run_id) {
 v1::OpenRunReply RunIngest::open_run(const v1::OpenRun& open, const std::string& request_id,
                                      const std::string& client) {
   if (request_id.empty()) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "an OpenRun needs a request_id", "request_id");
+    throw Refusal(v1::Error::INVALID_ARGUMENT, "an OpenRun needs a request_id", "request_id");
   }
   try {
     experiment::validate_cell(open.cell(), "cell");
     experiment::validate_sample(open.sample(), "sample");
   } catch (const InputError& e) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
+    throw Refusal(v1::Error::INVALID_ARGUMENT, e.what(), e.field());
   }
   storage::NewRun run{request_id, client, open};
   const auto opened =
@@ -101,21 +101,20 @@ v1::OpenRunReply RunIngest::open_run(const v1::OpenRun& open, const std::string&
 v1::Ack RunIngest::append(const v1::AppendSamples& append) {
   RunContext& run = context(append.run_id());
   if (!run.acquiring) {
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                        "run " + std::to_string(append.run_id()) + " is no longer acquiring",
-                        "run_id");
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  "run " + std::to_string(append.run_id()) + " is no longer acquiring", "run_id");
   }
   if (static_cast<std::size_t>(append.samples_size()) > kMaxSamplesPerRequest) {
-    throw IngestRefusal(v1::Error::LIMIT_EXCEEDED,
-                        "at most " + std::to_string(kMaxSamplesPerRequest) + " samples a request",
-                        "samples");
+    throw Refusal(v1::Error::LIMIT_EXCEEDED,
+                  "at most " + std::to_string(kMaxSamplesPerRequest) + " samples a request",
+                  "samples");
   }
   std::vector<v1::RunBlock> blocks(append.blocks().begin(), append.blocks().end());
   std::vector<storage::IngestedSample> samples;
   samples.reserve(static_cast<std::size_t>(append.samples_size()));
   for (const auto& raw : append.samples()) {
     if (raw.seq() == 0) {
-      throw IngestRefusal(v1::Error::INVALID_ARGUMENT, "sequence numbers start at 1", "seq");
+      throw Refusal(v1::Error::INVALID_ARGUMENT, "sequence numbers start at 1", "seq");
     }
     samples.push_back({raw, derive(run.cell, run.sample, raw)});
   }
@@ -225,11 +224,11 @@ v1::FinishRunReply RunIngest::finish_run(const v1::FinishRun& finish) {
     spdlog::warn("run {} aborted by the client: {}", run.id(), finish.message());
   } else {
     if (run.highest_seq() != finish.total_samples()) {
-      throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                          "run " + std::to_string(run.id()) + " holds samples 1.." +
-                              std::to_string(run.highest_seq()) + " without a gap, not 1.." +
-                              std::to_string(finish.total_samples()),
-                          "total_samples");
+      throw Refusal(v1::Error::INVALID_ARGUMENT,
+                    "run " + std::to_string(run.id()) + " holds samples 1.." +
+                        std::to_string(run.highest_seq()) + " without a gap, not 1.." +
+                        std::to_string(finish.total_samples()),
+                    "total_samples");
     }
     analyse_blocks(run.id(), std::nullopt);
     writer_.run([&](storage::Database& db) {

@@ -5,7 +5,7 @@
 
 #include "meniscus/storage/twin_store.hpp"
 #include "meniscus/twin/stored_points.hpp"
-#include "run_ingest.hpp"
+#include "refusal.hpp"
 
 namespace meniscus::daemon {
 namespace {
@@ -48,9 +48,8 @@ v1::ListComparisonsReply TwinQueries::list_comparisons(const v1::ListComparisons
 
 v1::ListSteadyStatesReply TwinQueries::list_steady_states(const v1::ListSteadyStates& list) {
   if (!list.source().empty() && list.source() != "experiment" && list.source() != "simulation")
-    throw IngestRefusal(v1::Error::INVALID_ARGUMENT,
-                        "source is '" + list.source() + "': experiment, simulation or empty",
-                        "source");
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  "source is '" + list.source() + "': experiment, simulation or empty", "source");
   storage::SteadyStateFilter filter;
   filter.source = list.source();
   filter.min_inertial_number =

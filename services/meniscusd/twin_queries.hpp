@@ -11,7 +11,7 @@ namespace meniscus::daemon {
 class TwinQueries {
  public:
   explicit TwinQueries(const std::string& db_path);
-  // False when the request is not one of these. Throws IngestRefusal for a bad filter.
+  // False when the request is not one of these. Throws Refusal for a bad filter.
   bool handle(const v1::Request& request, v1::Reply& reply);
 
  private:

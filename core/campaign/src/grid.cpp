@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "meniscus/common/error.hpp"
 #include "meniscus/scene/derive.hpp"
@@ -249,6 +250,17 @@ std::string axis_label(const std::string& axis) {
 }
 
 }  // namespace
+
+std::vector<std::string> grid_axes(const std::vector<const google::protobuf::Struct*>& grids) {
+  std::set<std::string> present;
+  for (const auto* grid : grids)
+    for (const auto& [axis, value] : grid->fields()) present.insert(axis);
+  std::vector<std::string> axes;
+  for (const char* named : {kReducedPressure, kLiquidContent, kInertialNumber})
+    if (present.erase(named) > 0) axes.push_back(named);
+  axes.insert(axes.end(), present.begin(), present.end());  // std::set: by name
+  return axes;
+}
 
 std::string cell_label(const google::protobuf::Struct& grid) {
   std::vector<std::string> axes;

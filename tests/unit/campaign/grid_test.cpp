@@ -153,3 +153,20 @@ TEST(CampaignGrid, ACampaignNeedsABase) {
 
 }  // namespace
 }  // namespace meniscus::campaign
+
+namespace meniscus::campaign {
+namespace {
+
+TEST(CampaignGrid, AxesComeInTheOrderTheGridVariesThem) {
+  google::protobuf::Struct a, b;
+  (*a.mutable_fields())["inertial_number"].set_number_value(0.01);
+  (*a.mutable_fields())["material.friction"].set_number_value(0.3);
+  (*b.mutable_fields())["reduced_pressure"].set_string_value("dry");
+  (*b.mutable_fields())["grains.count"].set_number_value(400);
+  const std::vector<std::string> expected = {"reduced_pressure", "inertial_number", "grains.count",
+                                             "material.friction"};
+  EXPECT_EQ(grid_axes({&a, &b}), expected);
+}
+
+}  // namespace
+}  // namespace meniscus::campaign

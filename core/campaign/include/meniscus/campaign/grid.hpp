@@ -48,6 +48,10 @@ struct Cell {
 // and what is wrong with it.
 std::vector<Cell> expand_grid(const v1::Campaign& campaign, const v1::Scene& base);
 
+// The axes these grids have, in the order the grid varies them (reduced_pressure,
+// liquid_content, inertial_number, then the others by name), for tables and JSON.
+std::vector<std::string> grid_axes(const std::vector<const google::protobuf::Struct*>& grids);
+
 // "I = 0.01, P* = dry, liquid content = 0.03": the cell's grid values, for names and tables.
 std::string cell_label(const google::protobuf::Struct& grid);
 
