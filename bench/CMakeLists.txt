@@ -19,3 +19,11 @@ target_compile_options(size_rounds PRIVATE -O3 -ffp-contract=off -fno-math-errno
 add_executable(barrier_floor barrier_floor.cpp)
 target_link_libraries(barrier_floor PRIVATE OpenMP::OpenMP_CXX meniscus_warnings)
 target_compile_options(barrier_floor PRIVATE -O2)
+
+# Concurrent clients on meniscusd's bus with CURVE on (bench/bus_load.sh runs it beside an
+# acquisition stream).
+if(TARGET meniscus::bus AND TARGET meniscus::scene)
+  add_executable(bus_load bus_load.cpp)
+  target_link_libraries(bus_load PRIVATE meniscus::bus meniscus::scene CLI11::CLI11 Threads::Threads
+    meniscus_warnings)
+endif()

@@ -56,3 +56,7 @@ target_link_libraries(meniscus PRIVATE meniscus::campaign nlohmann_json::nlohman
 # This machine's cost calibration (`calibrate`): the benchmark in meniscus::runner, the cache in
 # meniscus::accuracy.
 target_sources(meniscus PRIVATE cmd_calibrate.cpp)
+# Access: CURVE keys (`keys new|allow|revoke|list|whoami`; --db works on the file) and a queued
+# job's priority.
+target_sources(meniscus PRIVATE cmd_keys.cpp cmd_priority.cpp)
+target_link_libraries(meniscus PRIVATE meniscus::storage)

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/common/printable.hpp"
 
 namespace meniscus::cli {
 
@@ -14,17 +15,44 @@ void add_api_options(CLI::App& command, ApiOptions& options, bool with_events) {
   command.add_option("--timeout", options.timeout_s, "seconds to wait for each reply")
       ->capture_default_str()
       ->check(CLI::Range(0.05, 3600.0));
+  command
+      .add_option("--key", options.key_file,
+                  "this client's CURVE key pair (NAME.key of `meniscus keys new`), for a "
+                  "daemon with --curve-secret")
+      ->envname("MENISCUS_KEY");
+  command
+      .add_option("--server-key", options.server_key_file,
+                  "the daemon's public key (its .pub file), with --key")
+      ->envname("MENISCUS_SERVER_KEY");
   if (with_events) {
     command.add_option("--events", options.events,
                        "meniscusd event endpoint (default: --api with the next port)");
   }
 }
 
-bus::Client make_client(const ApiOptions& options) {
+std::optional<bus::CurveClientKeys> client_keys(const ApiOptions& options) {
+  if (options.key_file.empty() && options.server_key_file.empty()) return std::nullopt;
+  if (options.key_file.empty() || options.server_key_file.empty()) {
+    throw InputError(options.key_file.empty() ? "--key" : "--server-key",
+                     "--key and --server-key go together (MENISCUS_KEY, MENISCUS_SERVER_KEY)");
+  }
+  return bus::read_client_keys(options.key_file, options.server_key_file);
+}
+
+bus::ClientOptions client_options(const ApiOptions& options) {
   bus::ClientOptions client;
   client.endpoint = options.api;
   client.timeout = std::chrono::milliseconds(std::lround(options.timeout_s * 1000));
-  return bus::Client(client);
+  client.curve = client_keys(options);
+  return client;
+}
+
+bus::Client make_client(const ApiOptions& options) {
+  return bus::Client(client_options(options));
+}
+
+bus::EventSubscriber make_subscriber(const ApiOptions& options) {
+  return bus::EventSubscriber(events_endpoint(options), client_keys(options));
 }
 
 std::string events_endpoint(const ApiOptions& options) {
@@ -44,17 +72,18 @@ std::string events_endpoint(const ApiOptions& options) {
 }
 
 int run_client_command(const std::string& name, const std::function<int()>& body) {
+  // Messages may quote a file or what a daemon was sent: printed without their control bytes.
   const std::string prefix = "meniscus " + name + ": ";
   try {
     return body();
   } catch (const bus::RequestError& e) {
-    std::cerr << prefix << e.what() << "\n";
+    std::cerr << prefix << printable(e.what(), true) << "\n";
     return e.error().code() == v1::Error::INVALID_ARGUMENT ? 2 : 1;
   } catch (const InputError& e) {
-    std::cerr << prefix << e.what() << "\n";
+    std::cerr << prefix << printable(e.what(), true) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << prefix << e.what() << "\n";
+    std::cerr << prefix << printable(e.what(), true) << "\n";
     return 1;
   }
 }

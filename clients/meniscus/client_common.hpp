@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "meniscus/bus/client.hpp"
@@ -16,12 +17,19 @@ struct ApiOptions {
   std::string api = bus::kDefaultApiEndpoint;
   std::string events;  // empty: the api endpoint with the next port (the daemon's default pairing)
   double timeout_s = 5;
+  std::string key_file;         // the client's own NAME.key (CURVE); env MENISCUS_KEY
+  std::string server_key_file;  // the daemon's .pub; env MENISCUS_SERVER_KEY
 };
 
-// --api and --timeout; with `with_events`, --events too.
+// --api, --timeout, --key and --server-key; with `with_events`, --events too.
 void add_api_options(CLI::App& command, ApiOptions& options, bool with_events = false);
 
+// The CURVE keys of --key and --server-key; nullopt when neither is given (plain text).
+std::optional<bus::CurveClientKeys> client_keys(const ApiOptions& options);
+// The bus options of every client: endpoint, timeout, keys.
+bus::ClientOptions client_options(const ApiOptions& options);
 bus::Client make_client(const ApiOptions& options);
+bus::EventSubscriber make_subscriber(const ApiOptions& options);
 std::string events_endpoint(const ApiOptions& options);
 
 // Runs `body` and turns what it throws into one line on stderr ("meniscus NAME: ...") and an exit

@@ -48,7 +48,7 @@ int report_outcome(bus::Client& client, const v1::Job& job) {
 
 int watch_job(bus::Client& client, const ApiOptions& options, std::uint64_t job_id) {
   // Subscribe before the first look at the job, so that nothing between the two is missed.
-  bus::EventSubscriber events(events_endpoint(options));
+  bus::EventSubscriber events = make_subscriber(options);
   events.subscribe(bus::job_topic_prefix(job_id));
   v1::Job job = client.get_job(job_id);
 

@@ -85,7 +85,7 @@ int list(const CompareArgs& args) {
 }
 
 int follow(const CompareArgs& args) {
-  bus::EventSubscriber events(events_endpoint(args.api));
+  bus::EventSubscriber events = make_subscriber(args.api);
   events.subscribe(args.run_id != 0 ? fmt::format("compare/{}", args.run_id) : "compare/");
   if (!args.json) std::cout << table_header() << "\n" << std::flush;
   auto last = std::chrono::steady_clock::now();

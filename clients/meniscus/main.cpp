@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
         cli::register_result, cli::register_cancel, cli::register_inspect, cli::register_acquire,
         cli::register_runs, cli::register_steady, cli::register_report, cli::register_compare,
         cli::register_study, cli::register_model, cli::register_scene, cli::register_campaign,
-        cli::register_calibrate})
+        cli::register_calibrate, cli::register_priority, cli::register_keys})
     add(app, context);
 
   try {

@@ -13,8 +13,8 @@ namespace {
 constexpr std::chrono::milliseconds kRetryPause{300};
 
 bus::ClientOptions pipeline_options(const ApiOptions& api) {
-  bus::ClientOptions options;
-  options.endpoint = api.api;
+  bus::ClientOptions options = client_options(api);
+  options.timeout = bus::ClientOptions{}.timeout;  // the pipeline has timeouts of its own
   return options;
 }
 

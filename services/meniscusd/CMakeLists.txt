@@ -32,6 +32,13 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     slurm_calibration.cpp
     machine_calibration.cpp
     job_pricing.cpp
+    access_rules.cpp
+    key_requests.cpp
+    zap_handler.cpp
+    network_exposure.cpp
+    database_lock.cpp
+    storage_retry.cpp
+    resume_or_restart.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
          meniscus::experiment meniscus::campaign meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
          meniscus::twin_store)

@@ -6,27 +6,38 @@
 #include <zmq_addon.hpp>
 
 #include "meniscus/bus/framing.hpp"
+#include "zap_handler.hpp"
 
 namespace meniscus::daemon {
 namespace {
 
 constexpr std::chrono::milliseconds kStopCheckInterval{100};
+// Replies a connection may leave unread: a client that sends and never reads costs the daemon at
+// most this many replies (libzmq drops the rest for that peer), not its memory.
+constexpr int kMaxOutstandingReplies = 100;
+// Requests read ahead per connection; beyond them TCP holds the sender back. With frames up to
+// bus::kMaxMessageBytes this bounds what one connection can make the daemon hold (128 MiB).
+constexpr int kMaxQueuedRequests = 8;
 
-std::string peer_address(zmq::message_t& frame) {
+std::string frame_property(zmq::message_t& frame, const char* property, const char* otherwise) {
   try {
-    return frame.gets("Peer-Address");
+    return frame.gets(property);
   } catch (const zmq::error_t&) {
-    return "unknown";  // not a TCP peer (ipc, inproc)
+    return otherwise;  // Peer-Address: not a TCP peer; User-Id: no CURVE
   }
 }
 
 }  // namespace
 
-ApiServer::ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler)
+ApiServer::ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler,
+                     const std::optional<bus::CurveKeyPair>& curve)
     : socket_(context, zmq::socket_type::router), handler_(handler) {
   socket_.set(zmq::sockopt::linger, 0);
   // Oversized messages cost the sender its connection, not the daemon its memory.
   socket_.set(zmq::sockopt::maxmsgsize, bus::kMaxMessageBytes);
+  socket_.set(zmq::sockopt::sndhwm, kMaxOutstandingReplies);
+  socket_.set(zmq::sockopt::rcvhwm, kMaxQueuedRequests);
+  if (curve) bus::set_server_curve(socket_, *curve, kZapDomain);
   socket_.bind(endpoint);
 }
 
@@ -62,14 +73,18 @@ void ApiServer::serve_one() {
   if (!zmq::recv_multipart(socket_, std::back_inserter(frames), zmq::recv_flags::dontwait)) {
     return;
   }
-  const std::string peer = frames.empty() ? "unknown" : peer_address(frames.back());
+  Peer peer{"unknown", ""};
+  if (!frames.empty()) {
+    peer.address = frame_property(frames.back(), "Peer-Address", "unknown");
+    peer.key_name = frame_property(frames.back(), "User-Id", "");
+  }
   bus::RoutedRequest routed = bus::decode_routed_request(frames);
   if (routed.return_path.empty()) return;  // nobody to answer
   v1::Reply reply;
   if (routed.request) {
     reply = handler_.handle(*routed.request, peer);
   } else {
-    spdlog::debug("api: bad frames from {}: {}", peer, routed.error.message());
+    spdlog::debug("api: bad frames from {}: {}", peer.address, routed.error.message());
     reply.set_request_id(routed.request_id);
     *reply.mutable_error() = routed.error;
   }

@@ -1,18 +1,22 @@
 #pragma once
 // The ROUTER socket at --api, served by one thread: frames in, RequestHandler, frames out.
 #include <atomic>
+#include <optional>
 #include <string>
 #include <thread>
 #include <zmq.hpp>
 
+#include "meniscus/bus/curve_keys.hpp"
 #include "request_handler.hpp"
 
 namespace meniscus::daemon {
 
 class ApiServer {
  public:
-  // Binds `endpoint` now, so that a taken address fails at start-up.
-  ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler);
+  // Binds `endpoint` now, so that a taken address fails at start-up. With `curve` (the server's
+  // key pair) every connection is authenticated by the context's ZapHandler.
+  ApiServer(zmq::context_t& context, const std::string& endpoint, RequestHandler& handler,
+            const std::optional<bus::CurveKeyPair>& curve = std::nullopt);
   ApiServer(const ApiServer&) = delete;
   ApiServer& operator=(const ApiServer&) = delete;
   ~ApiServer();  // stop()

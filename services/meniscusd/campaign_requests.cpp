@@ -58,12 +58,11 @@ CampaignRequests::CampaignRequests(const DaemonConfig& config, storage::Writer& 
   models_.set_calibration(calibration);
 }
 
-bool CampaignRequests::handle(const v1::Request& request, const std::string& client,
-                              v1::Reply& reply) {
+bool CampaignRequests::handle(const v1::Request& request, const Caller& caller, v1::Reply& reply) {
   switch (request.body_case()) {
     case v1::Request::kSubmitCampaign:
       *reply.mutable_submit_campaign() =
-          submit(request.submit_campaign(), request.request_id(), client);
+          submit(request.submit_campaign(), request.request_id(), caller.name);
       return true;
     case v1::Request::kGetCampaign:
       *reply.mutable_get_campaign()->mutable_campaign() =
@@ -79,7 +78,7 @@ bool CampaignRequests::handle(const v1::Request& request, const std::string& cli
     }
     case v1::Request::kCancelCampaign:
       *reply.mutable_cancel_campaign()->mutable_campaign() =
-          cancel(request.cancel_campaign().campaign_id());
+          cancel(request.cancel_campaign().campaign_id(), caller);
       return true;
     default:
       return false;
@@ -87,6 +86,7 @@ bool CampaignRequests::handle(const v1::Request& request, const std::string& cli
 }
 
 v1::CampaignStatus CampaignRequests::require(std::uint64_t campaign_id) {
+  check_row_id(campaign_id, "campaign", "campaign_id");
   auto status = progress_.status(campaign_id);
   if (!status) {
     throw Refusal(v1::Error::NOT_FOUND, "no campaign " + std::to_string(campaign_id),
@@ -193,8 +193,9 @@ v1::SubmitCampaignReply CampaignRequests::submit(const v1::SubmitCampaign& submi
   return reply;
 }
 
-v1::CampaignStatus CampaignRequests::cancel(std::uint64_t campaign_id) {
-  require(campaign_id);
+v1::CampaignStatus CampaignRequests::cancel(std::uint64_t campaign_id, const Caller& caller) {
+  const v1::CampaignStatus campaign = require(campaign_id);
+  require_owner(caller, campaign.client(), "campaign " + std::to_string(campaign_id));
   for (const auto& cell : storage::CampaignStore(reader_).cells(campaign_id))
     if (cell.origin == storage::JobOrigin::kCreated)
       request_cancel(scheduler_, writer_, cell.job_id);

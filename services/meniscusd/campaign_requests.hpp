@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "access_rules.hpp"
 #include "accuracy_models.hpp"
 #include "campaign_progress.hpp"
 #include "daemon_config.hpp"
@@ -23,12 +24,13 @@ class CampaignRequests {
                    CampaignProgress& progress, const MachineCalibration* calibration);
 
   // False when the request is not a campaign request. Throws Refusal for a bad one.
-  bool handle(const v1::Request& request, const std::string& client, v1::Reply& reply);
+  bool handle(const v1::Request& request, const Caller& caller, v1::Reply& reply);
 
  private:
   v1::SubmitCampaignReply submit(const v1::SubmitCampaign& submit, const std::string& request_id,
                                  const std::string& client);
-  v1::CampaignStatus cancel(std::uint64_t campaign_id);
+  // Only the campaign's owner (or an admin) may cancel it.
+  v1::CampaignStatus cancel(std::uint64_t campaign_id, const Caller& caller);
   v1::CampaignStatus require(std::uint64_t campaign_id);
 
   const DaemonConfig& config_;

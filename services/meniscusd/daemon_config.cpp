@@ -23,6 +23,10 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
       ->capture_default_str();
   app.add_option("--events", config.events_endpoint, "ZeroMQ endpoint of the event socket (PUB)")
       ->capture_default_str();
+  app.add_option("--curve-secret,--curve_secret", config.curve_secret,
+                 "the server's key pair (a NAME.key of `meniscus keys new`): authenticate every "
+                 "client by CURVE against the keys `meniscus keys allow` stored in the database; "
+                 "needed to bind an address other than loopback");
   // A number with its default shown and the range it must lie in.
   const auto ranged = [&](const char* name, auto& value, const char* help, auto low, auto high) {
     app.add_option(name, value, help)->capture_default_str()->check(CLI::Range(low, high));
@@ -46,16 +50,15 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
          "seconds between two progress events of a job", 0.01, 3600.0);
   ranged("--progress-store-interval", config.progress_store_interval_s,
          "seconds between two progress updates of a job in the database", 0.0, 3600.0);
-  app.add_option("--max-particles", config.max_particles, "limit: grains of one scene")
-      ->capture_default_str();
-  app.add_option("--max-steps", config.max_steps, "limit: time steps of one sheared run")
-      ->capture_default_str();
-  app.add_option("--max-queued-per-client", config.max_queued_per_client,
-                 "limit: queued jobs of one client")
-      ->capture_default_str();
-  app.add_option("--max-campaign-cells", config.max_campaign_cells,
-                 "limit: cells of one campaign (its jobs count here, not in the queue limit)")
-      ->capture_default_str();
+  // CLI11 would read "-5" into an unsigned limit as a huge number: the ranges refuse it.
+  ranged("--max-particles", config.max_particles, "limit: grains of one scene", 1u, 100000000u);
+  ranged("--max-steps", config.max_steps, "limit: time steps of one sheared run", std::uint64_t{1},
+         std::uint64_t{1} << 62);
+  ranged("--max-queued-per-client", config.max_queued_per_client,
+         "limit: queued jobs of one client (of one key with CURVE)", 1u, 10000000u);
+  ranged("--max-campaign-cells", config.max_campaign_cells,
+         "limit: cells of one campaign (its jobs count here, not in the queue limit)", 1u,
+         1000000u);
 
   app.add_option("--executor", config.executor,
                  "where jobs run: local (this machine's workers) or slurm (sbatch)")

@@ -18,6 +18,9 @@ struct DaemonConfig {
   std::string log_level = "info";
   // "on": measure the cost calibration of the machine that runs the jobs when none is stored.
   std::string calibrate = "on";
+  // A server key pair (`meniscus keys new`): CURVE on the api and the events, clients allowed by
+  // the keys in the database. Empty: no CURVE, which only loopback endpoints accept.
+  std::string curve_secret;
 
   // Jobs.
   int threads_per_job = 1;

@@ -3,12 +3,15 @@
 #include <zmq_addon.hpp>
 
 #include "meniscus/bus/framing.hpp"
+#include "zap_handler.hpp"
 
 namespace meniscus::daemon {
 
-EventPublisher::EventPublisher(zmq::context_t& context, const std::string& endpoint)
+EventPublisher::EventPublisher(zmq::context_t& context, const std::string& endpoint,
+                               const std::optional<bus::CurveKeyPair>& curve)
     : socket_(context, zmq::socket_type::pub) {
   socket_.set(zmq::sockopt::linger, 200);  // a last done event gets a moment to leave on stop
+  if (curve) bus::set_server_curve(socket_, *curve, kZapDomain);
   socket_.bind(endpoint);
   thread_ = std::thread([this] { loop(); });
 }

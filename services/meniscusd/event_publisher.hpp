@@ -5,18 +5,22 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <zmq.hpp>
 
+#include "meniscus/bus/curve_keys.hpp"
 #include "meniscus/v1/bus.pb.h"
 
 namespace meniscus::daemon {
 
 class EventPublisher {
  public:
-  // Binds `endpoint` now, so that a taken address fails at start-up.
-  EventPublisher(zmq::context_t& context, const std::string& endpoint);
+  // Binds `endpoint` now, so that a taken address fails at start-up. With `curve` (the server's
+  // key pair) subscribers are authenticated by the context's ZapHandler, as on the api.
+  EventPublisher(zmq::context_t& context, const std::string& endpoint,
+                 const std::optional<bus::CurveKeyPair>& curve = std::nullopt);
   EventPublisher(const EventPublisher&) = delete;
   EventPublisher& operator=(const EventPublisher&) = delete;
   ~EventPublisher();  // stop()

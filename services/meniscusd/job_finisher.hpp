@@ -25,13 +25,20 @@ class JobFinisher {
   void set_result_observer(ResultObserver observer) { result_observer_ = std::move(observer); }
   // Called after any final state is stored (done, failed, cancelled). Set before any job runs.
   void set_end_observer(EndObserver observer) { end_observer_ = std::move(observer); }
+  // While the disk is full an outcome is retried until stored or until this says the daemon
+  // stops (storage_retry.hpp). Set before any job runs.
+  void set_stopping(std::function<bool()> stopping) { stopping_ = std::move(stopping); }
 
+  // Each stores the outcome (retrying through a full disk), then publishes it.
   void done(std::uint64_t job_id, const v1::Summary& summary,
             const std::vector<v1::SeriesPoint>& series);
   void failed(std::uint64_t job_id, const std::string& message);
   void cancelled(std::uint64_t job_id, const std::string& message);
 
  private:
+  // Runs `write` on the writer until stored; false: the daemon stopped first.
+  bool store(std::uint64_t job_id, const char* what,
+             const std::function<void(storage::Database&)>& write);
   void publish_done(std::uint64_t job_id, v1::JobState state, const std::string& message,
                     const v1::Summary* summary);
 
@@ -39,6 +46,7 @@ class JobFinisher {
   EventPublisher& events_;
   ResultObserver result_observer_;
   EndObserver end_observer_;
+  std::function<bool()> stopping_ = [] { return false; };
 };
 
 }  // namespace meniscus::daemon

@@ -12,11 +12,14 @@
 #include "campaign_progress.hpp"
 #include "campaign_requests.hpp"
 #include "daemon_config.hpp"
+#include "database_lock.hpp"
 #include "event_publisher.hpp"
 #include "job_finisher.hpp"
 #include "machine_calibration.hpp"
 #include "meniscus/storage/job_store.hpp"
+#include "meniscus/storage/key_store.hpp"
 #include "meniscus/storage/writer.hpp"
+#include "network_exposure.hpp"
 #include "request_handler.hpp"
 #include "run_ingest.hpp"
 #include "scheduler.hpp"
@@ -27,6 +30,7 @@
 #include "twin_queries.hpp"
 #include "worker_mode.hpp"
 #include "worker_pool.hpp"
+#include "zap_handler.hpp"
 
 namespace {
 
@@ -49,11 +53,26 @@ void requeue_unfinished_jobs(const std::string& db_path, daemon::Scheduler& sche
   }
 }
 
+// How many keys may connect, for the start-up line.
+std::size_t allowed_key_count(const std::string& db_path) {
+  storage::Database reader = storage::Database::open(db_path);
+  return storage::KeyStore(reader).list(false).size();
+}
+
 int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) {
+  daemon::check_network_exposure(config);
+  std::optional<bus::CurveKeyPair> curve;
+  if (!config.curve_secret.empty()) curve = daemon::read_server_key(config.curve_secret);
+  const daemon::DatabaseLock lock(config.db_path, config.api_endpoint);
   storage::Writer writer(config.db_path);  // opens and migrates
   zmq::context_t context(1);
+  std::optional<daemon::ZapHandler> zap;
+  if (curve) {
+    zap.emplace(context, config.db_path);  // before the sockets it authenticates for
+    zap->start();
+  }
   daemon::Scheduler scheduler;
-  daemon::EventPublisher events(context, config.events_endpoint);
+  daemon::EventPublisher events(context, config.events_endpoint, curve);
   daemon::RunIngest runs(config.db_path, writer, &events);
   const bool on_slurm = config.executor == "slurm";
   daemon::MachineCalibration calibration(
@@ -61,6 +80,7 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   calibration.start();  // measures in the background when none is stored
   daemon::RequestHandler handler(config, writer, scheduler, &runs);
   handler.set_calibration(&calibration);
+  handler.set_curve(curve.has_value());
   daemon::TwinQueries twin_queries(config.db_path);
   handler.set_twin_queries(&twin_queries);
   daemon::CampaignProgress campaign_progress(config, &events);
@@ -68,13 +88,14 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
                                              &calibration);
   handler.set_campaign_requests(&campaign_requests);
   daemon::TwinComparator comparator(config, writer, events, [&handler](const v1::Request& r) {
-    return handler.handle(r, "meniscusd-twin");
+    return handler.handle(r, daemon::Peer{"meniscusd-twin", ""});
   });
   comparator.backfill_simulation_steady_states();
   runs.add_observer(&comparator);
-  daemon::ApiServer api(context, config.api_endpoint, handler);
+  daemon::ApiServer api(context, config.api_endpoint, handler, curve);
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::JobFinisher finisher(writer, events);
+  finisher.set_stopping([&scheduler] { return scheduler.stopping(); });
   finisher.set_result_observer(
       [&comparator, &calibration](std::uint64_t job_id, const v1::Summary& summary) {
         calibration.fold_in(job_id, summary);
@@ -93,6 +114,10 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
     workers->start();
   }
   api.start();
+  if (curve) {
+    spdlog::info("CURVE on: server key {} ({}), {} client keys allowed", config.curve_secret,
+                 curve->public_key, allowed_key_count(config.db_path));
+  }
   if (slurm) {
     spdlog::info("meniscusd serving {} (events {}), jobs on Slurm (spool {}), database {}",
                  config.api_endpoint, config.events_endpoint, daemon::spool_folder(config),
@@ -111,6 +136,7 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   if (slurm) slurm->join();  // Slurm's jobs run on; the next start follows them again
   calibration.stop();
   events.stop();
+  if (zap) zap->stop();
   writer.stop();  // after the workers: their last checkpoints are committed first
   spdlog::info("stopped");
   return 0;

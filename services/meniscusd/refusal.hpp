@@ -3,6 +3,7 @@
 // field, and becomes the Error reply in RequestHandler::handle. The checks every part applies to
 // names and identifiers given by clients live here too.
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,5 +29,8 @@ inline constexpr std::size_t kMaxNameLength = 200;
 // Refuses (INVALID_ARGUMENT, naming `field`) a text longer than max_length or holding a control
 // character.
 void check_text(std::string_view text, std::size_t max_length, const std::string& field);
+
+// Refuses (NOT_FOUND "no KIND ID", naming `field`) an id that no SQLite row can have: over 2^63-1.
+void check_row_id(std::uint64_t id, const std::string& kind, const std::string& field);
 
 }  // namespace meniscus::daemon

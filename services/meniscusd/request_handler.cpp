@@ -11,10 +11,12 @@
 #include "meniscus/accuracy/model.hpp"
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/common/error.hpp"
+#include "meniscus/common/printable.hpp"
 #include "meniscus/scene/derive.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/job_store.hpp"
 #include "refusal.hpp"
+#include "storage_retry.hpp"
 
 #ifndef MENISCUS_VERSION
 #define MENISCUS_VERSION "dev"
@@ -37,20 +39,21 @@ RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writ
       scheduler_(scheduler),
       runs_(runs),
       reader_(storage::Database::open(config.db_path)),
-      models_(config.db_path, writer) {}
+      models_(config.db_path, writer),
+      keys_(config.db_path, writer) {}
 
-v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view peer) {
+v1::Reply RequestHandler::handle(const v1::Request& request, const Peer& peer) {
   v1::Reply reply;
   reply.set_request_id(request.request_id());
   try {
+    check_text(request.request_id(), kMaxNameLength, "request_id");
+    const Caller caller = resolve_caller(request, peer, reader_);
+    require_role(caller, request.body_case());
     switch (request.body_case()) {
-      case v1::Request::kSubmitJob: {
-        std::string client = request.client().empty() ? std::string(peer) : request.client();
-        check_text(client, kMaxNameLength, "client");
+      case v1::Request::kSubmitJob:
         *reply.mutable_submit_job() =
-            submit_job(request.submit_job(), request.request_id(), client);
+            submit_job(request.submit_job(), request.request_id(), caller.name);
         break;
-      }
       case v1::Request::kGetJob:
         *reply.mutable_get_job() = get_job(request.get_job());
         break;
@@ -58,30 +61,39 @@ v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view pe
         *reply.mutable_list_jobs() = list_jobs(request.list_jobs());
         break;
       case v1::Request::kCancelJob:
-        *reply.mutable_cancel_job() = cancel_job(request.cancel_job());
+        *reply.mutable_cancel_job() = cancel_job(request.cancel_job(), caller);
+        break;
+      case v1::Request::kSetJobPriority:
+        *reply.mutable_set_job_priority() = set_job_priority(request.set_job_priority(), caller);
         break;
       case v1::Request::kGetResult:
         *reply.mutable_get_result() = get_result(request.get_result());
         break;
       case v1::Request::kPing:
-        *reply.mutable_pong() = ping();
+        *reply.mutable_pong() = ping(caller);
         break;
-      default: {
-        std::string client = request.client().empty() ? std::string(peer) : request.client();
-        check_text(client, kMaxNameLength, "client");
-        if (!handle_run_request(request, client, reply) &&
-            !models_.handle(request, client, reply) &&
+      default:
+        if (!handle_run_request(request, caller, reply) &&
+            !models_.handle(request, caller.name, reply) &&
             !(twin_ != nullptr && twin_->handle(request, reply)) &&
-            !(campaigns_ != nullptr && campaigns_->handle(request, client, reply))) {
+            !(campaigns_ != nullptr && campaigns_->handle(request, caller, reply)) &&
+            !keys_.handle(request, caller, reply)) {
           throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
-      }
     }
   } catch (const Refusal& refusal) {
-    *reply.mutable_error() = bus::make_error(refusal.code(), refusal.what(), refusal.field());
+    // A message may quote the request (a name, a field's value): never its control bytes.
+    *reply.mutable_error() =
+        bus::make_error(refusal.code(), printable(refusal.what()), printable(refusal.field()));
+  } catch (const storage::StorageError& e) {
+    // A full disk passes: the client waits and resends, as for a daemon that restarts.
+    const bool passing = is_passing_storage_failure(e);
+    if (!passing) spdlog::error("request {}: {}", printable(request.request_id()), e.what());
+    *reply.mutable_error() =
+        bus::make_error(passing ? v1::Error::UNAVAILABLE : v1::Error::INTERNAL, e.what());
   } catch (const std::exception& e) {
-    spdlog::error("request {}: {}", request.request_id(), e.what());
-    *reply.mutable_error() = bus::make_error(v1::Error::INTERNAL, e.what());
+    spdlog::error("request {}: {}", printable(request.request_id()), printable(e.what()));
+    *reply.mutable_error() = bus::make_error(v1::Error::INTERNAL, printable(e.what()));
   }
   return reply;
 }
@@ -92,7 +104,6 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
   if (request_id.empty()) {
     throw Refusal(v1::Error::INVALID_ARGUMENT, "a SubmitJob needs a request_id", "request_id");
   }
-  check_text(request_id, kMaxNameLength, "request_id");
   storage::JobStore reads(reader_);
 
   v1::SubmitJobReply reply;
@@ -157,6 +168,7 @@ v1::SubmitJobReply RequestHandler::submit_job(const v1::SubmitJob& submit,
 }
 
 v1::Job RequestHandler::require_job(std::uint64_t job_id) {
+  check_row_id(job_id, "job", "job_id");
   auto job = storage::JobStore(reader_).find_job(job_id);
   if (!job) {
     throw Refusal(v1::Error::NOT_FOUND, "no job " + std::to_string(job_id), "job_id");
@@ -197,10 +209,33 @@ v1::ListJobsReply RequestHandler::list_jobs(const v1::ListJobs& list) {
   return reply;
 }
 
-v1::CancelJobReply RequestHandler::cancel_job(const v1::CancelJob& cancel) {
+v1::CancelJobReply RequestHandler::cancel_job(const v1::CancelJob& cancel, const Caller& caller) {
   const v1::Job job = require_job(cancel.job_id());
+  require_owner(caller, job.client(), "job " + std::to_string(job.id()));
   v1::CancelJobReply reply;
   request_cancel(scheduler_, writer_, job.id());
+  *reply.mutable_job() = require_job(job.id());
+  return reply;
+}
+
+v1::SetJobPriorityReply RequestHandler::set_job_priority(const v1::SetJobPriority& set,
+                                                         const Caller& caller) {
+  const v1::Job job = require_job(set.job_id());
+  const std::string what = "job " + std::to_string(job.id());
+  require_owner(caller, job.client(), what);
+  const bool stored = writer_.run([&](storage::Database& db) {
+    return storage::JobStore(db).set_priority(job.id(), set.priority());
+  });
+  if (!stored) {
+    throw Refusal(v1::Error::INVALID_ARGUMENT,
+                  what + " is " + bus::job_state_name(job.state()) +
+                      ": only a queued job changes its place in the queue",
+                  "job_id");
+  }
+  scheduler_.reprioritize(job.id(), set.priority());  // a worker may have just taken it: fine
+  spdlog::info("{}: priority {} (was {}), set by {}", what, set.priority(), job.priority(),
+               caller.name);
+  v1::SetJobPriorityReply reply;
   *reply.mutable_job() = require_job(job.id());
   return reply;
 }
@@ -235,19 +270,19 @@ v1::GetResultReply RequestHandler::get_result(const v1::GetResult& get) {
   return reply;
 }
 
-bool RequestHandler::handle_run_request(const v1::Request& request, const std::string& client,
+bool RequestHandler::handle_run_request(const v1::Request& request, const Caller& caller,
                                         v1::Reply& reply) {
   if (runs_ == nullptr) return false;
   switch (request.body_case()) {
     case v1::Request::kOpenRun:
-      check_text(request.request_id(), kMaxNameLength, "request_id");
-      *reply.mutable_open_run() = runs_->open_run(request.open_run(), request.request_id(), client);
+      *reply.mutable_open_run() =
+          runs_->open_run(request.open_run(), request.request_id(), caller.name);
       return true;
     case v1::Request::kAppendSamples:
-      *reply.mutable_ack() = runs_->append(request.append_samples());
+      *reply.mutable_ack() = runs_->append(request.append_samples(), caller);
       return true;
     case v1::Request::kFinishRun:
-      *reply.mutable_finish_run() = runs_->finish_run(request.finish_run());
+      *reply.mutable_finish_run() = runs_->finish_run(request.finish_run(), caller);
       return true;
     case v1::Request::kListRuns:
       *reply.mutable_list_runs() = runs_->list_runs(request.list_runs());
@@ -263,8 +298,11 @@ bool RequestHandler::handle_run_request(const v1::Request& request, const std::s
   }
 }
 
-v1::Pong RequestHandler::ping() {
+v1::Pong RequestHandler::ping(const Caller& caller) {
   v1::Pong pong;
+  pong.set_caller(caller.name);
+  pong.set_caller_role(caller.role);
+  pong.set_curve(curve_);
   pong.set_version(MENISCUS_VERSION);
   pong.set_workers(static_cast<std::uint32_t>(config_.workers));
   pong.set_queued_jobs(static_cast<std::uint32_t>(scheduler_.queued_count()));

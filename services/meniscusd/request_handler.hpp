@@ -4,9 +4,11 @@
 #include <string>
 #include <string_view>
 
+#include "access_rules.hpp"
 #include "accuracy_models.hpp"
 #include "campaign_requests.hpp"
 #include "daemon_config.hpp"
+#include "key_requests.hpp"
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/writer.hpp"
 #include "meniscus/v1/bus.pb.h"
@@ -23,9 +25,11 @@ class RequestHandler {
   RequestHandler(const DaemonConfig& config, storage::Writer& writer, Scheduler& scheduler,
                  RunIngest* runs = nullptr);
 
-  // Never throws: every failure becomes an Error reply. `peer` names the client when the request
-  // does not (its network address).
-  v1::Reply handle(const v1::Request& request, std::string_view peer);
+  // Never throws: every failure becomes an Error reply. `peer` says who asks (access_rules.hpp):
+  // its key with CURVE, else the request's client or the peer's address.
+  v1::Reply handle(const v1::Request& request, const Peer& peer);
+  // Whether this daemon authenticates with CURVE (Ping says so).
+  void set_curve(bool on) { curve_ = on; }
 
   // The twin's queries (ListComparisons, ListSteadyStates); not owned. Set before the api starts.
   void set_twin_queries(TwinQueries* twin) { twin_ = twin; }
@@ -41,11 +45,12 @@ class RequestHandler {
                                 const std::string& client);
   v1::GetJobReply get_job(const v1::GetJob& get);
   v1::ListJobsReply list_jobs(const v1::ListJobs& list);
-  v1::CancelJobReply cancel_job(const v1::CancelJob& cancel);
+  v1::CancelJobReply cancel_job(const v1::CancelJob& cancel, const Caller& caller);
+  v1::SetJobPriorityReply set_job_priority(const v1::SetJobPriority& set, const Caller& caller);
   v1::GetResultReply get_result(const v1::GetResult& get);
-  v1::Pong ping();
+  v1::Pong ping(const Caller& caller);
   // The acquisition requests (OpenRun ... GetRunSeries), or false when the body is not one.
-  bool handle_run_request(const v1::Request& request, const std::string& client, v1::Reply& reply);
+  bool handle_run_request(const v1::Request& request, const Caller& caller, v1::Reply& reply);
 
   v1::Job require_job(std::uint64_t job_id);
 
@@ -57,6 +62,8 @@ class RequestHandler {
   CampaignRequests* campaigns_ = nullptr;
   storage::Database reader_;
   AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
+  KeyRequests keys_;
+  bool curve_ = false;
 };
 
 }  // namespace meniscus::daemon

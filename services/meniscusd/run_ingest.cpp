@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/common/printable.hpp"
 #include "meniscus/experiment/block_steady_state.hpp"
 #include "meniscus/experiment/lab_files.hpp"
 #include "meniscus/storage/run_store.hpp"
@@ -59,6 +60,7 @@ RunIngest::RunIngest(const std::string& db_path, storage::Writer& writer, EventP
     : writer_(writer), events_(events), reader_(storage::Database::open(db_path)) {}
 
 v1::ExperimentRun RunIngest::require_run(std::uint64_t run_id) {
+  check_row_id(run_id, "run", "run_id");
   auto run = storage::RunStore(reader_).find_run(run_id);
   if (!run) throw Refusal(v1::Error::NOT_FOUND, "no run " + std::to_string(run_id), "run_id");
   return *std::move(run);
@@ -71,6 +73,7 @@ RunIngest::RunContext& RunIngest::context(std::uint64_t run_id) {
   context.cell = experiment::to_annular_cell(run.cell());
   context.sample = experiment::to_granular_sample(run.sample());
   context.acquiring = run.state() == v1::RUN_STATE_ACQUIRING;
+  context.owner = run.client();
   return runs_.emplace(run_id, context).first->second;
 }
 
@@ -98,8 +101,9 @@ v1::OpenRunReply RunIngest::open_run(const v1::OpenRun& open, const std::string&
   return reply;
 }
 
-v1::Ack RunIngest::append(const v1::AppendSamples& append) {
+v1::Ack RunIngest::append(const v1::AppendSamples& append, const Caller& caller) {
   RunContext& run = context(append.run_id());
+  require_owner(caller, run.owner, "run " + std::to_string(append.run_id()));
   if (!run.acquiring) {
     throw Refusal(v1::Error::INVALID_ARGUMENT,
                   "run " + std::to_string(append.run_id()) + " is no longer acquiring", "run_id");
@@ -206,8 +210,9 @@ std::vector<v1::BlockSteadyState> RunIngest::analyse_blocks(
   return stored;
 }
 
-v1::FinishRunReply RunIngest::finish_run(const v1::FinishRun& finish) {
+v1::FinishRunReply RunIngest::finish_run(const v1::FinishRun& finish, const Caller& caller) {
   const v1::ExperimentRun run = require_run(finish.run_id());
+  require_owner(caller, run.client(), "run " + std::to_string(run.id()));
   v1::FinishRunReply reply;
   if (run.state() != v1::RUN_STATE_ACQUIRING) {  // a resent FinishRun: answer as the first time
     *reply.mutable_run() = run;
@@ -221,7 +226,7 @@ v1::FinishRunReply RunIngest::finish_run(const v1::FinishRun& finish) {
       storage::RunStore(db).finish_run(run.id(), v1::RUN_STATE_ABORTED, finish.message(),
                                        finish.file_sha256());
     });
-    spdlog::warn("run {} aborted by the client: {}", run.id(), finish.message());
+    spdlog::warn("run {} aborted by {}: {}", run.id(), caller.name, printable(finish.message()));
   } else {
     if (run.highest_seq() != finish.total_samples()) {
       throw Refusal(v1::Error::INVALID_ARGUMENT,

@@ -8,6 +8,7 @@
 #include <map>
 #include <vector>
 
+#include "access_rules.hpp"
 #include "block_series_cache.hpp"
 #include "event_publisher.hpp"
 #include "meniscus/rheology/rheometer_reading.hpp"
@@ -28,8 +29,9 @@ class RunIngest {
 
   v1::OpenRunReply open_run(const v1::OpenRun& open, const std::string& request_id,
                             const std::string& client);
-  v1::Ack append(const v1::AppendSamples& append);
-  v1::FinishRunReply finish_run(const v1::FinishRun& finish);
+  // Only the run's owner (or an admin) may add to or finish a run.
+  v1::Ack append(const v1::AppendSamples& append, const Caller& caller);
+  v1::FinishRunReply finish_run(const v1::FinishRun& finish, const Caller& caller);
   v1::ListRunsReply list_runs(const v1::ListRuns& list);
   v1::GetRunSteadyReply get_run_steady(const v1::GetRunSteady& get);
   v1::GetRunSeriesReply get_run_series(const v1::GetRunSeries& get);
@@ -39,6 +41,7 @@ class RunIngest {
     rheology::AnnularCell cell;
     rheology::GranularSample sample;
     bool acquiring = true;
+    std::string owner;  // the client that opened it
     std::chrono::steady_clock::time_point last_sample_event{};
     BlockSeriesCache blocks;  // committed, not yet analysed
   };

@@ -48,6 +48,22 @@ CancelOutcome Scheduler::cancel(std::uint64_t job_id) {
   return CancelOutcome::kNotHere;
 }
 
+bool Scheduler::stopping() const {
+  std::lock_guard lock(mutex_);
+  return shutting_down_;
+}
+
+bool Scheduler::reprioritize(std::uint64_t job_id, int priority) {
+  std::lock_guard lock(mutex_);
+  const auto queued = queued_by_id_.find(job_id);
+  if (queued == queued_by_id_.end()) return false;
+  const bool resumed = std::get<0>(queued->second) == 0;
+  queue_.erase(queued->second);
+  queued->second = key_of(job_id, priority, resumed);
+  queue_.insert(queued->second);
+  return true;
+}
+
 void Scheduler::shutdown() {
   {
     std::lock_guard lock(mutex_);

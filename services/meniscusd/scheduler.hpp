@@ -43,10 +43,13 @@ class Scheduler {
   void release(std::uint64_t job_id);
 
   CancelOutcome cancel(std::uint64_t job_id);
+  // Moves a queued job to its place for `priority`; false when it is not queued here.
+  bool reprioritize(std::uint64_t job_id, int priority);
 
   // No more jobs are handed out; running ones are told to suspend (checkpoint and return).
   void shutdown();
 
+  bool stopping() const;
   std::size_t queued_count() const;
   std::size_t running_count() const;
 

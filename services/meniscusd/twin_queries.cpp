@@ -40,6 +40,7 @@ bool TwinQueries::handle(const v1::Request& request, v1::Reply& reply) {
 }
 
 v1::ListComparisonsReply TwinQueries::list_comparisons(const v1::ListComparisons& list) {
+  check_row_id(list.run_id(), "run", "run_id");
   v1::ListComparisonsReply reply;
   for (auto& c : storage::TwinStore(reader_).comparisons(list.run_id(), limit_of(list.limit())))
     *reply.add_comparisons() = std::move(c);
@@ -60,6 +61,7 @@ v1::ListSteadyStatesReply TwinQueries::list_steady_states(const v1::ListSteadySt
       optional_of(list.has_min_reduced_pressure(), list.min_reduced_pressure());
   filter.max_reduced_pressure =
       optional_of(list.has_max_reduced_pressure(), list.max_reduced_pressure());
+  check_row_id(list.run_id(), "run", "run_id");
   filter.run_id = list.run_id();
   filter.limit = kMaxLimit;  // the material filters below apply after SQL
   const auto rows = storage::TwinStore(reader_).steady_states(filter);

@@ -16,6 +16,7 @@
 #include "meniscus/runner/runner.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/v1/executor.pb.h"
+#include "resume_or_restart.hpp"
 #include "shutdown_signal.hpp"
 
 namespace meniscus::daemon {
@@ -97,7 +98,7 @@ int run_worker(const std::filesystem::path& job_dir) {
   runner::RunResult result;
   try {
     const v1::Scene scene = scene::parse_scene_json(request.scene_json(), "job scene");
-    result = runner::run_scene(scene, options);
+    result = run_resuming(scene, options, job_id, folder.file(JobFolder::kCheckpoint).string());
   } catch (const InputError& e) {
     folder.write(JobFolder::kOutcome,
                  failed_outcome(job_id, std::string("invalid scene: ") + e.what()));

@@ -13,6 +13,8 @@
 #include "meniscus/runner/series.hpp"
 #include "meniscus/scene/scene_io.hpp"
 #include "meniscus/storage/job_store.hpp"
+#include "resume_or_restart.hpp"
+#include "storage_retry.hpp"
 
 namespace meniscus::daemon {
 
@@ -55,10 +57,16 @@ void WorkerPool::work() {
 
 void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader) {
   const std::uint64_t job_id = assignment.job_id;
-  if (!writer_.run(
-          [&](storage::Database& db) { return storage::JobStore(db).mark_running(job_id); })) {
-    return;  // cancelled between queue and start
+  bool runnable = false;
+  if (!write_until_stored(
+          "job " + std::to_string(job_id) + ": its start", [this] { return scheduler_.stopping(); },
+          [&] {
+            runnable = writer_.run(
+                [&](storage::Database& db) { return storage::JobStore(db).mark_running(job_id); });
+          })) {
+    return;  // stopping: it is still queued in the database
   }
+  if (!runnable) return;  // cancelled between queue and start
   storage::JobStore reads(reader);
   const auto scene_json = reads.scene_json(job_id);
   const auto job = reads.find_job(job_id);
@@ -122,7 +130,8 @@ void WorkerPool::run_job(const Assignment& assignment, storage::Database& reader
   runner::RunResult result;
   try {
     const v1::Scene scene = scene::parse_scene_json(*scene_json, "job scene");
-    result = runner::run_scene(scene, options);
+    result = run_resuming(scene, options, job_id,
+                          "stored in " + config_.db_path + " with job " + std::to_string(job_id));
   } catch (const InputError& e) {
     return finisher_.failed(job_id, std::string("invalid scene: ") + e.what());
   } catch (const NumericalError& e) {

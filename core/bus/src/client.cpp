@@ -17,11 +17,17 @@ Client::Client(ClientOptions options) : options_(std::move(options)), context_(1
   if (options_.attempts < 1) options_.attempts = 1;
 }
 
+zmq::socket_t open_dealer(zmq::context_t& context, const ClientOptions& options) {
+  zmq::socket_t socket(context, zmq::socket_type::dealer);
+  socket.set(zmq::sockopt::linger, 0);  // a closed socket drops what the daemon never took
+  socket.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  if (options.curve) set_client_curve(socket, *options.curve);
+  socket.connect(options.endpoint);
+  return socket;
+}
+
 void Client::open_socket() {
-  socket_.emplace(context_, zmq::socket_type::dealer);
-  socket_->set(zmq::sockopt::linger, 0);  // a closed socket drops what the daemon never took
-  socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
-  socket_->connect(options_.endpoint);
+  socket_.emplace(open_dealer(context_, options_));
 }
 
 v1::Reply Client::call(v1::Request request) {
@@ -90,8 +96,7 @@ v1::Job Client::cancel_job(std::uint64_t job_id) {
   return expect(std::move(request), v1::Reply::kCancelJob).cancel_job().job();
 }
 
-v1::SubmitCampaignReply Client::submit_campaign(v1::SubmitCampaign submit,
-                                               std::string request_id) {
+v1::SubmitCampaignReply Client::submit_campaign(v1::SubmitCampaign submit, std::string request_id) {
   v1::Request request;
   request.set_request_id(std::move(request_id));
   *request.mutable_submit_campaign() = std::move(submit);
@@ -134,10 +139,12 @@ v1::Pong Client::ping() {
   return expect(std::move(request), v1::Reply::kPong).pong();
 }
 
-EventSubscriber::EventSubscriber(const std::string& endpoint)
+EventSubscriber::EventSubscriber(const std::string& endpoint,
+                                 const std::optional<CurveClientKeys>& curve)
     : context_(1), socket_(context_, zmq::socket_type::sub) {
   socket_.set(zmq::sockopt::linger, 0);
   socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  if (curve) set_client_curve(socket_, *curve);
   socket_.connect(endpoint);
 }
 

@@ -10,10 +10,7 @@ Pipeline::Pipeline(ClientOptions options) : options_(std::move(options)), contex
 }
 
 void Pipeline::open_socket() {
-  socket_.emplace(context_, zmq::socket_type::dealer);
-  socket_->set(zmq::sockopt::linger, 0);  // a reset drops what the daemon never took
-  socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
-  socket_->connect(options_.endpoint);
+  socket_.emplace(open_dealer(context_, options_));  // linger 0: a reset drops what was not taken
 }
 
 std::string Pipeline::send(v1::Request request) {

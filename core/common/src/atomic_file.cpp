@@ -29,10 +29,14 @@ bool write_all_and_sync(int fd, std::string_view text) {
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+void write_file_atomically(const std::filesystem::path& path, std::string_view text,
+                           std::filesystem::perms permissions) {
   std::filesystem::path temporary = path;
   temporary += ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // A temporary that a crash left behind would keep its old permissions through O_CREAT.
+  ::unlink(temporary.c_str());
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
+                        static_cast<mode_t>(permissions));
   if (fd < 0) throw FileWriteError(path, std::system_category().message(errno));
   bool written = write_all_and_sync(fd, text);
   int saved_errno = errno;

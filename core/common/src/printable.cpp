@@ -34,7 +34,7 @@ std::size_t utf8_sequence_length(std::string_view text) {
 
 }  // namespace
 
-std::string printable(std::string_view text) {
+std::string printable(std::string_view text, bool keep_newlines) {
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
@@ -42,7 +42,7 @@ std::string printable(std::string_view text) {
     const auto c = static_cast<std::uint8_t>(text.front());
     std::size_t take = 1;
     if (c >= 0x80) take = utf8_sequence_length(text);
-    if ((c >= 0x20 && c < 0x7F) || take > 1) {
+    if ((c >= 0x20 && c < 0x7F) || take > 1 || (keep_newlines && c == '\n')) {
       out.append(text.substr(0, take));
     } else {
       out += {'\\', 'x', kHex[c >> 4], kHex[c & 0xF]};

@@ -8,10 +8,33 @@
 namespace meniscus::storage {
 namespace {
 
+// Failures of the file itself, which the user must find on disk: the message names it.
+bool is_about_the_file(int code) {
+  switch (code & 0xff) {
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_CANTOPEN:
+    case SQLITE_READONLY:
+    case SQLITE_PERM:
+      return true;
+    default:
+      return false;
+  }
+}
+
 [[noreturn]] void fail(sqlite3* db, int code, std::string_view what) {
   std::string message(what);
   message += ": ";
   message += db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(code);
+  const char* file = db != nullptr ? sqlite3_db_filename(db, "main") : nullptr;
+  if (is_about_the_file(code) && file != nullptr && *file != '\0' &&
+      message.find(file) == std::string::npos) {
+    message += " (database ";
+    message += file;
+    message += ")";
+  }
   throw StorageError(code, message);
 }
 

@@ -224,6 +224,13 @@ bool JobStore::mark_running(std::uint64_t job_id) {
   return db_.changes() == 1;
 }
 
+bool JobStore::set_priority(std::uint64_t job_id, int priority) {
+  db_.prepare("UPDATE jobs SET priority = ?2 WHERE job_id = ?1 AND status = 'queued'")
+      .bind_all(job_id, priority)
+      .run();
+  return db_.changes() == 1;
+}
+
 void JobStore::update_progress(std::uint64_t job_id, double progress_fraction, double strain_done) {
   db_.prepare(
          "UPDATE jobs SET progress_fraction = ?2, strain_done = ?3 "

@@ -356,9 +356,23 @@ CREATE TABLE cost_calibrations (
 ALTER TABLE jobs ADD COLUMN cost_calibration_json TEXT NOT NULL DEFAULT '';
 )sql";
 
+// Migration 7 (access): the client keys an admin allowed onto a CURVE daemon, each with the
+// name that becomes its requests' client (and the owner of its jobs, runs and campaigns) and its
+// role. A revoked key keeps its row, so that the list shows who had access until when.
+constexpr std::string_view kMigration7 = R"sql(
+CREATE TABLE client_keys (
+  name             TEXT PRIMARY KEY,
+  public_key       TEXT NOT NULL UNIQUE,  -- Z85, 40 characters
+  role             TEXT NOT NULL CHECK (role IN ('reader', 'acquisition', 'submitter', 'admin')),
+  allowed_by       TEXT NOT NULL,         -- the admin key's name, or 'local' (written with --db)
+  allowed_unix_ms  INTEGER NOT NULL,
+  revoked_unix_ms  INTEGER               -- NULL while allowed
+);
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 6> kMigrations = {kMigration1, kMigration2, kMigration3,
-                                                         kMigration4, kMigration5, kMigration6};
+constexpr std::array<std::string_view, 7> kMigrations = {
+    kMigration1, kMigration2, kMigration3, kMigration4, kMigration5, kMigration6, kMigration7};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.

@@ -19,3 +19,22 @@ meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 300
        meniscus::campaign
        Threads::Threads
   DEPENDS meniscusd meniscus)
+
+# LD_PRELOAD'ed into meniscusd by disk_full_test.cpp: ENOSPC on the database while a flag exists.
+add_library(meniscus_disk_full_shim MODULE disk_full_shim.cpp)
+target_link_libraries(meniscus_disk_full_shim PRIVATE ${CMAKE_DL_LIBS})
+
+# Safe on a network: CURVE keys and roles, ownership, revocation, one daemon per database, and
+# the daemon's own limits (ids, frames, text in logs).
+meniscus_add_test(NAME security_integration_tests LABEL integration TIMEOUT 300
+  REQUIRES meniscusd meniscus
+  SOURCES
+    daemon_harness.cpp
+    curve_daemon.cpp
+    curve_test.cpp
+    daemon_limits_test.cpp
+    disk_full_test.cpp
+  LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::experiment
+       Threads::Threads
+  DEFINITIONS MENISCUS_DISK_FULL_SHIM="$<TARGET_FILE:meniscus_disk_full_shim>"
+  DEPENDS meniscusd meniscus meniscus_disk_full_shim)

@@ -162,6 +162,7 @@ bus::ClientOptions Daemon::client_options(const std::string& client_name) const 
   options.endpoint = api();
   options.timeout = std::chrono::milliseconds(5000);
   options.client_name = client_name;
+  options.curve = keys_;
   return options;
 }
 
@@ -239,9 +240,11 @@ std::optional<v1::CostCalibration> wait_for_calibration(
   }
 }
 
-CommandResult run_cli(const std::vector<std::string>& args) {
+namespace {
+
+CommandResult run_to_exit(const std::string& binary, const std::vector<std::string>& args) {
   TempDir dir;
-  std::vector<std::string> command = {kCliBinary};
+  std::vector<std::string> command = {binary};
   command.insert(command.end(), args.begin(), args.end());
   CommandResult result;
   const pid_t pid = spawn(command, dir.path() / "out", dir.path() / "err");
@@ -251,6 +254,16 @@ CommandResult run_cli(const std::vector<std::string>& args) {
   result.out = read_file(dir.path() / "out");
   result.err = read_file(dir.path() / "err");
   return result;
+}
+
+}  // namespace
+
+CommandResult run_cli(const std::vector<std::string>& args) {
+  return run_to_exit(kCliBinary, args);
+}
+
+CommandResult run_daemon_to_exit(const std::vector<std::string>& args) {
+  return run_to_exit(kDaemonBinary, args);
 }
 
 std::string read_text(const std::filesystem::path& path) {

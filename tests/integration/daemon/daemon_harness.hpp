@@ -52,6 +52,7 @@ class Daemon {
   // SIGKILL, then reaps it.
   void kill_hard();
   bool running();
+  pid_t pid() const { return pid_; }
 
   std::string api() const { return "tcp://127.0.0.1:" + std::to_string(api_port_); }
   std::string events() const { return "tcp://127.0.0.1:" + std::to_string(events_port_); }
@@ -59,6 +60,9 @@ class Daemon {
   std::filesystem::path log_path() const { return dir_ / "meniscusd.log"; }
   std::string log() const;
 
+  // With CURVE (--curve-secret in the extra args): the keys every client_options() carries,
+  // start()'s ping included. Set before start().
+  void use_keys(bus::CurveClientKeys keys) { keys_ = std::move(keys); }
   bus::ClientOptions client_options(const std::string& client_name = "tester") const;
 
  private:
@@ -67,6 +71,7 @@ class Daemon {
   int api_port_;
   int events_port_;
   pid_t pid_ = -1;
+  std::optional<bus::CurveClientKeys> keys_;
 };
 
 // What most tests begin with: meniscusd started on a fresh directory, and a client of it. A test
@@ -125,5 +130,7 @@ struct CommandResult {
 };
 // Runs the meniscus CLI with these arguments.
 CommandResult run_cli(const std::vector<std::string>& args);
+// Runs meniscusd with these arguments to its end (for one that must refuse to start).
+CommandResult run_daemon_to_exit(const std::vector<std::string>& args);
 
 }  // namespace meniscus::testing

@@ -4,4 +4,5 @@ meniscus_add_test(NAME storage_tests LABEL unit
     campaign_store_test.cpp
     calibration_store_test.cpp
     run_store_test.cpp
+    key_store_test.cpp
   LIBS meniscus::storage)

@@ -10,6 +10,7 @@
 #include <vector>
 #include <zmq.hpp>
 
+#include "meniscus/bus/curve_keys.hpp"
 #include "meniscus/bus/endpoints.hpp"
 #include "meniscus/bus/framing.hpp"
 #include "meniscus/v1/bus.pb.h"
@@ -37,7 +38,12 @@ struct ClientOptions {
   std::chrono::milliseconds timeout{5000};  // per attempt
   int attempts = 3;
   std::string client_name;  // who is asking; empty means default_client_name()
+  // Set for a daemon with CURVE on: the client's key pair and the server's public key.
+  std::optional<CurveClientKeys> curve;
 };
+
+// A DEALER connected to options.endpoint with the bus's socket options (and CURVE when set).
+zmq::socket_t open_dealer(zmq::context_t& context, const ClientOptions& options);
 
 class Client {
  public:
@@ -77,7 +83,8 @@ class Client {
 
 class EventSubscriber {
  public:
-  explicit EventSubscriber(const std::string& endpoint = kDefaultEventsEndpoint);
+  explicit EventSubscriber(const std::string& endpoint = kDefaultEventsEndpoint,
+                           const std::optional<CurveClientKeys>& curve = std::nullopt);
   // Topics are matched by prefix: "job/7/" receives job/7/progress and job/7/done.
   void subscribe(std::string_view topic_prefix);
   // The next event, or nothing once `timeout` has passed. Undecodable messages are skipped.

@@ -23,8 +23,10 @@ class FileWriteError : public std::runtime_error {
 
 // Writes TEXT to PATH.tmp, flushes it to the disk (fsync) and checks every step, then renames it
 // over PATH (bytes as given, no newline translation). Throws FileWriteError and removes the
-// temporary when any step fails.
-void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+// temporary when any step fails. The file is created with `permissions` (less the umask) from
+// its first byte, so that a secret is never readable by others, not even as the temporary.
+void write_file_atomically(const std::filesystem::path& path, std::string_view text,
+                           std::filesystem::perms permissions = std::filesystem::perms(0666));
 
 // The whole file as bytes; nullopt when it cannot be opened (missing). Throws
 // std::runtime_error("cannot read PATH") when it opens but reading fails.

@@ -7,6 +7,7 @@
 
 namespace meniscus {
 
-std::string printable(std::string_view text);
+// `keep_newlines`: for a terminal's multi-line message, where a newline forges nothing.
+std::string printable(std::string_view text, bool keep_newlines = false);
 
 }  // namespace meniscus

@@ -96,6 +96,8 @@ class JobStore {
   // queued|running -> running, one more attempt. False when the job is no longer runnable (it was
   // cancelled meanwhile, or it does not exist).
   bool mark_running(std::uint64_t job_id);
+  // A queued job's priority; false when it is not queued (running, final, or no such job).
+  bool set_priority(std::uint64_t job_id, int priority);
   void update_progress(std::uint64_t job_id, double progress_fraction, double strain_done);
   void save_checkpoint(std::uint64_t job_id, std::string_view checkpoint, double strain);
   std::optional<std::string> checkpoint(std::uint64_t job_id);
