@@ -16,6 +16,9 @@ packages=(
   nlohmann-json3-dev # strict JSON of scenes (protobuf's parser accepts trailing commas); ordered JSON output
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
+  # clients/python: the Python client, its tests, its example's plot and its venv install check
+  python3 python3-venv python3-pip python3-setuptools python3-wheel python3-zmq python3-protobuf
+  python3-pandas python3-pytest python3-matplotlib
 )
 
 missing=()
