@@ -32,6 +32,7 @@ def test_submit_watch_result_equals_the_cli_json(shared_daemon: Daemon,
     assert job.snapshot["name"] == "python tiny"
     progress = list(job.watch(timeout=JOB_PATIENCE_S))
     assert job.snapshot["state"] == "done", job.snapshot
+    assert progress, "no progress event in the seconds the job ran"
     for event in progress:
         assert event["job_id"] == job.id
         assert event["phase"] in ("preparation", "shear")
