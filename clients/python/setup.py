@@ -1,9 +1,9 @@
 """Builds the package with its protobuf modules generated from the repository's proto/.
 
 The .proto files stay the one schema source: `build_py` runs protoc (Debian's, or $PROTOC) on
-../../proto/meniscus/v1/*.proto (or $MENISCUS_PROTO_DIR) and writes meniscus/v1/*_pb2.py into the
-build, never into the source tree. pip builds in the source tree, so a plain
-`pip install clients/python` from a checkout finds proto/.
+../../proto/meniscus/v1/*.proto (or $MENISCUS_PROTO_DIR) and writes meniscus/v1/*_pb2.py, with
+.pyi stubs for type checkers, into the build, never into the source tree. pip builds in the
+source tree, so a plain `pip install clients/python` from a checkout finds proto/.
 """
 
 import os
@@ -27,7 +27,8 @@ def proto_root() -> Path:
 def protoc() -> str:
     found = os.environ.get("PROTOC") or shutil.which("protoc")
     if not found:
-        raise SystemExit("meniscus: protoc not found (apt-get install protobuf-compiler, or set PROTOC)")
+        raise SystemExit("meniscus: protoc not found (apt-get install protobuf-compiler, "
+                         "or set PROTOC)")
     return found
 
 
@@ -39,7 +40,8 @@ class BuildPyWithProtos(build_py):
         root = proto_root()
         protos = sorted(str(p) for p in (root / "meniscus" / "v1").glob("*.proto"))
         out = Path(self.build_lib)
-        subprocess.run([protoc(), f"-I{root}", f"--python_out={out}", *protos], check=True)
+        subprocess.run([protoc(), f"-I{root}", f"--python_out={out}", f"--pyi_out={out}", *protos],
+                       check=True)
         (out / "meniscus" / "v1" / "__init__.py").write_text(
             '"""meniscus.v1 protobuf modules, generated from proto/meniscus/v1 by protoc."""\n')
 

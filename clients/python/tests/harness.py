@@ -88,7 +88,8 @@ class Daemon:
                     return
                 except meniscus.BusError:
                     pass
-            raise RuntimeError(f"meniscusd did not answer within {START_PATIENCE_S:g} s:\n{self.log}")
+            raise RuntimeError(
+                f"meniscusd did not answer within {START_PATIENCE_S:g} s:\n{self.log}")
         finally:
             probe.close()
 

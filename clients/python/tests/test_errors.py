@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 import meniscus
-from harness import EXAMPLE_CELL, EXAMPLE_SAMPLE, Daemon, free_port, tiny_scene
+from harness import EXAMPLE_CELL, EXAMPLE_SAMPLE, free_port, tiny_scene
 
 
 def test_unknown_scene_field_is_named_before_sending(client: meniscus.Client) -> None:

@@ -38,7 +38,8 @@ def test_submit_watch_result_equals_the_cli_json(shared_daemon: Daemon,
         assert event["phase"] in ("preparation", "shear")
         assert 0 <= event["progress_fraction"] <= 1
     summary = job.result()
-    printed = json.loads(run_cli("result", str(job.id), "--json", "--api", shared_daemon.api).stdout)
+    printed = json.loads(
+        run_cli("result", str(job.id), "--json", "--api", shared_daemon.api).stdout)
     assert same(summary, printed)
     assert summary["status"] == "ok"
     assert summary["reduced_pressure"] is None  # dry: null, as in summary.json

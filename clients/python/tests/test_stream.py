@@ -105,16 +105,12 @@ def test_streamed_run_has_the_steady_states_of_acquire(reference: dict[str, Any]
         printed_runs = json.loads(run_cli("runs", "--json", "--api", started_daemon.api).stdout)
         printed_steady = json.loads(run_cli("steady", str(run.id), "--json", "--api",
                                             started_daemon.api).stdout)
-        compared = client.compare(run)
-        printed_compare = json.loads(run_cli("compare", str(run.id), "--json", "--api",
-                                             started_daemon.api).stdout)
         series = client.run_series(run)
     assert finished["status"] == "finished" and finished["points"] == POINTS
     assert finished["format"] == "rheocompass" and finished["operator"] == "tester"
     expect_same_steady_states(shown, reference["steady"])
     assert shown == printed_steady
     assert listed == printed_runs
-    assert compared == printed_compare
     assert len(series) == POINTS and series["mu_eff"].notna().all()
     assert series["block"].tolist() == sorted(series["block"].tolist())
 

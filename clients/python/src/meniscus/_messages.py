@@ -61,10 +61,11 @@ def message_dict(message: Message, defaults: bool = True) -> dict[str, Any]:
 
 
 def _reject_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    keys = [k for k, _ in pairs]
-    for key in keys:
-        if keys.count(key) > 1:
+    seen: set[str] = set()
+    for key, _ in pairs:
+        if key in seen:
             raise InputError(key, f"the key {key!r} appears twice")
+        seen.add(key)
     return dict(pairs)
 
 
@@ -78,7 +79,8 @@ def load_json(value: JsonInput, what: str) -> dict[str, Any]:
     if isinstance(value, Mapping):
         return dict(value)
     if not isinstance(value, (str, os.PathLike)):
-        raise InputError(what, f"expected a dict or a path to a JSON file, got {type(value).__name__}")
+        raise InputError(what, "expected a dict or a path to a JSON file, got "
+                               f"{type(value).__name__}")
     path = Path(value)
     try:
         text = path.read_text(encoding="utf-8-sig")  # a byte order mark is not content

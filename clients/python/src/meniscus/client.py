@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import getpass
+import os
 import time
 from typing import Any, Iterable, Optional, Sequence, Union
 
@@ -41,7 +41,8 @@ def _column(spec: Column) -> bus_pb2.RunColumn:
     try:
         return bus_pb2.RunColumn(**spec)
     except (TypeError, ValueError) as e:
-        raise InputError("columns", f"{spec!r}: {e} (keys: label, unit, channel, si_unit)") from None
+        raise InputError("columns",
+                         f"{spec!r}: {e} (keys: label, unit, channel, si_unit)") from None
 
 
 class Client:
@@ -205,7 +206,7 @@ class Client:
             cell: the shear cell (a dict or a cell file, as ``--cell``).
             sample: the granular sample (a dict or a sample file, as ``--sample``).
             name, file, sha256: the run's name, and the export's file name and SHA-256.
-            operator: who runs the experiment (default: the user name).
+            operator: who runs the experiment (default: $USER, as ``meniscus acquire``).
             batch: samples per request; in_flight: requests sent before their Ack;
             retry_for: seconds without progress (a daemon down) before BusError.
 
@@ -231,7 +232,8 @@ class Client:
         open_.file = file
         open_.file_sha256 = sha256
         open_.format = format_name
-        open_.operator_name = operator if operator is not None else getpass.getuser()
+        open_.operator_name = (operator if operator is not None
+                               else os.environ.get("USER") or default_client_name())
         options = StreamOptions(batch, in_flight, self.timeout, retry_for)
         reply = self._call_through_restarts(request, retry_for)
         return Run(self, reply.open_run.run, columns, options)

@@ -50,7 +50,8 @@ def read_key_file(path: PathLike, field: str = "key") -> KeyFile:
             continue
         if match := _ENTRY.match(line):
             values[match.group(1)] = match.group(2)
-    key = KeyFile(values.get("name", ""), values.get("public-key", ""), values.get("secret-key", ""))
+    key = KeyFile(values.get("name", ""), values.get("public-key", ""),
+                  values.get("secret-key", ""))
     for what, value in (("public-key", key.public_key), ("secret-key", key.secret_key)):
         if value and len(value) != _Z85_KEY_LENGTH:
             raise InputError(field, f"{path}: {what} is not a 40-character Z85 key")
@@ -78,8 +79,10 @@ def client_keys(key: Optional[PathLike], server_key: Optional[PathLike]) -> Opti
     file), each defaulting to $MENISCUS_KEY and $MENISCUS_SERVER_KEY. None when neither is given
     (plain text, as on loopback); InputError when only one is, or a file is not usable: a client
     that meant to authenticate must not fall back to plain text."""
-    key = key if key is not None else os.environ.get("MENISCUS_KEY") or None
-    server_key = server_key if server_key is not None else os.environ.get("MENISCUS_SERVER_KEY") or None
+    if key is None:
+        key = os.environ.get("MENISCUS_KEY") or None
+    if server_key is None:
+        server_key = os.environ.get("MENISCUS_SERVER_KEY") or None
     if key is None and server_key is None:
         return None
     if key is None:
