@@ -36,6 +36,8 @@ class BuildPyWithProtos(build_py):
     """build_py, then the meniscus.v1 protobuf modules beside the package's own."""
 
     def run(self) -> None:
+        # A clean package folder each time: a module removed from src/ or proto/ leaves nothing.
+        shutil.rmtree(Path(self.build_lib) / "meniscus", ignore_errors=True)
         super().run()
         root = proto_root()
         protos = sorted(str(p) for p in (root / "meniscus" / "v1").glob("*.proto"))

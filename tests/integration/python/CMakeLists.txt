@@ -14,14 +14,17 @@ endif()
 set(package ${PROJECT_SOURCE_DIR}/clients/python)
 set(venv ${CMAKE_CURRENT_BINARY_DIR}/venv)
 set(pytest_options -q -p no:cacheprovider)  # no .pytest_cache in the source tree
+# --noconftest: the fixtures import the package, which this Python does not have.
 add_test(NAME python_package_installs
-  COMMAND ${MENISCUS_PYTHON} -m pytest ${pytest_options} tests/test_install.py
+  COMMAND ${MENISCUS_PYTHON} -m pytest ${pytest_options} --noconftest tests/test_install.py
   WORKING_DIRECTORY ${package})
 set_tests_properties(python_package_installs PROPERTIES LABELS python TIMEOUT 300
   FIXTURES_SETUP meniscus_python_venv ENVIRONMENT "MENISCUS_PYTHON_VENV=${venv}")
 
+# Through `cmake -E env`: the venv's python does not exist until the first test has made it.
 add_test(NAME python_client
-  COMMAND ${venv}/bin/python -m pytest ${pytest_options} tests --ignore=tests/test_install.py
+  COMMAND ${CMAKE_COMMAND} -E env MENISCUS_BUILD_DIR=${PROJECT_BINARY_DIR}
+    ${venv}/bin/python -m pytest ${pytest_options} tests --ignore=tests/test_install.py
   WORKING_DIRECTORY ${package})
 set_tests_properties(python_client PROPERTIES LABELS python TIMEOUT 300
-  FIXTURES_REQUIRED meniscus_python_venv ENVIRONMENT "MENISCUS_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  FIXTURES_REQUIRED meniscus_python_venv)

@@ -167,6 +167,7 @@ class Pipeline:
 
     @property
     def in_flight(self) -> int:
+        """Requests sent and not answered yet."""
         return len(self._in_flight)
 
 
@@ -177,6 +178,7 @@ class EventStream:
         self._socket = open_socket(context, zmq.SUB, endpoint, curve)
 
     def subscribe(self, topic_prefix: str) -> None:
+        """Receives the topics that start with ``topic_prefix`` too."""
         self._socket.setsockopt(zmq.SUBSCRIBE, topic_prefix.encode())
 
     def receive(self, timeout_s: float) -> Optional[tuple[str, bus_pb2.Event]]:
@@ -198,4 +200,5 @@ class EventStream:
         return None
 
     def close(self) -> None:
+        """Closes the socket."""
         self._socket.close(0)
