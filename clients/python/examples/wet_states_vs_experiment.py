@@ -52,15 +52,17 @@ def experiment_run(client: meniscus.Client, run_id: int | None) -> dict[str, Any
     return client.steady(run_id)
 
 
-def wet_state(base: dict[str, Any], inertial_number: float, reduced_pressure: float | None,
-              ) -> dict[str, Any]:
+def wet_state(base: dict[str, Any], label: str, inertial_number: float,
+              reduced_pressure: float | None) -> dict[str, Any]:
+    """The base scene at this I, and at this P* unless the run is dry."""
     scene = copy.deepcopy(base)
     shear = scene.setdefault("shear", {})
     shear["inertial_number"] = inertial_number
     if reduced_pressure is not None:
         shear.pop("normal_stress_pa", None)
         shear["reduced_pressure"] = reduced_pressure
-    scene["name"] = f"{base.get('name', 'wet')}, I = {inertial_number:g}"
+    at_pstar = f", P* = {reduced_pressure:.3g}" if reduced_pressure is not None else ""
+    scene["name"] = f"{label} at I = {inertial_number:g}{at_pstar}"
     return scene
 
 
@@ -76,7 +78,8 @@ def main() -> None:
 
         base = json.loads(args.scene.read_text())
         states = [float(i) for i in args.inertial_numbers.split(",")]
-        jobs = [client.submit(wet_state(base, i, pstar), tags=["python-example"]) for i in states]
+        jobs = [client.submit(wet_state(base, args.scene.stem, i, pstar), tags=["python-example"])
+                for i in states]
         for job in jobs:
             print(f"job {job.id}: {job.snapshot['name']}")
             for progress in job.watch():

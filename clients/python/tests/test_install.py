@@ -22,7 +22,8 @@ def test_installs_into_a_fresh_venv_and_imports(tmp_path: Path) -> None:
                    check=True, timeout=INSTALL_PATIENCE_S)
     python = venv / "bin" / "python"
     # Offline: everything comes from the system site packages.
-    env = {**os.environ, "PIP_DISABLE_PIP_VERSION_CHECK": "1", "PIP_NO_INDEX": "1"}
+    env = {**os.environ, "PIP_DISABLE_PIP_VERSION_CHECK": "1", "PIP_NO_INDEX": "1",
+           "PIP_NO_CACHE_DIR": "1"}
     subprocess.run([str(python), "-m", "pip", "install", "--quiet", "--no-build-isolation",
                     "--no-deps", str(PACKAGE)], check=True, env=env, timeout=INSTALL_PATIENCE_S)
     shown = subprocess.run(

@@ -150,6 +150,8 @@ class Run:
         index = self._block_index(block)
         made = [_sample_message(values, self._highest_seq + k + 1, index)
                 for k, values in enumerate(_rows(samples))]
+        if not made:
+            return self._highest_seq  # a block begins with its first sample
         self._enter_block(index, block)
         for sample in made:
             self._pending[sample.seq] = sample
