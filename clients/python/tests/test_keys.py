@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import pytest
@@ -9,6 +10,7 @@ import zmq
 
 import meniscus
 from meniscus.keys import client_keys, read_key_file
+from meniscus.v1 import bus_pb2
 
 
 def write_pair(folder: Path, name: str) -> tuple[str, str]:
@@ -64,3 +66,48 @@ def test_half_a_key_pair_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPa
     with pytest.raises(meniscus.InputError) as raised:
         meniscus.Client(key=tmp_path / "me.key", server_key=tmp_path / "server.pub")
     assert raised.value.field == "key"
+
+
+def test_keys_authenticate_to_a_curve_router(tmp_path: Path,
+                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    """The socket options against a bare CURVE ROUTER that answers Pings (no meniscusd needed)."""
+    monkeypatch.delenv("MENISCUS_KEY", raising=False)
+    monkeypatch.delenv("MENISCUS_SERVER_KEY", raising=False)
+    write_pair(tmp_path, "alice")
+    _, server_secret = write_pair(tmp_path, "server")
+    context = zmq.Context()
+    router = context.socket(zmq.ROUTER)
+    router.curve_server = True
+    router.curve_secretkey = server_secret.encode()
+    port = router.bind_to_random_port("tcp://127.0.0.1")
+    answered: list[str] = []
+    done = threading.Event()
+
+    def answer_pings() -> None:
+        while not done.is_set():
+            if not router.poll(50):
+                continue
+            routing_id, payload = router.recv_multipart()
+            request = bus_pb2.Request.FromString(payload)
+            answered.append(request.client)
+            reply = bus_pb2.Reply(request_id=request.request_id)
+            reply.pong.version = "curve-test"
+            router.send_multipart([routing_id, reply.SerializeToString()])
+
+    server = threading.Thread(target=answer_pings)
+    server.start()
+    try:
+        with meniscus.Client(api=f"tcp://127.0.0.1:{port}", key=tmp_path / "alice.key",
+                             server_key=tmp_path / "server.pub", timeout=2,
+                             client_name="alice") as alice:
+            assert alice.ping()["version"] == "curve-test"
+        with meniscus.Client(api=f"tcp://127.0.0.1:{port}", timeout=0.3,
+                             attempts=1) as stranger:
+            with pytest.raises(meniscus.BusError):
+                stranger.ping()  # plain text: the handshake fails, nothing arrives
+    finally:
+        done.set()
+        server.join(timeout=10)
+        router.close(0)
+        context.term()
+    assert answered == ["alice"]
