@@ -1,6 +1,7 @@
 #include "meniscus/common/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -33,11 +34,18 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
                            std::filesystem::perms permissions) {
   std::filesystem::path temporary = path;
   temporary += ".tmp";
-  // A temporary that a crash left behind would keep its old permissions through O_CREAT.
-  ::unlink(temporary.c_str());
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-                        static_cast<mode_t>(permissions));
+  const auto mode = static_cast<mode_t>(permissions);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, mode);
   if (fd < 0) throw FileWriteError(path, std::system_category().message(errno));
+  // A temporary that a crash left behind keeps its old permissions through O_CREAT: narrow them
+  // (never widen: the umask has had its say on a new file).
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && (info.st_mode & 07777 & ~mode) != 0 &&
+      ::fchmod(fd, info.st_mode & mode & 07777) != 0) {
+    const int saved = errno;
+    ::close(fd);
+    throw FileWriteError(path, std::system_category().message(saved));
+  }
   bool written = write_all_and_sync(fd, text);
   int saved_errno = errno;
   if (::close(fd) != 0 && written) {

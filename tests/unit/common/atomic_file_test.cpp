@@ -107,3 +107,23 @@ TEST_F(AtomicFile, ReadOnlyFilesystemIsAnError) {
 
 }  // namespace
 }  // namespace meniscus
+
+namespace meniscus {
+namespace {
+
+// A secret written over a temporary that a crash left readable by all is still private.
+TEST(AtomicFilePermissions, AStaleTemporaryCannotWidenASecretFile) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("meniscus-perm-test-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path path = dir / "client.key";
+  std::ofstream(dir / "client.key.tmp") << "stale";
+  fs::permissions(dir / "client.key.tmp", fs::perms(0644));
+  write_file_atomically(path, "secret", fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace meniscus
