@@ -4,9 +4,13 @@
 #   loopback ports), runs quick wet simulations at the example's P* and a few I (and two dry
 #   ones for Eq. 11), replays the example rheometer log at high speed, prints the comparisons
 #   as meniscusd publishes them, writes the report (demo-out/report/index.html), stops meniscusd.
+#   Its dashboard (meniscusd --http) is live meanwhile at the address printed first.
+# `deploy/demo.sh --serve`: the dashboard on the last demo's database, until Ctrl-C.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
+serve=false
+if [[ ${1:-} == --serve ]]; then serve=true; fi
 bash deploy/install-deps.sh
 # MENISCUS_BUILD_DIR: use binaries already built there instead of building ./build.
 build="${MENISCUS_BUILD_DIR:-}"
@@ -21,6 +25,26 @@ sample="$root/examples/samples/ps500-silicone-eps0.03.json"
 cell="$root/examples/cells/navier-annular.json"
 log="$root/examples/rheometer/annular-ps500-eps0.03.csv"
 out="$root/demo-out"
+
+# --- Ports: the defaults when free, otherwise free ones.
+port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
+api_port=5570
+while ! port_free "$api_port" || ! port_free $((api_port + 1)); do api_port=$((api_port + 2)); done
+api="tcp://127.0.0.1:$api_port"
+events="tcp://127.0.0.1:$((api_port + 1))"
+http_port=8080
+while ! port_free "$http_port"; do http_port=$((http_port + 1)); done
+dashboard="http://127.0.0.1:$http_port/"
+
+if $serve; then
+  if [[ ! -f $out/meniscus.db ]]; then
+    echo "demo.sh --serve: no $out/meniscus.db yet; run bash deploy/demo.sh first" >&2
+    exit 1
+  fi
+  echo "== the dashboard on $out/meniscus.db: open $dashboard (from another machine: ssh -L $http_port:127.0.0.1:$http_port THIS-HOST, then the same address); Ctrl-C stops it =="
+  exec "$meniscusd" --db "$out/meniscus.db" --api "$api" --events "$events" --http "127.0.0.1:$http_port" \
+    --workers 1 --calibrate off --log-level warn
+fi
 rm -rf "$out"
 mkdir -p "$out/scenes"
 cd "$out"  # meniscusd's default database is ./meniscus.db: here, demo-out/meniscus.db
@@ -33,14 +57,8 @@ block=7
 echo "== the experiment's steady states (meniscus inspect); the simulations take block $block's P* and sigma_n =="
 "$meniscus" inspect "$log" --cell "$cell" --sample "$sample"
 
-# --- Ports: the defaults when free, otherwise two free ones.
-port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
-api_port=5570
-while ! port_free "$api_port" || ! port_free $((api_port + 1)); do api_port=$((api_port + 2)); done
-api="tcp://127.0.0.1:$api_port"
-events="tcp://127.0.0.1:$((api_port + 1))"
-
-"$meniscusd" --api "$api" --events "$events" --log-level warn >meniscusd.log 2>&1 &
+"$meniscusd" --api "$api" --events "$events" --http "127.0.0.1:$http_port" --log-level warn \
+  >meniscusd.log 2>&1 &
 daemon_pid=$!
 stop_daemon() {
   if kill -0 "$daemon_pid" 2>/dev/null; then
@@ -53,7 +71,7 @@ for _ in $(seq 50); do
   "$meniscus" jobs --api "$api" --timeout 0.2 >/dev/null 2>&1 && break
   sleep 0.2
 done
-echo "== meniscusd on $api (events $events), database $out/meniscus.db =="
+echo "== meniscusd on $api (events $events), database $out/meniscus.db; watch it live: $dashboard =="
 
 # --- Quick simulations: the scenes meniscusd's auto-simulation would submit (preset quick: 400
 # grains, strain 2.5, kappa 1e3; a minute or so each) at a few I, wet, and dry for Eq. 11.
@@ -94,3 +112,4 @@ echo "== report =="
 stop_daemon
 trap - EXIT
 echo "== done: open $out/report/index.html (figures as PNG and SVG, the CSV behind each); database $out/meniscus.db =="
+echo "== the dashboard (jobs, the run, the twin) on this database: bash deploy/demo.sh --serve, then open $dashboard (Ctrl-C stops it) =="

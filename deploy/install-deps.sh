@@ -16,6 +16,9 @@ packages=(
   nlohmann-json3-dev # strict JSON of scenes (protobuf's parser accepts trailing commas); ordered JSON output
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
+  libcpp-httplib-dev # meniscusd --http: the dashboard's server
+  nodejs             # npm ci of the dashboard's uPlot and of playwright-core (the build)
+  chromium           # the dashboard's browser tests (headless, driven by playwright-core)
 )
 
 missing=()
@@ -24,6 +27,9 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# npm comes with nodejs from some sources and as a package of its own from Debian.
+if ! command -v npm >/dev/null 2>&1; then missing+=(npm); fi
 
 if ((${#missing[@]} == 0)); then
   exit 0

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <iostream>
 #include <string>
 
 #include "meniscus/bus/client.hpp"
+#include "meniscus/proto/json.hpp"
 #include "meniscus/runner/runner.hpp"
 #include "subcommands.hpp"
 
@@ -41,6 +43,18 @@ void set_daemon_callback(CLI::App& command, Context& context, ApiOptions& api,
 // an Error.
 v1::Reply call_daemon(bus::Client& client, v1::Request request);
 v1::Reply call_daemon(const ApiOptions& api, v1::Request request);
+
+// What --json prints for a list of messages: a JSON array, one protobuf JSON object a line.
+template <typename Messages>
+void print_json_list(const Messages& messages) {
+  std::cout << "[";
+  bool first = true;
+  for (const auto& message : messages) {
+    std::cout << (first ? "\n  " : ",\n  ") << proto::to_json(message);
+    first = false;
+  }
+  std::cout << (first ? "]\n" : "\n]\n");
+}
 
 bool is_final(v1::JobState state);  // done, failed or cancelled
 

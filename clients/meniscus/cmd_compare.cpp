@@ -68,10 +68,7 @@ int list(const CompareArgs& args) {
   const v1::Reply reply = call_daemon(args.api, std::move(request));
   const auto& comparisons = reply.list_comparisons().comparisons();
   if (args.json) {
-    std::cout << "[";
-    for (int k = 0; k < comparisons.size(); ++k)
-      std::cout << (k == 0 ? "\n  " : ",\n  ") << proto::to_json(comparisons[k]);
-    std::cout << (comparisons.empty() ? "]\n" : "\n]\n");
+    print_json_list(comparisons);
     return 0;
   }
   if (comparisons.empty()) {

@@ -1,4 +1,5 @@
-// `meniscus jobs [--state S]... [--tag T] [--limit N]`: the daemon's jobs as a table, newest first.
+// `meniscus jobs [--state S]... [--tag T] [--limit N] [--json]`: the daemon's jobs as a table (or
+// a list of meniscus.v1.Job objects, protobuf JSON), newest first.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -15,6 +16,7 @@ struct JobsArgs {
   std::vector<std::string> states;
   std::string tag;
   std::uint32_t limit = 50;
+  bool json = false;
 };
 
 int list(const JobsArgs& args) {
@@ -39,6 +41,10 @@ int list(const JobsArgs& args) {
   filter.set_limit(args.limit);
   bus::Client client = make_client(args.api);
   const auto jobs = client.list_jobs(filter);
+  if (args.json) {
+    print_json_list(jobs);
+    return 0;
+  }
 
   std::cout << fmt::format("{:>6}  {:<9}  {:>4}  {:>5}  {:>13}  {:>7}  {:<19}  {}\n", "ID", "STATE",
                            "PRIO", "DONE", "STRAIN", "GRAINS", "SUBMITTED", "NAME");
@@ -61,6 +67,7 @@ void register_jobs(CLI::App& app, Context& context) {
   cmd->add_option("--state", args->states, "only jobs in this state (repeatable)");
   cmd->add_option("--tag", args->tag, "only jobs with this tag");
   cmd->add_option("--limit", args->limit, "at most this many jobs")->capture_default_str();
+  cmd->add_flag("--json", args->json, "a list of job objects (protobuf JSON)");
   set_daemon_callback(*cmd, context, args->api, "jobs", [args] { return list(*args); });
 }
 

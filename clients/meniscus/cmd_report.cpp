@@ -14,6 +14,7 @@
 #include "meniscus/storage/database.hpp"
 #include "meniscus/storage/twin_store.hpp"
 #include "meniscus/twin/report_data.hpp"
+#include "meniscus/twin/report_selection.hpp"
 #include "meniscus/twin/stored_points.hpp"
 #include "report_writer.hpp"
 #include "subcommands.hpp"
@@ -29,12 +30,6 @@ struct ReportArgs {
   std::string gnuplot = "gnuplot";
 };
 
-bool liquid_content_selected(const twin::SteadyPoint& p, const std::optional<double>& wanted) {
-  if (!wanted) return true;
-  if (*wanted == 0) return p.material.liquid_content == 0;
-  return std::abs(p.material.liquid_content - *wanted) <= 0.1 * *wanted;
-}
-
 int report(const ReportArgs& args) {
   if (!std::filesystem::exists(args.db)) throw InputError("--db", "no database at " + args.db);
   storage::OpenOptions read_only;
@@ -44,33 +39,13 @@ int report(const ReportArgs& args) {
   const auto rows = store.steady_states({});
   const auto points = twin::steady_points(rows);
 
-  std::vector<twin::SteadyPoint> experiments, simulations;
-  for (const auto& p : points) {
-    if (p.source == twin::Source::kExperiment &&
-        p.material_name.find(args.material) != std::string::npos &&
-        liquid_content_selected(p, args.liquid_content))
-      experiments.push_back(p);
-  }
-  // Simulations of a selected material: by name, or matching a selected experiment's material.
-  for (const auto& p : points) {
-    if (p.source != twin::Source::kSimulation || !liquid_content_selected(p, args.liquid_content))
-      continue;
-    bool selected =
-        args.material.empty() || p.material_name.find(args.material) != std::string::npos;
-    for (const auto& e : experiments)
-      selected = selected || twin::same_material(e.material, p.material, {});
-    if (selected) simulations.push_back(p);
-  }
-  std::vector<v1::Comparison> comparisons;
+  const twin::ReportSelection selection =
+      twin::select_for_report(points, store.comparisons(), {args.material, args.liquid_content});
+  const auto& experiments = selection.experiments;
+  const auto& simulations = selection.simulations;
+  const auto& comparisons = selection.comparisons;
   std::vector<twin::Comparison> compared;
-  for (const auto& c : store.comparisons()) {
-    const bool selected = std::any_of(experiments.begin(), experiments.end(), [&](const auto& e) {
-      return e.steady_state_id == c.experiment_steady_state_id();
-    });
-    if (!selected) continue;
-    comparisons.push_back(c);
-    compared.push_back(twin::comparison_from_message(c));
-  }
+  for (const auto& c : comparisons) compared.push_back(twin::comparison_from_message(c));
 
   const auto figures = twin::report_figures(experiments, simulations, compared);
   const std::string heading = fmt::format(

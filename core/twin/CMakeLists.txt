@@ -8,6 +8,7 @@ meniscus_add_library(meniscus_twin ALIAS meniscus::twin INCLUDE include
     src/comparator.cpp
     src/auto_scene.cpp
     src/report_data.cpp
+    src/report_selection.cpp
   PUBLIC meniscus::rheology meniscus::proto meniscus::common)
 
 # Adapter from stored rows (core/storage) to the twin's points, for the daemon and the CLI.

@@ -3,6 +3,9 @@ if(NOT TARGET meniscus::runner OR NOT TARGET meniscus::scene)
   return()  # the engine libraries are not in this tree yet
 endif()
 
+# The dashboard's HTTP server (--http): cpp-httplib as Debian builds it (a shared library).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
 # Everything but main(), so that tests can link the pieces.
 meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
@@ -32,9 +35,17 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     slurm_calibration.cpp
     machine_calibration.cpp
     job_pricing.cpp
+    http/http_address.cpp
+    http/event_log.cpp
+    http/event_stream.cpp
+    http/query_fields.cpp
+    http/api_routes.cpp
+    http/twin_figures.cpp
+    http/dashboard_server.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
          meniscus::experiment meniscus::campaign meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
-         meniscus::twin_store)
+         meniscus::twin_store meniscus::dashboard_assets nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB)
 target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
 
 add_executable(meniscusd main.cpp)

@@ -23,6 +23,9 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
       ->capture_default_str();
   app.add_option("--events", config.events_endpoint, "ZeroMQ endpoint of the event socket (PUB)")
       ->capture_default_str();
+  app.add_option("--http", config.http,
+                 "serve the dashboard (page /, JSON /api/, events /events) on HOST:PORT, e.g. "
+                 "127.0.0.1:8080; loopback only: it has no authentication yet");
   // A number with its default shown and the range it must lie in.
   const auto ranged = [&](const char* name, auto& value, const char* help, auto low, auto high) {
     app.add_option(name, value, help)->capture_default_str()->check(CLI::Range(low, high));

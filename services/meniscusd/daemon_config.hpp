@@ -16,6 +16,8 @@ struct DaemonConfig {
   std::string events_endpoint;  // default bus::kDefaultEventsEndpoint
   int workers = 1;              // default: cores - 1, at least 1
   std::string log_level = "info";
+  // The dashboard's HTTP server, HOST:PORT (empty: none).
+  std::string http;
   // "on": measure the cost calibration of the machine that runs the jobs when none is stored.
   std::string calibrate = "on";
 

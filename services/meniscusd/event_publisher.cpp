@@ -18,6 +18,7 @@ EventPublisher::~EventPublisher() {
 }
 
 void EventPublisher::publish(std::string topic, v1::Event event) {
+  if (tap_) tap_(topic, event);
   {
     std::lock_guard lock(mutex_);
     if (stopping_) return;

@@ -4,6 +4,7 @@
 // drops under load); the database holds everything they say.
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -21,6 +22,11 @@ class EventPublisher {
   EventPublisher& operator=(const EventPublisher&) = delete;
   ~EventPublisher();  // stop()
 
+  // What else sees every event (the dashboard's event log), on the publishing thread: unlike
+  // PUB, it is not dropped under load. Set before the first publish.
+  using Tap = std::function<void(const std::string& topic, const v1::Event& event)>;
+  void set_tap(Tap tap) { tap_ = std::move(tap); }
+
   void publish(std::string topic, v1::Event event);
   // Sends what is queued, then closes the socket. Idempotent.
   void stop();
@@ -32,6 +38,7 @@ class EventPublisher {
   static constexpr std::size_t kMaxPending = 10000;
 
   zmq::socket_t socket_;
+  Tap tap_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<std::pair<std::string, v1::Event>> pending_;

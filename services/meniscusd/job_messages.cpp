@@ -17,6 +17,7 @@ v1::JobProgress job_progress(std::uint64_t job_id, const runner::Progress& progr
   body.set_target_strain(target);
   body.set_mu_eff(progress.mu_eff);
   body.set_solid_fraction(progress.solid_fraction);
+  body.set_normal_stress_pa(progress.normal_stress_pa);
   return body;
 }
 

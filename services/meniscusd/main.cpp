@@ -13,6 +13,7 @@
 #include "campaign_requests.hpp"
 #include "daemon_config.hpp"
 #include "event_publisher.hpp"
+#include "http/dashboard_server.hpp"
 #include "job_finisher.hpp"
 #include "machine_calibration.hpp"
 #include "meniscus/storage/job_store.hpp"
@@ -50,10 +51,21 @@ void requeue_unfinished_jobs(const std::string& db_path, daemon::Scheduler& sche
 }
 
 int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) {
+  std::optional<daemon::HttpAddress> http;
+  if (!config.http.empty()) {
+    http = daemon::parse_http_address(config.http);
+    daemon::require_loopback(*http);
+  }
   storage::Writer writer(config.db_path);  // opens and migrates
   zmq::context_t context(1);
   daemon::Scheduler scheduler;
+  daemon::EventLog event_log;  // what the dashboard's streams resume from
   daemon::EventPublisher events(context, config.events_endpoint);
+  if (http) {
+    events.set_tap([&event_log](const std::string& topic, const v1::Event& event) {
+      event_log.append(topic, event);
+    });
+  }
   daemon::RunIngest runs(config.db_path, writer, &events);
   const bool on_slurm = config.executor == "slurm";
   daemon::MachineCalibration calibration(
@@ -73,6 +85,13 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   comparator.backfill_simulation_steady_states();
   runs.add_observer(&comparator);
   daemon::ApiServer api(context, config.api_endpoint, handler);
+  std::optional<daemon::DashboardServer> dashboard;
+  if (http) {
+    dashboard.emplace(
+        *http,
+        [&handler](const v1::Request& request) { return handler.handle(request, "dashboard"); },
+        event_log, config.db_path);
+  }
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::JobFinisher finisher(writer, events);
   finisher.set_result_observer(
@@ -93,6 +112,10 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
     workers->start();
   }
   api.start();
+  if (dashboard) {
+    dashboard->start();
+    spdlog::info("dashboard at {}", dashboard->url());
+  }
   if (slurm) {
     spdlog::info("meniscusd serving {} (events {}), jobs on Slurm (spool {}), database {}",
                  config.api_endpoint, config.events_endpoint, daemon::spool_folder(config),
@@ -105,6 +128,7 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   const int signal = shutdown.wait();
   spdlog::info("{}: stopping; no new requests, {} running jobs checkpoint", strsignal(signal),
                scheduler.running_count());
+  if (dashboard) dashboard->stop();
   api.stop();
   scheduler.shutdown();
   if (workers) workers->join();

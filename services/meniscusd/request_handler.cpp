@@ -40,6 +40,7 @@ RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writ
       models_(config.db_path, writer) {}
 
 v1::Reply RequestHandler::handle(const v1::Request& request, std::string_view peer) {
+  std::lock_guard lock(serial_);
   v1::Reply reply;
   reply.set_request_id(request.request_id());
   try {

@@ -1,6 +1,7 @@
 #pragma once
 // What each request does: validation, limits, storage, scheduling. Socket-free, so that the rules
 // read in one place; api_server.cpp moves the frames.
+#include <mutex>
 #include <string>
 #include <string_view>
 
@@ -24,7 +25,9 @@ class RequestHandler {
                  RunIngest* runs = nullptr);
 
   // Never throws: every failure becomes an Error reply. `peer` names the client when the request
-  // does not (its network address).
+  // does not (its network address). Thread-safe: one request at a time (the api thread and the
+  // dashboard's HTTP threads share the handler); re-entrant, as the comparator submits from
+  // inside a request.
   v1::Reply handle(const v1::Request& request, std::string_view peer);
 
   // The twin's queries (ListComparisons, ListSteadyStates); not owned. Set before the api starts.
@@ -57,6 +60,7 @@ class RequestHandler {
   CampaignRequests* campaigns_ = nullptr;
   storage::Database reader_;
   AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
+  std::recursive_mutex serial_;
 };
 
 }  // namespace meniscus::daemon

@@ -47,6 +47,9 @@ std::optional<v1::RunSeriesPoint> derive(const rheology::AnnularCell& cell,
     point.set_mu_eff(d.mu_eff);
     point.set_inertial_number(d.inertial_number);
     if (d.reduced_pressure) point.set_reduced_pressure(*d.reduced_pressure);
+    point.set_torque_nm(raw.torque_nm());
+    point.set_normal_force_n(raw.normal_force_n());
+    point.set_gap_m(raw.gap_m());
     return point;
   } catch (const InputError&) {
     return std::nullopt;  // kept as a raw sample; it has no rheology (a zero gap, say)

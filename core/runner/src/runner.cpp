@@ -286,9 +286,11 @@ class Run {
     if (!state_.series.empty()) {
       p.mu_eff = state_.series.back().mu_eff;
       p.solid_fraction = state_.series.back().solid_fraction;
+      p.normal_stress_pa = state_.series.back().normal_stress_pa;
     } else {
       p.mu_eff = m.mu_eff;
       p.solid_fraction = m.solid_fraction;
+      p.normal_stress_pa = m.stress_pa(1, 1);
     }
     options_.on_progress(p);
   }

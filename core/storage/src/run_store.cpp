@@ -436,9 +436,11 @@ std::vector<v1::RunSeriesPoint> RunStore::series(std::uint64_t run_id, std::uint
                                    : (total_points + max_points - 1) / max_points;
   // The columns of RunSeriesPoint's fields, in its order (read_fields).
   Statement row = db_.prepare(
-      "SELECT seq, block_index, time_s, shear_stress_pa, normal_stress_pa, shear_rate_per_s, "
-      "strain, solid_fraction, mu_eff, inertial_number, reduced_pressure FROM derived_samples "
-      "WHERE run_id = ? ORDER BY seq");
+      "SELECT d.seq, d.block_index, d.time_s, d.shear_stress_pa, d.normal_stress_pa, "
+      "d.shear_rate_per_s, d.strain, d.solid_fraction, d.mu_eff, d.inertial_number, "
+      "d.reduced_pressure, r.torque_nm, r.normal_force_n, r.gap_m FROM derived_samples d "
+      "JOIN raw_samples r ON r.run_id = d.run_id AND r.seq = d.seq "
+      "WHERE d.run_id = ? ORDER BY d.seq");
   row.bind_all(run_id);
   std::vector<v1::RunSeriesPoint> points;
   for (std::uint64_t i = 0; row.step(); ++i) {

@@ -171,6 +171,8 @@ void add_rheology_figures(std::span<const SteadyPoint> experiments,
       const std::string label = group_label(group.front());
       if (!exp.empty())
         figure.series.push_back(points_series("experiment " + label, exp, friction));
+      if (!sim.empty() && options.simulation_points)
+        figure.series.push_back(points_series("simulation " + label + " points", sim, friction));
       if (!sim.empty())
         figure.series.push_back(
             simulation_line("simulation " + label, sim, friction, options.line_points));

@@ -36,6 +36,7 @@ struct Progress {
   double eta_s = 0;  // estimated wall time left, seconds
   double mu_eff = 0;
   double solid_fraction = 0;
+  double normal_stress_pa = 0;  // sigma_yy
 };
 
 // What a caller asks a running simulation to do; polled at least every ~0.1 s of wall time.

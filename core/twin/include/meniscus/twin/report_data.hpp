@@ -42,6 +42,9 @@ struct ReportOptions {
   double reduced_pressure_rel = 0.10;  // P* values this close form one group
   double liquid_content_rel = 0.10;
   int line_points = 40;
+  // The simulations' own points (with error bars) beside their line, as "simulation <group>
+  // points" (the dashboard shows both; the report the line alone).
+  bool simulation_points = false;
 };
 
 // Inverse-variance weighted mean of one quantity's values (mu_0 or phi_0 of a group); the plain
