@@ -27,12 +27,14 @@ foreach(file ${page_files})
 endforeach()
 list(APPEND assets "/uPlot.iife.min.js=${modules}/uplot/dist/uPlot.iife.min.js"
                    "/uPlot.min.css=${modules}/uplot/dist/uPlot.min.css")
+list(JOIN assets "|" assets)  # a ';' would split the command line
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/dashboard_assets.cpp)
 add_custom_command(OUTPUT ${generated}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} "-DASSETS=${assets}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   DEPENDS embed_assets.cmake ${page_files} ${CMAKE_CURRENT_BINARY_DIR}/npm-ci.stamp
-  COMMENT "Embedding the dashboard's files")
+  COMMENT "Embedding the dashboard's files"
+  VERBATIM)
 
 meniscus_add_library(meniscus_dashboard_assets STATIC ALIAS meniscus::dashboard_assets
   INCLUDE include

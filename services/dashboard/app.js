@@ -167,6 +167,11 @@ class ScatterPlot {
         data.push([[xs[k], xs[k]], [ys[k] - Number(err), ys[k] + Number(err)]]);
       });
     }
+    if (series.length === 0) {  // uPlot's mode 2 needs a series: an empty one
+      options.push({ label: '', stroke: 'transparent', points: { show: false } });
+      data.push([[], []]);
+      this.parts.legend.append(el('span', {}, 'no points yet'));
+    }
     this.plot = new uPlot({
       mode: 2,
       width: plotWidth(this.parts.panel),

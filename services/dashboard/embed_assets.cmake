@@ -1,5 +1,6 @@
-# cmake -DOUTPUT=file.cpp -DASSETS="url=path;url=path" -P embed_assets.cmake
+# cmake -DOUTPUT=file.cpp -DASSETS="url=path|url=path" -P embed_assets.cmake
 # Writes the definition of meniscus::dashboard::assets() holding each file's bytes.
+string(REPLACE "|" ";" ASSETS "${ASSETS}")
 set(arrays "")
 set(entries "")
 set(index 0)

@@ -66,10 +66,16 @@ async function screenshot(name) {
   await page.screenshot({ path: path.join(shots, `${name}.png`), fullPage: true });
 }
 
+// Opens a view and waits until it has loaded.
 async function show(hash) {
-  await page.evaluate((h) => { location.hash = h; }, hash);
-  await page.waitForFunction(() => window.meniscus && window.meniscus.loaded);
-  await page.evaluate(() => window.meniscus.loaded);
+  await page.evaluate(async (h) => {
+    if (location.hash !== h) {
+      const changed = new Promise((resolve) => window.addEventListener('hashchange', resolve, { once: true }));
+      location.hash = h;
+      await changed;
+    }
+    await window.meniscus.loaded;
+  }, hash);
 }
 
 before(async () => {
