@@ -40,7 +40,7 @@ TEST(EventLog, IdsAreThisBootsOnly) {
 TEST(EventLog, JsonHoldsIdTopicAndEvent) {
   EventLog log;
   log.append("job/7/progress", progress_of(7));
-  const std::string& json = log.after(0).events.at(0).json;
+  const std::string json = log.after(0).events.at(0).json;
   EXPECT_EQ(
       json.rfind("{\"id\":\"" + log.id_of(1) + "\",\"topic\":\"job/7/progress\",\"event\":{", 0),
       0u)
