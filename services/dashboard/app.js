@@ -88,15 +88,25 @@ function plotWidth(panel) {
   return Math.max(200, panel.clientWidth - 18);
 }
 
+// Axis ranges with a margin, so that no point sits on the frame; a single value gets +-5 %.
 const padded = (logScale) => (u, min, max) => {
   if (!Number.isFinite(min) || !Number.isFinite(max)) return logScale ? [1e-4, 1] : [0, 1];
   if (logScale) return [min / 1.6, max * 1.6];
-  const span = max - min || Math.abs(max) * 0.1 || 1;
+  const span = Math.max(max - min, 0.1 * Math.abs(max), 1e-12);
   return [min - 0.08 * span, max + 0.08 * span];
 };
+// Tick labels of a linear axis with as many decimals as the tick spacing needs (uPlot's default
+// stops at three, so that 0.2055 and 0.2060 both read 0.206).
+const linearTicks = (u, splits, axis, space, incr) => {
+  const decimals = Math.min(12, Math.max(0, -Math.floor(Math.log10(incr) + 1e-9)));
+  return splits.map((v) => (v == null ? '' : v.toFixed(decimals)));
+};
+// Tick labels of a logarithmic axis: 1e-4 rather than uPlot's rounded 0.
+const logTicks = (u, splits) => splits.map((v) => (v == null ? '' : v >= 1e-3 && v < 1e4 ? String(+v.toPrecision(3)) : v.toExponential(0)));
 
-function legendEntry(legend, label, colour, line) {
-  legend.append(el('span', {}, el('i', { class: line ? 'line' : '', style: `background:${colour}` }), label));
+function legendEntry(legend, label, colour, line, hollow = false) {
+  const style = hollow ? `border:2px solid ${colour};background:#fff` : `background:${colour}`;
+  legend.append(el('span', {}, el('i', { class: line ? 'line' : '', style }), label));
 }
 
 // Quantities against one x (time or strain): `series` [{label, colour, width, dash}].
@@ -111,7 +121,7 @@ class LinePlot {
       legend: { show: false },
       cursor: sync ? { sync: { key: sync } } : {},
       scales: { x: { time: false }, y: { range: padded(false) } },
-      axes: [{ label: xLabel }, { label: yLabel, size: 60 }],
+      axes: [{ label: xLabel, values: linearTicks }, { label: yLabel, size: 60, values: linearTicks }],
       series: [{}, ...series.map((s) => ({
         label: s.label, stroke: s.colour, width: s.width || 1.5, dash: s.dash, spanGaps: false,
         points: { show: false },
@@ -149,7 +159,8 @@ class ScatterPlot {
     for (const s of series) {
       const xs = s.x.map(Number);
       const ys = s.y.map(Number);
-      legendEntry(this.parts.legend, s.label, s.colour, s.line);
+      const simulated = s.label.startsWith('simulation ');  // hollow points: told from the lab's
+      legendEntry(this.parts.legend, s.label, s.colour, s.line, simulated && !s.line);
       if (s.line) {
         options.push({ label: s.label, stroke: s.colour, width: 2, points: { show: false } });
         data.push([xs, ys]);
@@ -157,8 +168,8 @@ class ScatterPlot {
       }
       options.push({
         label: s.label, stroke: s.colour, paths: () => null,
-        points: { show: true, size: 8, fill: s.colour, stroke: s.colour,
-                  filter: (u, i) => u.data[i][0].map((_, k) => k) },
+        points: { show: true, size: simulated ? 10 : 8, width: 2, fill: simulated ? '#fff' : s.colour,
+                  stroke: s.colour, filter: (u, i) => u.data[i][0].map((_, k) => k) },
       });
       data.push([xs, ys]);
       (s.y_err || []).forEach((err, k) => {  // one vertical segment per error bar
@@ -179,7 +190,8 @@ class ScatterPlot {
       legend: { show: false },
       scales: { x: { time: false, distr: this.logX ? 3 : 1, range: padded(this.logX) },
                 y: { range: padded(false) } },
-      axes: [{ label: this.xLabel }, { label: this.yLabel, size: 60 }],
+      axes: [{ label: this.xLabel, values: this.logX ? logTicks : linearTicks },
+             { label: this.yLabel, size: 60, values: linearTicks }],
       series: options,
     }, data, this.parts.chart);
     if (!this.observer) {
@@ -396,17 +408,17 @@ const run = {
   build() {
     const plots = document.getElementById('run-plots');
     plots.replaceChildren();
-    const channel = (title, yLabel, colour) => new LinePlot(plots, {
+    const channel = (title, yLabel, colour, withMean) => new LinePlot(plots, {
       title, yLabel, xLabel: 'time t [s]', sync: 'run',
-      series: [{ label: title, colour }, { label: 'steady block', colour: steadyColour, width: 3.5 },
-               { label: 'steady mean', colour: '#57606a', width: 1.5, dash: [6, 4] }],
+      series: [{ label: title, colour }, { label: 'steady block', colour: steadyColour, width: 2.5 },
+               ...(withMean ? [{ label: 'steady-state mean', colour: '#1d2430', width: 2, dash: [8, 5] }] : [])],
     });
     this.plots = {
-      torque: channel('Torque', 'T [mN·m]', palette[0]),
-      gap: channel('Gap', 'h [mm]', palette[5]),
-      normal: channel('Normal force', 'F_n [N]', palette[3]),
-      mu: channel('Effective friction', 'μ_eff [–]', palette[2]),
-      phi: channel('Solid fraction', 'φ [–]', palette[6]),
+      torque: channel('Torque', 'T [mN·m]', palette[0], false),
+      gap: channel('Gap', 'h [mm]', palette[5], true),
+      normal: channel('Normal force', 'F_n [N]', palette[3], false),
+      mu: channel('Effective friction', 'μ_eff [–]', palette[2], true),
+      phi: channel('Solid fraction', 'φ [–]', palette[6], true),
     };
   },
 
@@ -446,7 +458,7 @@ const run = {
     const mask = this.steadyMask();
     const channels = {
       torque: [(p) => 1e3 * num(p.torque_nm), null],
-      gap: [(p) => 1e3 * num(p.gap_m), null],
+      gap: [(p) => 1e3 * num(p.gap_m), (s) => 1e3 * num(s.gap_m)],
       normal: [(p) => num(p.normal_force_n), null],
       mu: [(p) => num(p.mu_eff), (s) => num(s.mu_eff)],
       phi: [(p) => num(p.solid_fraction), (s) => num(s.solid_fraction)],
@@ -454,8 +466,8 @@ const run = {
     for (const [name, [value, mean]] of Object.entries(channels)) {
       const y = this.points.map(value).map((v) => (Number.isFinite(v) ? v : null));
       const inSteady = y.map((v, k) => (mask[k] ? v : null));
-      const means = mask.map((s) => (s && mean ? mean(s) : null));
-      this.plots[name].setData(t, [y, inSteady, means]);
+      const means = mean ? [mask.map((s) => (s ? mean(s) : null))] : [];
+      this.plots[name].setData(t, [y, inSteady, ...means]);
     }
   },
 
@@ -556,7 +568,7 @@ const twin = {
     document.querySelector('#comparisons-table tbody').replaceChildren(...list.map((c) => {
       const pStar = c.reduced_pressure === undefined || c.reduced_pressure === null ? 'dry' : fmt(c.reduced_pressure, 3);
       return el('tr', { 'data-comparison-id': String(c.comparison_id) },
-        el('td', {}, c.block), cell(c.inertial_number, 3), el('td', { class: 'num wide' }, pStar),
+        el('td', { title: c.block }, c.block.split(' / ').pop()), cell(c.inertial_number, 3), el('td', { class: 'num wide' }, pStar),
         withError(c.experiment.mu_eff, c.experiment.mu_eff_err), withError(c.simulation.mu_eff, c.simulation.mu_eff_err),
         el('td', { class: 'num z-mu', 'data-value': String(c.z_mu_eff) }, fmt(c.z_mu_eff, 3)),
         el('td', { class: 'num wide', 'data-value': String(c.experiment.solid_fraction) }, fmt(c.experiment.solid_fraction)),
