@@ -466,7 +466,8 @@ const run = {
     for (const [name, [value, mean]] of Object.entries(channels)) {
       const y = this.points.map(value).map((v) => (Number.isFinite(v) ? v : null));
       const inSteady = y.map((v, k) => (mask[k] ? v : null));
-      const means = mean ? [mask.map((s) => (s ? mean(s) : null))] : [];
+      // Each block's mean on its own: a gap where the next window starts.
+      const means = mean ? [mask.map((s, k) => (s && (k === 0 || mask[k - 1] === s) ? mean(s) : null))] : [];
       this.plots[name].setData(t, [y, inSteady, ...means]);
     }
   },

@@ -1,6 +1,5 @@
 #include "api_routes.hpp"
 
-#include <array>
 #include <memory>
 
 #include "../refusal.hpp"
@@ -12,21 +11,6 @@ namespace {
 
 // The daemon's largest list (request_handler.cpp): an offset beyond it would page nothing.
 constexpr std::uint64_t kMaxListed = 10000;
-
-constexpr std::array kRoutes = {
-    ApiRoute{R"(/api/status)", "ping", "", ""},
-    ApiRoute{R"(/api/jobs)", "list_jobs", "", "jobs"},
-    ApiRoute{R"(/api/jobs/(\d+))", "get_job", "job_id", ""},
-    ApiRoute{R"(/api/jobs/(\d+)/result)", "get_result", "job_id", ""},
-    ApiRoute{R"(/api/runs)", "list_runs", "", "runs"},
-    ApiRoute{R"(/api/runs/(\d+)/series)", "get_run_series", "run_id", ""},
-    ApiRoute{R"(/api/runs/(\d+)/steady)", "get_run_steady", "run_id", ""},
-    ApiRoute{R"(/api/steady_states)", "list_steady_states", "", "steady_states"},
-    ApiRoute{R"(/api/comparisons)", "list_comparisons", "", "comparisons"},
-    ApiRoute{R"(/api/accuracy_models)", "list_accuracy_models", "", "models"},
-    ApiRoute{R"(/api/campaigns)", "list_campaigns", "", "campaigns"},
-    ApiRoute{R"(/api/campaigns/(\d+))", "get_campaign", "campaign_id", ""},
-};
 
 using google::protobuf::FieldDescriptor;
 using google::protobuf::Message;
@@ -70,8 +54,28 @@ void drop_front(Message& reply_body, const FieldDescriptor& list, std::uint64_t 
 
 }  // namespace
 
-std::span<const ApiRoute> api_routes() {
-  return kRoutes;
+const std::vector<ApiRoute>& api_routes() {
+  static const std::vector<ApiRoute> routes = [] {
+    std::vector<ApiRoute> made = {
+        {R"(/api/status)", "ping", "", ""},
+        {R"(/api/jobs/(\d+))", "get_job", "job_id", ""},
+        {R"(/api/jobs/(\d+)/result)", "get_result", "job_id", ""},
+        {R"(/api/runs/(\d+)/series)", "get_run_series", "run_id", ""},
+        {R"(/api/runs/(\d+)/steady)", "get_run_steady", "run_id", ""},
+        {R"(/api/campaigns/(\d+))", "get_campaign", "campaign_id", ""},
+    };
+    // The lists: /api/<name> asks List<Name> ("list_<name>") and pages the reply's `list`.
+    const std::pair<std::string, std::string> lists[] = {{"jobs", "jobs"},
+                                                         {"runs", "runs"},
+                                                         {"steady_states", "steady_states"},
+                                                         {"comparisons", "comparisons"},
+                                                         {"accuracy_models", "models"},
+                                                         {"campaigns", "campaigns"}};
+    for (const auto& [name, list] : lists)
+      made.push_back({"/api/" + name, "list_" + name, "", list});
+    return made;
+  }();
+  return routes;
 }
 
 int http_status(v1::Error::Code code) {
@@ -101,8 +105,7 @@ ApiAnswer answer_api(const ApiRoute& route, std::string_view path_number, const 
   try {
     v1::Request request;
     request.set_client("dashboard");
-    const FieldDescriptor* body_field =
-        v1::Request::descriptor()->FindFieldByName(std::string(route.body));
+    const FieldDescriptor* body_field = v1::Request::descriptor()->FindFieldByName(route.body);
     Message& body = *request.GetReflection()->MutableMessage(&request, body_field);
     if (!route.path_field.empty()) {
       const std::string path_field(route.path_field);
@@ -125,8 +128,7 @@ ApiAnswer answer_api(const ApiRoute& route, std::string_view path_number, const 
 
     ApiAnswer answer;
     if (!route.paged_field.empty()) {
-      const FieldDescriptor* list =
-          reply_body->GetDescriptor()->FindFieldByName(std::string(route.paged_field));
+      const FieldDescriptor* list = reply_body->GetDescriptor()->FindFieldByName(route.paged_field);
       drop_front(*reply_body, *list, page.offset);
       const auto shown =
           static_cast<std::uint64_t>(reply_body->GetReflection()->FieldSize(*reply_body, list));

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "meniscus/v1/bus.pb.h"
 #include "query_fields.hpp"
@@ -19,13 +19,13 @@ namespace meniscus::daemon {
 using RequestCall = std::function<v1::Reply(const v1::Request&)>;
 
 struct ApiRoute {
-  std::string_view pattern;      // httplib's regular expression, e.g. R"(/api/jobs/(\d+))"
-  std::string_view body;         // the Request's field the route fills, e.g. "get_job"
-  std::string_view path_field;   // the body's field the path's number gives ("job_id"), or empty
-  std::string_view paged_field;  // the reply's list that `offset` pages ("jobs"), or empty
+  std::string pattern;      // httplib's regular expression, e.g. R"(/api/jobs/(\d+))"
+  std::string body;         // the Request's field the route fills, e.g. "get_job"
+  std::string path_field;   // the body's field the path's number gives ("job_id"), or empty
+  std::string paged_field;  // the reply's list that `offset` pages ("jobs"), or empty
 };
 
-std::span<const ApiRoute> api_routes();
+const std::vector<ApiRoute>& api_routes();
 
 struct ApiAnswer {
   int status = 200;

@@ -108,8 +108,8 @@ void DashboardServer::add_routes() {
     });
   }
   for (const ApiRoute& route : api_routes()) {
-    server_->Get(std::string(route.pattern), [this, &route](const httplib::Request& request,
-                                                            httplib::Response& response) {
+    server_->Get(route.pattern, [this, &route](const httplib::Request& request,
+                                               httplib::Response& response) {
       const std::string number = request.matches.size() > 1 ? request.matches[1].str() : "";
       send(response, answer_api(route, number, request.params, call_));
     });

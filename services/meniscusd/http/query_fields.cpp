@@ -1,5 +1,8 @@
 #include "query_fields.hpp"
 
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -57,68 +60,60 @@ std::string enum_choices(const google::protobuf::EnumDescriptor& type) {
   return text;
 }
 
+// Protobuf's text format reads numbers and booleans, whole and in range; what it says is left
+// for the Refusal to say instead.
+class QuietErrors : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
+};
+
+const char* expected_value(const FieldDescriptor& field) {
+  switch (field.cpp_type()) {
+    case FieldDescriptor::CPPTYPE_BOOL:
+      return "true or false";
+    case FieldDescriptor::CPPTYPE_INT32:
+    case FieldDescriptor::CPPTYPE_INT64:
+      return "an integer";
+    case FieldDescriptor::CPPTYPE_UINT32:
+    case FieldDescriptor::CPPTYPE_UINT64:
+      return "a whole number";
+    default:
+      return "a number";
+  }
+}
+
 void set_one(google::protobuf::Message& message, const FieldDescriptor& field,
              std::string_view text) {
   const auto& reflection = *message.GetReflection();
   const std::string& name = field.name();
   const bool repeated = field.is_repeated();
-  switch (field.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_STRING:
-      repeated ? reflection.AddString(&message, &field, std::string(text))
-               : reflection.SetString(&message, &field, std::string(text));
-      return;
-    case FieldDescriptor::CPPTYPE_BOOL: {
-      bool value = false;
-      if (text == "true" || text == "1") {
-        value = true;
-      } else if (text != "false" && text != "0") {
-        refuse(name, "expected true or false, got '" + std::string(text) + "'");
-      }
-      repeated ? reflection.AddBool(&message, &field, value)
-               : reflection.SetBool(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_INT32: {
-      const auto value = parse_number<std::int32_t>(name, text, "an integer");
-      repeated ? reflection.AddInt32(&message, &field, value)
-               : reflection.SetInt32(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_INT64: {
-      const auto value = parse_number<std::int64_t>(name, text, "an integer");
-      repeated ? reflection.AddInt64(&message, &field, value)
-               : reflection.SetInt64(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_UINT32: {
-      const auto value = parse_number<std::uint32_t>(name, text, "a whole number");
-      repeated ? reflection.AddUInt32(&message, &field, value)
-               : reflection.SetUInt32(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_UINT64: {
-      const auto value = parse_unsigned(name, text);
-      repeated ? reflection.AddUInt64(&message, &field, value)
-               : reflection.SetUInt64(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_DOUBLE: {
-      const double value = parse_finite(name, text);
-      repeated ? reflection.AddDouble(&message, &field, value)
-               : reflection.SetDouble(&message, &field, value);
-      return;
-    }
-    case FieldDescriptor::CPPTYPE_ENUM: {
-      const auto* value = find_enum_value(*field.enum_type(), text);
-      if (value == nullptr || value->number() == 0)
-        refuse(name, "expected one of " + enum_choices(*field.enum_type()) + ", got '" +
-                         std::string(text) + "'");
-      repeated ? reflection.AddEnum(&message, &field, value)
-               : reflection.SetEnum(&message, &field, value);
-      return;
-    }
-    default:
-      refuse(name, "not a query parameter");
+  if (field.cpp_type() == FieldDescriptor::CPPTYPE_STRING) {
+    repeated ? reflection.AddString(&message, &field, std::string(text))
+             : reflection.SetString(&message, &field, std::string(text));
+    return;
+  }
+  if (field.cpp_type() == FieldDescriptor::CPPTYPE_ENUM) {
+    const auto* value = find_enum_value(*field.enum_type(), text);
+    if (value == nullptr || value->number() == 0)
+      refuse(name, "expected one of " + enum_choices(*field.enum_type()) + ", got '" +
+                       std::string(text) + "'");
+    repeated ? reflection.AddEnum(&message, &field, value)
+             : reflection.SetEnum(&message, &field, value);
+    return;
+  }
+  if (field.cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) refuse(name, "not a query parameter");
+  google::protobuf::TextFormat::Parser parser;
+  QuietErrors errors;
+  parser.RecordErrorsTo(&errors);
+  if (text.empty() || !parser.ParseFieldValueFromString(std::string(text), &field, &message))
+    refuse(name,
+           std::string("expected ") + expected_value(field) + ", got '" + std::string(text) + "'");
+  if (field.cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE) {
+    const double value = repeated ? reflection.GetRepeatedDouble(
+                                        message, &field, reflection.FieldSize(message, &field) - 1)
+                                  : reflection.GetDouble(message, &field);
+    if (!std::isfinite(value))
+      refuse(name, "expected a finite number, got '" + std::string(text) + "'");
   }
 }
 
