@@ -112,4 +112,4 @@ echo "== report =="
 stop_daemon
 trap - EXIT
 echo "== done: open $out/report/index.html (figures as PNG and SVG, the CSV behind each); database $out/meniscus.db =="
-echo "== the dashboard (jobs, the run, the twin) on this database: bash deploy/demo.sh --serve, then open $dashboard (Ctrl-C stops it) =="
+echo "== the dashboard (jobs, the run, the twin) on this database: bash deploy/demo.sh --serve, then open the address it prints ($dashboard when that port is free); Ctrl-C stops it =="
