@@ -137,6 +137,7 @@ test('a job submitted while the page is open appears, and its progress bar advan
   const inspection = path.join(dir, 'inspection.json');
   fs.writeFileSync(inspection, await cli('inspect', log, '--cell', cell, '--sample', sample, '--json'));
   const scene = JSON.parse(await cli('scene', 'auto', '--state', inspection, '--block', '7', '--sample', sample));
+  scene.run.strain = 15;  // some 15 s of shear: the live steps below watch it run
   const sceneFile = path.join(dir, 'wet.json');
   fs.writeFileSync(sceneFile, JSON.stringify(scene));
   await page.evaluate(() => { window.loadedOnce = true; });  // gone if the page reloads
