@@ -1,5 +1,7 @@
-// Load on meniscusd's bus: CLIENTS concurrent clients, each with its own connection, sending a
-// mix of queries, quotes and submit+cancel pairs at RATE requests per second each, for SECONDS.
+// Load on meniscusd's bus: CLIENTS concurrent clients, each with its own connection, for SECONDS:
+// nine in ten query (jobs, one job, runs, ping: what dashboards and scripts poll) at RATE
+// requests per second each; one in ten submits a job and cancels it, once every 25 periods (a
+// submit is priced and admitted, tens of ms of the api thread, and labs submit by the minute).
 // Every request is timed; one that gets no reply (after the client's own resends) is counted as
 // lost. Prints one JSON object: counts per kind, lost, error codes, and p50/p99/max latency.
 // Usage: bus_load --api EP --reader-key K --submitter-key K --server-key PUB
@@ -72,7 +74,7 @@ void run_client(const Options& options, int index, Tally& tally, const v1::Scene
                                                options.server_key);
   bus::Client client(client_options);
   std::mt19937 random(static_cast<unsigned>(index));
-  const auto period = std::chrono::duration<double>(1.0 / options.rate);
+  const auto period = std::chrono::duration<double>((submits ? 25.0 : 1.0) / options.rate);
   const auto end = Clock::now() + std::chrono::duration<double>(options.seconds);
   auto next = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                  period * std::uniform_real_distribution<>(0, 1)(random));
@@ -89,18 +91,18 @@ void run_client(const Options& options, int index, Tally& tally, const v1::Scene
     } else if (submits) {
       kind = "submit";
       *request.mutable_submit_job()->mutable_scene() = scene;
-    } else if (pick < 5) {
+    } else if (pick < 4) {
       kind = "list_jobs";
       request.mutable_list_jobs()->set_limit(20);
-    } else if (pick < 7) {
+    } else if (pick < 6) {
+      kind = "get_job";
+      request.mutable_get_job()->set_job_id(1);
+    } else if (pick < 8) {
       kind = "list_runs";
       request.mutable_list_runs();
-    } else if (pick < 9) {
+    } else {
       kind = "ping";
       request.mutable_ping();
-    } else {
-      kind = "quote";
-      *request.mutable_quote_scene()->mutable_scene() = scene;
     }
     const auto start = Clock::now();
     try {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # meniscusd under load with CURVE on, loopback only: 100 clients (bench/bus_load.cpp) mixing
-# queries, quotes and submit+cancel pairs, while `meniscus acquire` streams a synthetic rSpace
+# queries and submit+cancel pairs, while `meniscus acquire` streams a synthetic rSpace
 # export at full rate. Each round measures the ingest alone, then under the load, on the same
 # daemon, so that the two runs are taken close together; one worker is kept busy by a long job
 # in both, as on a lab server. Prints the ingest rates, their ratio, and the load's counts and
@@ -73,7 +73,9 @@ for ((r = 1; r <= rounds; r++)); do
   loaded=$(acquire)
   wait "$load_pid" || echo "round $r: the load lost requests" >&2
   ratio=$(printf %.2f "$(echo "$loaded / $alone" | bc -l)")
-  summary=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); l=d["latency_ms"]; print(f"{d[\"requests\"]}, {d[\"lost\"]}, {l[\"p50\"]:.1f}, {l[\"p99\"]:.1f}")' "$work/load.json")
+  summary=$(python3 -c 'import json, sys
+d = json.load(open(sys.argv[1])); l = d["latency_ms"]
+print("%d, %d, %.1f, %.1f" % (d["requests"], d["lost"], l["p50"], l["p99"]))' "$work/load.json")
   echo "| $r | $alone | $loaded | $ratio | $summary |"
   cp "$work/load.json" "${BUS_LOAD_JSON_DIR:-$work}/load-round-$r.json" 2>/dev/null || true
 done

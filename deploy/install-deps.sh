@@ -19,6 +19,9 @@ packages=(
   # clients/python: the Python client, its tests, its example's plot and its venv install check
   python3 python3-venv python3-pip python3-setuptools python3-wheel python3-zmq python3-protobuf
   python3-pandas python3-pytest python3-matplotlib
+  libcpp-httplib-dev # meniscusd --http: the dashboard's server
+  nodejs             # npm ci of the dashboard's uPlot and of playwright-core (the build)
+  chromium           # the dashboard's browser tests (headless, driven by playwright-core)
 )
 
 missing=()
@@ -27,6 +30,9 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# npm comes with nodejs from some sources and as a package of its own from Debian.
+if ! command -v npm >/dev/null 2>&1; then missing+=(npm); fi
 
 if ((${#missing[@]} == 0)); then
   exit 0

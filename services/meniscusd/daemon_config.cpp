@@ -27,6 +27,9 @@ void add_daemon_options(CLI::App& app, DaemonConfig& config) {
                  "the server's key pair (a NAME.key of `meniscus keys new`): authenticate every "
                  "client by CURVE against the keys `meniscus keys allow` stored in the database; "
                  "needed to bind an address other than loopback");
+  app.add_option("--http", config.http,
+                 "serve the dashboard (page /, JSON /api/, events /events) on HOST:PORT, e.g. "
+                 "127.0.0.1:8080; loopback only: it has no authentication yet");
   // A number with its default shown and the range it must lie in.
   const auto ranged = [&](const char* name, auto& value, const char* help, auto low, auto high) {
     app.add_option(name, value, help)->capture_default_str()->check(CLI::Range(low, high));

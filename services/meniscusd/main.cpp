@@ -14,6 +14,8 @@
 #include "daemon_config.hpp"
 #include "database_lock.hpp"
 #include "event_publisher.hpp"
+#include "http/dashboard_server.hpp"
+#include "meniscus/bus/framing.hpp"
 #include "job_finisher.hpp"
 #include "machine_calibration.hpp"
 #include "meniscus/storage/job_store.hpp"
@@ -64,6 +66,11 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   std::optional<bus::CurveKeyPair> curve;
   if (!config.curve_secret.empty()) curve = daemon::read_server_key(config.curve_secret);
   const daemon::DatabaseLock lock(config.db_path, config.api_endpoint);
+  std::optional<daemon::HttpAddress> http;
+  if (!config.http.empty()) {
+    http = daemon::parse_http_address(config.http);
+    daemon::require_loopback(*http);
+  }
   storage::Writer writer(config.db_path);  // opens and migrates
   zmq::context_t context(1);
   std::optional<daemon::ZapHandler> zap;
@@ -72,7 +79,13 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
     zap->start();
   }
   daemon::Scheduler scheduler;
+  daemon::EventLog event_log;  // what the dashboard's streams resume from
   daemon::EventPublisher events(context, config.events_endpoint, curve);
+  if (http) {
+    events.set_tap([&event_log](const std::string& topic, const v1::Event& event) {
+      event_log.append(topic, event);
+    });
+  }
   daemon::RunIngest runs(config.db_path, writer, &events);
   const bool on_slurm = config.executor == "slurm";
   daemon::MachineCalibration calibration(
@@ -93,6 +106,20 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   comparator.backfill_simulation_steady_states();
   runs.add_observer(&comparator);
   daemon::ApiServer api(context, config.api_endpoint, handler, curve);
+  std::optional<daemon::DashboardServer> dashboard;
+  if (http) {
+    // The dashboard (loopback only) reads: its requests get what a reader key would.
+    const auto read_only = [&handler](const v1::Request& request) {
+      if (daemon::required_role(request.body_case()) != v1::ROLE_READER) {
+        v1::Reply refused;
+        *refused.mutable_error() =
+            bus::make_error(v1::Error::PERMISSION_DENIED, "the dashboard only reads", "role");
+        return refused;
+      }
+      return handler.handle(request, daemon::Peer{"dashboard", ""});
+    };
+    dashboard.emplace(*http, read_only, event_log, config.db_path);
+  }
   requeue_unfinished_jobs(config.db_path, scheduler);
   daemon::JobFinisher finisher(writer, events);
   finisher.set_stopping([&scheduler] { return scheduler.stopping(); });
@@ -118,6 +145,10 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
     spdlog::info("CURVE on: server key {} ({}), {} client keys allowed", config.curve_secret,
                  curve->public_key, allowed_key_count(config.db_path));
   }
+  if (dashboard) {
+    dashboard->start();
+    spdlog::info("dashboard at {}", dashboard->url());
+  }
   if (slurm) {
     spdlog::info("meniscusd serving {} (events {}), jobs on Slurm (spool {}), database {}",
                  config.api_endpoint, config.events_endpoint, daemon::spool_folder(config),
@@ -130,6 +161,7 @@ int serve(const daemon::DaemonConfig& config, daemon::ShutdownSignal& shutdown) 
   const int signal = shutdown.wait();
   spdlog::info("{}: stopping; no new requests, {} running jobs checkpoint", strsignal(signal),
                scheduler.running_count());
+  if (dashboard) dashboard->stop();
   api.stop();
   scheduler.shutdown();
   if (workers) workers->join();

@@ -1,21 +1,29 @@
 #include "network_exposure.hpp"
 
+#include <arpa/inet.h>
+
 #include <stdexcept>
 #include <string>
 
 namespace meniscus::daemon {
+
+bool is_loopback_host(const std::string& host) {
+  if (host == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
+}
 
 bool is_local_endpoint(std::string_view endpoint) {
   if (endpoint.starts_with("ipc://") || endpoint.starts_with("inproc://")) return true;
   constexpr std::string_view kTcp = "tcp://";
   if (!endpoint.starts_with(kTcp)) return false;
   std::string_view host = endpoint.substr(kTcp.size());
-  if (host.starts_with("[")) {
-    const auto close = host.find(']');
-    return close != std::string_view::npos && host.substr(1, close - 1) == "::1";
-  }
   host = host.substr(0, host.rfind(':'));
-  return host == "localhost" || host.starts_with("127.");
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']')
+    host = host.substr(1, host.size() - 2);
+  return is_loopback_host(std::string(host));
 }
 
 void check_network_exposure(const DaemonConfig& config) {

@@ -43,6 +43,7 @@ RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writ
       keys_(config.db_path, writer) {}
 
 v1::Reply RequestHandler::handle(const v1::Request& request, const Peer& peer) {
+  std::lock_guard lock(serial_);
   v1::Reply reply;
   reply.set_request_id(request.request_id());
   try {

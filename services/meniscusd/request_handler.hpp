@@ -1,6 +1,7 @@
 #pragma once
 // What each request does: validation, limits, storage, scheduling. Socket-free, so that the rules
 // read in one place; api_server.cpp moves the frames.
+#include <mutex>
 #include <string>
 #include <string_view>
 
@@ -26,7 +27,9 @@ class RequestHandler {
                  RunIngest* runs = nullptr);
 
   // Never throws: every failure becomes an Error reply. `peer` says who asks (access_rules.hpp):
-  // its key with CURVE, else the request's client or the peer's address.
+  // its key with CURVE, else the request's client or the peer's address. Thread-safe: one
+  // request at a time (the api thread and the dashboard's HTTP threads share the handler);
+  // re-entrant, as the comparator submits from inside a request.
   v1::Reply handle(const v1::Request& request, const Peer& peer);
   // Whether this daemon authenticates with CURVE (Ping says so).
   void set_curve(bool on) { curve_ = on; }
@@ -64,6 +67,7 @@ class RequestHandler {
   AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
   KeyRequests keys_;
   bool curve_ = false;
+  std::recursive_mutex serial_;
 };
 
 }  // namespace meniscus::daemon
