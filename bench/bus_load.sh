@@ -18,14 +18,7 @@ daemon_pid=
 trap '[[ -n "$daemon_pid" ]] && kill "$daemon_pid" 2>/dev/null; rm -rf "$work"' EXIT
 meniscus="$build/clients/meniscus/meniscus"
 
-awk -v n="$points" 'BEGIN {
-  print "Action Name;Time (action)(s);Torque(mN m);Normal force(N);Gap(mm);Angular velocity(rad/s);Angular displacement(rad)";
-  per = int(n / 10); angle = 0;
-  for (i = 0; i < n; i++) {
-    step = int(i / per) + 1; t = (i % per) * 0.1; w = 0.05 * step; angle += w * 0.1;
-    printf "Step %d;%.2f;%.5f;%.4f;%.5f;%.4f;%.6f\n", step, t, 30 + 0.5 * sin(i), 2.96 + 0.01 * cos(i), 9.8 + 0.001 * sin(i / 7), w, angle;
-  }
-}' > "$work/log.csv"
+bash "$root/bench/synthetic_rspace_export.sh" "$points" "$work/log.csv"
 
 keys="$work/keys"
 for name in server admin rheometer reader submitter; do "$meniscus" keys new "$name" --out "$keys" > /dev/null; done

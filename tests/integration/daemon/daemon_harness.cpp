@@ -227,6 +227,28 @@ v1::Job wait_for_job(bus::Client& client, std::uint64_t job_id,
   return job;
 }
 
+std::vector<std::string> frequent_checkpoint_flags() {
+  return {"--checkpoint-interval", "0.2", "--progress-store-interval", "0.1"};
+}
+
+std::uint64_t kill_after_a_checkpoint(const std::filesystem::path& dir, const v1::Scene& scene,
+                                      const std::vector<std::string>& flags) {
+  Daemon daemon(dir, flags);
+  daemon.start();
+  bus::Client client(daemon.client_options());
+  v1::SubmitJob submit;
+  *submit.mutable_scene() = scene;
+  const std::uint64_t job_id = client.submit_job(submit).job().id();
+  const v1::Job job = wait_for_job(
+      client, job_id, [](const v1::Job& j) { return j.checkpoint_strain() > 0.2 || is_final(j); });
+  daemon.kill_hard();
+  if (is_final(job) || job.checkpoint_strain() >= scene.run().strain()) {
+    ADD_FAILURE() << "the job ended before it could be killed";
+    return 0;
+  }
+  return job_id;
+}
+
 std::optional<v1::CostCalibration> wait_for_calibration(
     const std::filesystem::path& db_path, const std::string& machine,
     const std::function<bool(const v1::CostCalibration&)>& ready, std::chrono::seconds timeout) {

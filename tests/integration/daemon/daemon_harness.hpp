@@ -111,6 +111,14 @@ runner::RunResult run_locally(const v1::Scene& scene);
 // The summary without the fields that measure the machine rather than the physics.
 v1::Summary without_timings(v1::Summary summary);
 
+// The flags of a daemon that checkpoints its running job every 0.2 s.
+std::vector<std::string> frequent_checkpoint_flags();
+// Starts a daemon on `dir` with `flags`, submits `scene` and kills the daemon (SIGKILL) once the
+// job has a checkpoint past strain 0.2. Returns the job's id; 0 (and a test failure) when the job
+// ended first or had no checkpoint before its end.
+std::uint64_t kill_after_a_checkpoint(const std::filesystem::path& dir, const v1::Scene& scene,
+                                      const std::vector<std::string>& flags);
+
 // Polls GetJob until `done(job)` or the timeout; returns the last job seen.
 v1::Job wait_for_job(bus::Client& client, std::uint64_t job_id,
                      const std::function<bool(const v1::Job&)>& done,

@@ -178,22 +178,9 @@ TEST(DaemonLimits, ACorruptDatabaseFileIsNamed) {
 TEST(DaemonLimits, ACorruptCheckpointIsNamedAndTheJobStartsAgainFromTheBeginning) {
   TempDir dir;
   const v1::Scene scene = tiny_scene(3.0);
-  const std::vector<std::string> flags = {"--checkpoint-interval", "0.2",
-                                          "--progress-store-interval", "0.1"};
-  std::uint64_t job_id = 0;
-  {
-    Daemon daemon(dir.path(), flags);
-    daemon.start();
-    bus::Client client(daemon.client_options());
-    v1::SubmitJob submit;
-    *submit.mutable_scene() = scene;
-    job_id = client.submit_job(submit).job().id();
-    const v1::Job job = wait_for_job(client, job_id, [](const v1::Job& j) {
-      return j.checkpoint_strain() > 0.2 || is_final(j);
-    });
-    ASSERT_FALSE(is_final(job)) << "the job ended before it could be killed";
-    daemon.kill_hard();
-  }
+  const std::vector<std::string> flags = frequent_checkpoint_flags();
+  const std::uint64_t job_id = kill_after_a_checkpoint(dir.path(), scene, flags);
+  ASSERT_NE(job_id, 0u);
   {  // 100 bytes in the middle of the stored checkpoint overwritten
     storage::Database db = storage::Database::open((dir.path() / "meniscus.db").string());
     auto read = db.prepare("SELECT checkpoint FROM jobs WHERE job_id = ?");

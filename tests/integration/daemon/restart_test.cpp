@@ -54,23 +54,9 @@ TEST(Restart, AJobKilledWithSigkillFinishesAfterRestartWithTheSameResult) {
   TempDir dir;
   // Long enough that an idle machine cannot finish it between two polls of its progress.
   const v1::Scene scene = tiny_scene(3.0);
-  const std::vector<std::string> flags = {"--checkpoint-interval", "0.2",
-                                          "--progress-store-interval", "0.1"};
-  std::uint64_t job_id = 0;
-  {
-    Daemon daemon(dir.path(), flags);
-    daemon.start();
-    bus::Client client(daemon.client_options());
-    v1::SubmitJob submit;
-    *submit.mutable_scene() = scene;
-    job_id = client.submit_job(submit).job().id();
-    const v1::Job job = wait_for_job(client, job_id, [](const v1::Job& j) {
-      return j.checkpoint_strain() > 0.2 || is_final(j);
-    });
-    ASSERT_FALSE(is_final(job)) << "the job ended before it could be killed";
-    ASSERT_LT(job.checkpoint_strain(), scene.run().strain());
-    daemon.kill_hard();
-  }
+  const std::vector<std::string> flags = frequent_checkpoint_flags();
+  const std::uint64_t job_id = kill_after_a_checkpoint(dir.path(), scene, flags);
+  ASSERT_NE(job_id, 0u);
   Daemon daemon(dir.path(), flags);
   daemon.start();
   bus::Client client(daemon.client_options());
