@@ -12,6 +12,7 @@ endif()
 option(MENISCUS_BUILD_TESTS "Build the test suites" ON)
 option(MENISCUS_BUILD_BENCH "Build the benchmarks" ON)
 option(MENISCUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MENISCUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; deploy/build-fuzz.sh)" OFF)
 
 set(MENISCUS_ENGINE_VERSION "${PROJECT_VERSION}")
 
@@ -23,10 +24,22 @@ if(MENISCUS_MARCH)
 endif()
 
 add_library(meniscus_warnings INTERFACE)
-target_compile_options(meniscus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+# -Wshadow=local is GCC's spelling; clang (the fuzz build) has no such option.
+target_compile_options(meniscus_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
 include(cmake/MeniscusTargets.cmake)
 if(MENISCUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MENISCUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MENISCUS_FUZZ needs clang's libFuzzer: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library is instrumented for coverage and checked by the sanitizers; only the fuzz
+  # targets link libFuzzer's main (meniscus_add_fuzz_target). Any undefined behaviour is a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -49,6 +62,11 @@ set(MENISCUS_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
 
 add_subdirectory(proto)
 add_subdirectory(core)
+if(MENISCUS_FUZZ AND TARGET meniscus_dem)
+  # The instrumentation keeps the engine's `omp simd` loops from vectorizing, which clang reports
+  # (-Wpass-failed); the fuzz build measures no speed.
+  target_compile_options(meniscus_dem PRIVATE -Wno-pass-failed)
+endif()
 add_subdirectory(services)
 add_subdirectory(clients)
 
@@ -56,6 +74,11 @@ if(MENISCUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(MENISCUS_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MENISCUS_BUILD_BENCH)

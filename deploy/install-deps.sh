@@ -16,6 +16,8 @@ packages=(
   nlohmann-json3-dev # strict JSON of scenes (protobuf's parser accepts trailing commas); ordered JSON output
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
+  # deploy/build-fuzz.sh: libFuzzer and the sanitizers' runtimes, clang's OpenMP, the symbolizer
+  clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )
 
 missing=()
