@@ -3,20 +3,37 @@ if(NOT TARGET meniscus::runner OR NOT TARGET meniscus::scene)
   return()  # the engine libraries are not in this tree yet
 endif()
 
-# Everything but main(), so that tests can link the pieces.
-meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
+# The request side, socket-free: what each request does (request_handler.hpp) and what that
+# calls, no api socket, workers or Slurm. A library of its own so that the request handler's fuzz
+# target (tests/fuzz) builds only this part of the daemon.
+meniscus_add_library(meniscusd_requests STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     daemon_config.cpp
     scheduler.cpp
     event_publisher.cpp
     request_handler.cpp
+    run_ingest.cpp
+    twin_queries.cpp
+    accuracy_models.cpp
+    refusal.cpp
+    job_admission.cpp
+    job_cancel.cpp
+    campaign_progress.cpp
+    campaign_requests.cpp
+    machine_calibration.cpp
+    job_pricing.cpp
+  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
+         meniscus::experiment meniscus::campaign meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
+         meniscus::twin_store)
+target_compile_definitions(meniscusd_requests PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
+
+# Everything but main(), so that tests can link the pieces.
+meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
     api_server.cpp
     worker_pool.cpp
     shutdown_signal.cpp
-    run_ingest.cpp
     twin_comparator.cpp
-    twin_queries.cpp
-    accuracy_models.cpp
     job_finisher.cpp
     job_messages.cpp
     job_folder.cpp
@@ -24,18 +41,8 @@ meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
     child_process.cpp
     slurm_commands.cpp
     slurm_executor.cpp
-    refusal.cpp
-    job_admission.cpp
-    job_cancel.cpp
-    campaign_progress.cpp
-    campaign_requests.cpp
     slurm_calibration.cpp
-    machine_calibration.cpp
-    job_pricing.cpp
-  PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene
-         meniscus::experiment meniscus::campaign meniscus::common CLI11::CLI11 spdlog::spdlog Threads::Threads
-         meniscus::twin_store)
-target_compile_definitions(meniscusd_core PRIVATE MENISCUS_VERSION="${PROJECT_VERSION}")
+  PUBLIC meniscusd_requests)
 
 add_executable(meniscusd main.cpp)
 target_link_libraries(meniscusd PRIVATE meniscusd_core meniscus_warnings)

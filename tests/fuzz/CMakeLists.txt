@@ -75,7 +75,7 @@ meniscus_add_fuzz_target(NAME accuracy_model SOURCES fuzz_accuracy_model.cpp
   LIBS meniscus::accuracy meniscus::scene DICT accuracy_model.dict)
 meniscus_add_fuzz_target(NAME bus_framing SOURCES fuzz_bus_framing.cpp LIBS meniscus::bus)
 meniscus_add_fuzz_target(NAME request_handler SOURCES fuzz_request_handler.cpp
-  LIBS meniscusd_core)
+  LIBS meniscusd_requests)
 
 get_property(target_lines GLOBAL PROPERTY MENISCUS_FUZZ_TARGET_LINES)
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzz-targets.tsv CONTENT "${target_lines}")
