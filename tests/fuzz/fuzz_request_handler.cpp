@@ -2,7 +2,8 @@
 // (as decode_routed_request hands it over), answered by a RequestHandler wired as main.cpp wires
 // it (acquisition runs, twin queries, campaigns), on a database of its own in a fresh temporary
 // folder. No worker takes jobs from the scheduler: submits are admitted, stored and queued, and
-// nothing is simulated. handle() promises never to throw and to answer under the request's id.
+// nothing is simulated. handle() promises never to throw and to answer under the request's id,
+// with a Reply the client can read, and no INTERNAL error (see below).
 //
 // The database is kept across inputs, so that one input finds what earlier ones stored, and
 // replaced by a fresh one every kInputsPerDatabase inputs, so that it stays small and fast.
@@ -116,6 +117,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   meniscus::fuzz::require(reply.request_id() == request.request_id(),
                           "the reply is not under the request's id");
   meniscus::fuzz::require(reply.body_case() != v1::Reply::BODY_NOT_SET, "a reply without a body");
+  // What the client's decode_reply does: a string cut inside a UTF-8 character would fail here.
+  v1::Reply received;
+  meniscus::fuzz::require(received.ParseFromString(reply.SerializeAsString()),
+                          "the client cannot read the reply");
   if (reply.has_error()) {
     // INTERNAL is "a bug or an I/O failure on the daemon's side", and a database on tmpfs has no
     // I/O failures: any bytes a client can send must get a refusal that names the fault instead.
