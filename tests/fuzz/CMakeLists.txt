@@ -24,8 +24,8 @@ target_link_libraries(meniscus_fuzz_support PUBLIC spdlog::spdlog protobuf::libp
 # meniscus_add_fuzz_target(NAME name SOURCES file... LIBS lib... [DICT file] [DEFINITIONS def...])
 # The executable fuzz_<name> and its short run, a ctest test of label `fuzz`: MENISCUS_FUZZ_SECONDS
 # of fuzzing from the committed seeds corpus/<name> with the dictionary dict/<DICT>. Inputs it
-# finds go to the build tree's fuzz-corpus/<name>, never into the committed seeds; a crashing
-# input to fuzz-artifacts/. Each target is a line of the build tree's fuzz-targets.tsv (name,
+# finds go to the build tree's fuzz-corpus/<name> (emptied before each short run by the fixture
+# fuzz_fresh_corpus), never into the committed seeds; a crashing input to fuzz-artifacts/. Each target is a line of the build tree's fuzz-targets.tsv (name,
 # executable, corpus, seeds, environment, options): deploy/run-fuzz.sh, the long run, reads it
 # and so runs with the same options.
 function(meniscus_add_fuzz_target)
@@ -50,7 +50,8 @@ function(meniscus_add_fuzz_target)
   add_test(NAME ${target}
     COMMAND ${target} -max_total_time=${MENISCUS_FUZZ_SECONDS} ${options} ${found} ${seeds})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 300
-    ENVIRONMENT "${fuzz_environment}")
+    ENVIRONMENT "${fuzz_environment}" FIXTURES_REQUIRED fuzz_fresh_corpus)
+  set_property(GLOBAL APPEND PROPERTY MENISCUS_FUZZ_CORPUS_FOLDERS ${found})
   list(JOIN options " " option_text)
   list(JOIN fuzz_environment " " environment_text)
   set_property(GLOBAL APPEND_STRING PROPERTY MENISCUS_FUZZ_TARGET_LINES
@@ -76,6 +77,12 @@ meniscus_add_fuzz_target(NAME accuracy_model SOURCES fuzz_accuracy_model.cpp
 meniscus_add_fuzz_target(NAME bus_framing SOURCES fuzz_bus_framing.cpp LIBS meniscus::bus)
 meniscus_add_fuzz_target(NAME request_handler SOURCES fuzz_request_handler.cpp
   LIBS meniscusd_requests)
+
+get_property(corpus_folders GLOBAL PROPERTY MENISCUS_FUZZ_CORPUS_FOLDERS)
+list(JOIN corpus_folders "," corpus_folders)  # a ';' would split the argument
+add_test(NAME fuzz_fresh_corpus COMMAND ${CMAKE_COMMAND} -DFOLDERS=${corpus_folders}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/fresh_corpus.cmake)
+set_tests_properties(fuzz_fresh_corpus PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_fresh_corpus)
 
 get_property(target_lines GLOBAL PROPERTY MENISCUS_FUZZ_TARGET_LINES)
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzz-targets.tsv CONTENT "${target_lines}")
