@@ -22,6 +22,8 @@ packages=(
   libcpp-httplib-dev # meniscusd --http: the dashboard's server
   nodejs             # npm ci of the dashboard's uPlot and of playwright-core (the build)
   chromium           # the dashboard's browser tests (headless, driven by playwright-core)
+  # deploy/build-fuzz.sh: libFuzzer and the sanitizers' runtimes, clang's OpenMP, the symbolizer
+  clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )
 
 missing=()
