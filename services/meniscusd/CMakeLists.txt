@@ -38,6 +38,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 meniscus_add_library(meniscusd_core STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     api_server.cpp
+    request_queue.cpp
     worker_pool.cpp
     shutdown_signal.cpp
     twin_comparator.cpp

@@ -1,5 +1,6 @@
 #pragma once
-// The ROUTER socket at --api, served by one thread: frames in, RequestHandler, frames out.
+// The ROUTER socket at --api, served by one thread: frames in, RequestHandler, frames out;
+// acquisition requests first (request_queue.hpp).
 #include <atomic>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "meniscus/bus/curve_keys.hpp"
 #include "request_handler.hpp"
+#include "request_queue.hpp"
 
 namespace meniscus::daemon {
 
@@ -27,10 +29,12 @@ class ApiServer {
 
  private:
   void loop();
-  void serve_one();
+  void receive_available();
+  void serve(ReceivedRequest received);
 
   zmq::socket_t socket_;
   RequestHandler& handler_;
+  RequestQueue pending_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
 };

@@ -77,7 +77,7 @@ class Daemon {
   Daemon& operator=(const Daemon&) = delete;
 
   // The one call of RequestHandler::handle.
-  v1::Reply answer(const v1::Request& request) { return handler_.handle(request, "fuzz-peer"); }
+  v1::Reply answer(const v1::Request& request) { return handler_.handle(request, meniscusd::Peer{"fuzz-peer", ""}); }
 
  private:
   // Job 1 of every fresh database, so that GetJob, CancelJob and GetResult find a job.
