@@ -7,6 +7,7 @@ set(MENISCUS_PROTOS
   ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/twin.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/accuracy.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/campaign.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/morphology.proto
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto)
   list(APPEND MENISCUS_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/meniscus/v1/bus.proto

@@ -13,5 +13,6 @@ meniscus_add_library(meniscus_storage STATIC ALIAS meniscus::storage INCLUDE inc
     src/campaign_store.cpp
     src/calibration_store.cpp
     src/key_store.cpp
+    src/tomography_store.cpp
   PUBLIC meniscus::proto PkgConfig::SQLITE3 Threads::Threads
   PRIVATE fmt::fmt)

@@ -24,6 +24,7 @@ meniscus_add_library(meniscusd_requests STATIC INCLUDE ${CMAKE_CURRENT_SOURCE_DI
     job_pricing.cpp
     access_rules.cpp
     key_requests.cpp
+    tomography_requests.cpp
     zap_handler.cpp
     storage_retry.cpp
   PUBLIC meniscus::bus meniscus::storage meniscus::runner meniscus::accuracy meniscus::scene

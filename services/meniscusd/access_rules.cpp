@@ -33,6 +33,7 @@ v1::Role required_role(v1::Request::BodyCase body) {
     case R::kOpenRun:
     case R::kAppendSamples:
     case R::kFinishRun:
+    case R::kPutTomography:
       return v1::ROLE_ACQUISITION;
     // An accuracy model prices and configures everybody's accuracy targets.
     case R::kPutAccuracyModel:

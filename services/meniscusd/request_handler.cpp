@@ -40,7 +40,8 @@ RequestHandler::RequestHandler(const DaemonConfig& config, storage::Writer& writ
       runs_(runs),
       reader_(storage::Database::open(config.db_path)),
       models_(config.db_path, writer),
-      keys_(config.db_path, writer) {}
+      keys_(config.db_path, writer),
+      tomographies_(config.db_path, writer) {}
 
 v1::Reply RequestHandler::handle(const v1::Request& request, const Peer& peer) {
   std::lock_guard lock(serial_);
@@ -78,7 +79,8 @@ v1::Reply RequestHandler::handle(const v1::Request& request, const Peer& peer) {
             !models_.handle(request, caller.name, reply) &&
             !(twin_ != nullptr && twin_->handle(request, reply)) &&
             !(campaigns_ != nullptr && campaigns_->handle(request, caller, reply)) &&
-            !keys_.handle(request, caller, reply)) {
+            !keys_.handle(request, caller, reply) &&
+            !tomographies_.handle(request, caller, reply)) {
           throw Refusal(v1::Error::UNKNOWN_BODY, "the request has no body this daemon knows");
         }
     }

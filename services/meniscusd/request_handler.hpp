@@ -15,6 +15,7 @@
 #include "meniscus/v1/bus.pb.h"
 #include "run_ingest.hpp"
 #include "scheduler.hpp"
+#include "tomography_requests.hpp"
 #include "twin_queries.hpp"
 
 namespace meniscus::daemon {
@@ -66,6 +67,7 @@ class RequestHandler {
   storage::Database reader_;
   AccuracyModels models_;  // PutAccuracyModel, ListAccuracyModels, QuoteScene; submit's model
   KeyRequests keys_;
+  TomographyRequests tomographies_;
   bool curve_ = false;
   std::recursive_mutex serial_;
 };

@@ -370,9 +370,31 @@ CREATE TABLE client_keys (
 );
 )sql";
 
+// Migration 8 (morphology): the liquid morphology measured on segmented tomography volumes, one
+// row per volume; the classes (meniscus.v1.MorphologyClass list as protobuf JSON of a
+// TomographyMorphology) beside the columns a query filters on.
+constexpr std::string_view kMigration8 = R"sql(
+CREATE TABLE tomographies (
+  tomography_id            INTEGER PRIMARY KEY,
+  file                     TEXT NOT NULL,
+  name                     TEXT NOT NULL,
+  material                 TEXT NOT NULL,
+  liquid_content           REAL,            -- nominal, NULL when the volume did not say
+  measured_liquid_content  REAL NOT NULL,
+  strain                   REAL,            -- NULL when the volume did not say
+  beads                    INTEGER NOT NULL,
+  voxel_size_m             REAL NOT NULL,
+  morphology_json          TEXT NOT NULL,   -- meniscus.v1.TomographyMorphology
+  client                   TEXT NOT NULL,
+  stored_unix_ms           INTEGER NOT NULL
+);
+CREATE INDEX tomographies_by_liquid_content ON tomographies (liquid_content, strain);
+)sql";
+
 // Append new migrations here; never edit one that has shipped.
-constexpr std::array<std::string_view, 7> kMigrations = {
-    kMigration1, kMigration2, kMigration3, kMigration4, kMigration5, kMigration6, kMigration7};
+constexpr std::array<std::string_view, 8> kMigrations = {kMigration1, kMigration2, kMigration3,
+                                                         kMigration4, kMigration5, kMigration6,
+                                                         kMigration7, kMigration8};
 
 void set_schema_version(Database& db, int version) {
   // PRAGMA arguments cannot be bound parameters; the value is our own integer, not input.

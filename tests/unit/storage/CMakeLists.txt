@@ -5,4 +5,5 @@ meniscus_add_test(NAME storage_tests LABEL unit
     calibration_store_test.cpp
     run_store_test.cpp
     key_store_test.cpp
+    tomography_store_test.cpp
   LIBS meniscus::storage)
