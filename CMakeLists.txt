@@ -42,6 +42,8 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # Strict JSON checks of scenes, and JSON output whose keys keep an order.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(cppzmq REQUIRED)
+# Multi-page TIFF stacks of segmented tomography volumes (core/morphology).
+find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)
 
 # Example data shipped with the project (copied from shared/, provenance in examples/README.md).

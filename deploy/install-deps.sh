@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev
   libcli11-dev
   nlohmann-json3-dev # strict JSON of scenes (protobuf's parser accepts trailing commas); ordered JSON output
+  libtiff-dev        # core/morphology: multi-page TIFF stacks of tomography volumes
   gnuplot-nox
   slurm-wlm slurm-client munge # deploy/slurm-local.sh: the local Slurm of the campaign tests
   # clients/python: the Python client, its tests, its example's plot and its venv install check
