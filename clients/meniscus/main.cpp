@@ -21,11 +21,13 @@ int main(int argc, char** argv) {
   namespace cli = meniscus::cli;
   // In this order in --help.
   for (cli::RegisterCommand* add :
-       {cli::register_run, cli::register_submit, cli::register_watch, cli::register_jobs,
-        cli::register_result, cli::register_cancel, cli::register_inspect, cli::register_acquire,
-        cli::register_runs, cli::register_steady, cli::register_report, cli::register_compare,
-        cli::register_study, cli::register_model, cli::register_scene, cli::register_campaign,
-        cli::register_calibrate, cli::register_priority, cli::register_keys})
+       {cli::register_run,      cli::register_submit,    cli::register_watch,
+        cli::register_jobs,     cli::register_result,    cli::register_cancel,
+        cli::register_inspect,  cli::register_acquire,   cli::register_runs,
+        cli::register_steady,   cli::register_report,    cli::register_compare,
+        cli::register_study,    cli::register_model,     cli::register_scene,
+        cli::register_campaign, cli::register_calibrate, cli::register_priority,
+        cli::register_keys,     cli::register_morphology})
     add(app, context);
 
   try {

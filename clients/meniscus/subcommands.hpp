@@ -18,7 +18,7 @@ using RegisterCommand = void(CLI::App& app, Context& context);
 RegisterCommand register_run, register_submit, register_watch, register_jobs, register_result,
     register_cancel, register_inspect, register_acquire, register_runs, register_steady,
     register_report, register_compare, register_study, register_model, register_scene,
-    register_campaign, register_calibrate, register_priority, register_keys;
+    register_campaign, register_calibrate, register_priority, register_keys, register_morphology;
 
 // `campaign report`, on the `campaign` group that register_campaign creates.
 void add_campaign_report(CLI::App& campaign_group, Context& context);

@@ -30,11 +30,16 @@ std::string quoted(const std::filesystem::path& path) {
 }
 
 Outcome run_meniscus(const std::string& args, const std::filesystem::path& work_dir) {
+  return run_meniscus_command("run " + args, work_dir);
+}
+
+Outcome run_meniscus_command(const std::string& command_and_args,
+                             const std::filesystem::path& work_dir) {
   const auto out = work_dir / "stdout.txt";
   const auto err = work_dir / "stderr.txt";
   const std::string command = "cd " + quoted(work_dir) + " && timeout -s KILL 120 " +
-                              MENISCUS_CLI_PATH + " run " + args + " > " + quoted(out) + " 2> " +
-                              quoted(err);
+                              MENISCUS_CLI_PATH + " " + command_and_args + " > " + quoted(out) +
+                              " 2> " + quoted(err);
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
   Outcome outcome;

@@ -19,6 +19,9 @@ struct Outcome {
 
 // `meniscus run ARGS` with a 120 s guard, so a hang fails the test instead of stalling it.
 Outcome run_meniscus(const std::string& args, const std::filesystem::path& work_dir);
+// `meniscus COMMAND_AND_ARGS` (any subcommand) with the same guard.
+Outcome run_meniscus_command(const std::string& command_and_args,
+                             const std::filesystem::path& work_dir);
 
 // A fresh folder for each test (mkdtemp), removed after it.
 class CliTest : public ::testing::Test {
