@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <utility>
 
 #include "meniscus/common/constants.hpp"
 #include "meniscus/morphology/voxel_grid.hpp"
@@ -25,28 +26,17 @@ Eigen::Vector3d centre_of(std::size_t index, const VolumeShape& shape) {
           static_cast<double>(c.z) + 0.5};
 }
 
-// Calls visit(neighbour_index) for each in-volume neighbour of `index`.
+// The neighbours of the voxel at `index` (voxel_grid's for_each_neighbour by index).
 template <typename Visit>
 void for_each_neighbour(std::size_t index, const VolumeShape& shape,
                         const std::vector<std::array<int, 3>>& offsets, Visit&& visit) {
   const Coordinates c = coordinates_of(index, shape);
-  for (const auto& o : offsets) {
-    const auto z = static_cast<std::ptrdiff_t>(c.z) + o[0];
-    const auto y = static_cast<std::ptrdiff_t>(c.y) + o[1];
-    const auto x = static_cast<std::ptrdiff_t>(c.x) + o[2];
-    if (z < 0 || y < 0 || x < 0 || z >= static_cast<std::ptrdiff_t>(shape.nz) ||
-        y >= static_cast<std::ptrdiff_t>(shape.ny) || x >= static_cast<std::ptrdiff_t>(shape.nx)) {
-      continue;
-    }
-    visit(shape.index(static_cast<std::size_t>(z), static_cast<std::size_t>(y),
-                      static_cast<std::size_t>(x)));
-  }
+  morphology::for_each_neighbour(shape, c.z, c.y, c.x, offsets, std::forward<Visit>(visit));
 }
 
 bool on_face(std::size_t index, const VolumeShape& shape) {
   const Coordinates c = coordinates_of(index, shape);
-  return c.z == 0 || c.y == 0 || c.x == 0 || c.z + 1 == shape.nz || c.y + 1 == shape.ny ||
-         c.x + 1 == shape.nx;
+  return morphology::on_face(shape, c.z, c.y, c.x);
 }
 
 // The seeds: local maxima of the depth, deep enough and apart, strongest first; then one more

@@ -82,25 +82,11 @@ TomographyMorphology analyse_volume(const PhaseVolume& volume, const AnalysisOpt
         ++scan.voxels;
         scan.sum += Eigen::Vector3d(static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5,
                                     static_cast<double>(z) + 0.5);
-        if (z == 0 || y == 0 || x == 0 || z + 1 == shape.nz || y + 1 == shape.ny ||
-            x + 1 == shape.nx) {
-          scan.touches_face = true;
-        }
-        for (const auto& o : faces) {
-          const auto nz = static_cast<std::ptrdiff_t>(z) + o[0];
-          const auto ny = static_cast<std::ptrdiff_t>(y) + o[1];
-          const auto nx = static_cast<std::ptrdiff_t>(x) + o[2];
-          if (nz < 0 || ny < 0 || nx < 0 || nz >= static_cast<std::ptrdiff_t>(shape.nz) ||
-              ny >= static_cast<std::ptrdiff_t>(shape.ny) ||
-              nx >= static_cast<std::ptrdiff_t>(shape.nx)) {
-            continue;
-          }
-          const std::uint32_t bead =
-              out.separation
-                  .labels[shape.index(static_cast<std::size_t>(nz), static_cast<std::size_t>(ny),
-                                      static_cast<std::size_t>(nx))];
+        if (on_face(shape, z, y, x)) scan.touches_face = true;
+        for_each_neighbour(shape, z, y, x, faces, [&](std::size_t there) {
+          const std::uint32_t bead = out.separation.labels[there];
           if (bead != 0) scan.beads.push_back(bead - 1);
-        }
+        });
       }
     }
   }

@@ -104,19 +104,9 @@ Components label_components(const std::vector<std::uint8_t>& mask, const VolumeS
       for (std::size_t x = 0; x < shape.nx; ++x) {
         const std::size_t here = shape.index(z, y, x);
         if (!mask[here]) continue;
-        for (const auto& o : backward) {
-          const auto nz = static_cast<std::ptrdiff_t>(z) + o[0];
-          const auto ny = static_cast<std::ptrdiff_t>(y) + o[1];
-          const auto nx = static_cast<std::ptrdiff_t>(x) + o[2];
-          if (nz < 0 || ny < 0 || nx < 0 || ny >= static_cast<std::ptrdiff_t>(shape.ny) ||
-              nx >= static_cast<std::ptrdiff_t>(shape.nx)) {
-            continue;
-          }
-          const std::size_t there =
-              shape.index(static_cast<std::size_t>(nz), static_cast<std::size_t>(ny),
-                          static_cast<std::size_t>(nx));
+        for_each_neighbour(shape, z, y, x, backward, [&](std::size_t there) {
           if (mask[there]) sets.unite(here, there);
-        }
+        });
       }
     }
   }

@@ -8,27 +8,31 @@
 namespace meniscus::morphology {
 namespace {
 
-TEST(ClassRule, TheSeedPapersClassesByGrainsAndBridges) {
-  EXPECT_EQ(classify(2, 1), MorphologyClass::bridge);
-  EXPECT_EQ(classify(3, 3), MorphologyClass::trimer);
-  EXPECT_EQ(classify(4, 5), MorphologyClass::pentamer);
-  EXPECT_EQ(classify(5, 7), MorphologyClass::larger);
-  EXPECT_EQ(classify(4, 6), MorphologyClass::larger);
-  EXPECT_EQ(classify(12, 20), MorphologyClass::larger);
-}
-
-TEST(ClassRule, TheInBetweenClasses) {
-  EXPECT_EQ(classify(3, 2), MorphologyClass::open_trimer);
-  EXPECT_EQ(classify(4, 3), MorphologyClass::open_tetramer);
-  EXPECT_EQ(classify(4, 4), MorphologyClass::tetramer);
-  EXPECT_EQ(classify(3, 1), MorphologyClass::irregular);
-  EXPECT_EQ(classify(5, 2), MorphologyClass::irregular);
-}
-
-TEST(ClassRule, NoBridgeOrOneGrainIsNoMorphology) {
-  EXPECT_EQ(classify(0, 0), std::nullopt);
-  EXPECT_EQ(classify(1, 0), std::nullopt);
-  EXPECT_EQ(classify(2, 0), std::nullopt);
+// The seed paper's classes, the in-between ones, and bodies that are no morphology.
+TEST(ClassRule, ClassesByGrainsAndBridges) {
+  struct Case {
+    std::size_t grains, bridges;
+    std::optional<MorphologyClass> expected;
+  };
+  const Case cases[] = {
+      {2, 1, MorphologyClass::bridge},
+      {3, 3, MorphologyClass::trimer},
+      {4, 5, MorphologyClass::pentamer},
+      {5, 7, MorphologyClass::larger},
+      {4, 6, MorphologyClass::larger},
+      {12, 20, MorphologyClass::larger},
+      {3, 2, MorphologyClass::open_trimer},
+      {4, 3, MorphologyClass::open_tetramer},
+      {4, 4, MorphologyClass::tetramer},
+      {3, 1, MorphologyClass::irregular},
+      {5, 2, MorphologyClass::irregular},
+      {0, 0, std::nullopt},
+      {1, 0, std::nullopt},
+      {2, 0, std::nullopt},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(classify(c.grains, c.bridges), c.expected) << c.grains << " grains, " << c.bridges;
+  }
 }
 
 TEST(ClassRule, PublicNamesAndShapes) {

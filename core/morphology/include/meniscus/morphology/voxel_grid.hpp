@@ -5,6 +5,7 @@
 // construct are gone), ITK is ~50 packages and minutes of template compilation per file on two
 // cores, OpenCV's distance transform is 2D only.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,29 @@ enum class Connectivity {
 
 // The neighbour offsets of a connectivity, as {dz, dy, dx}.
 std::vector<std::array<int, 3>> neighbour_offsets(Connectivity connectivity);
+
+// Calls visit(index) for each voxel at one of `offsets` from (z, y, x) that lies in the volume.
+template <typename Visit>
+void for_each_neighbour(const VolumeShape& shape, std::size_t z, std::size_t y, std::size_t x,
+                        const std::vector<std::array<int, 3>>& offsets, Visit&& visit) {
+  for (const auto& o : offsets) {
+    const auto nz = static_cast<std::ptrdiff_t>(z) + o[0];
+    const auto ny = static_cast<std::ptrdiff_t>(y) + o[1];
+    const auto nx = static_cast<std::ptrdiff_t>(x) + o[2];
+    if (nz < 0 || ny < 0 || nx < 0 || nz >= static_cast<std::ptrdiff_t>(shape.nz) ||
+        ny >= static_cast<std::ptrdiff_t>(shape.ny) ||
+        nx >= static_cast<std::ptrdiff_t>(shape.nx)) {
+      continue;
+    }
+    visit(shape.index(static_cast<std::size_t>(nz), static_cast<std::size_t>(ny),
+                      static_cast<std::size_t>(nx)));
+  }
+}
+
+// Whether (z, y, x) lies on a face of the volume.
+inline bool on_face(const VolumeShape& shape, std::size_t z, std::size_t y, std::size_t x) {
+  return z == 0 || y == 0 || x == 0 || z + 1 == shape.nz || y + 1 == shape.ny || x + 1 == shape.nx;
+}
 
 struct Components {
   std::vector<std::uint32_t> labels;  // 0 outside the mask, else 1..count
