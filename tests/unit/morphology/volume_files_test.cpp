@@ -208,3 +208,24 @@ TEST_F(VolumeFiles, BadSidecarsNameTheFileAndTheField) {
 
 }  // namespace
 }  // namespace meniscus::morphology
+
+namespace meniscus::morphology {
+namespace {
+
+TEST(RegionOfInterest, TheAnnulusRunsRoundTheAxisAlongZ) {
+  const VolumeShape shape{4, 100, 100};
+  AnnulusRegion annulus;
+  annulus.rp_m = 0.5;  // voxels of 0.01 m: the axis at (0.5, 0.5) m, the annulus 0.225..0.45 m
+  const RegionOfInterest region = annulus;
+  EXPECT_FALSE(in_region(region, shape, 0.01, 2, 50, 50));       // on the axis
+  EXPECT_FALSE(in_region(region, shape, 0.01, 2, 50, 50 + 22));  // r = 0.22 m
+  EXPECT_TRUE(in_region(region, shape, 0.01, 2, 50, 50 + 23));
+  EXPECT_TRUE(in_region(region, shape, 0.01, 0, 50 - 45, 50));  // r = 0.45 m, any z
+  EXPECT_FALSE(in_region(region, shape, 0.01, 2, 50 - 46, 50));
+  annulus.axis_yx_m = std::array<double, 2>{0.0, 0.0};
+  EXPECT_TRUE(in_region(RegionOfInterest{annulus}, shape, 0.01, 2, 30, 0));
+  EXPECT_TRUE(in_region(RegionOfInterest{}, shape, 0.01, 2, 50, 50));
+}
+
+}  // namespace
+}  // namespace meniscus::morphology
