@@ -139,3 +139,26 @@ TEST(PhantomAnalysis, ARegionOfInterestCountsOnlyWhatIsInIt) {
 
 }  // namespace
 }  // namespace meniscus::morphology
+
+namespace meniscus::morphology {
+namespace {
+
+TEST(TomographyAnalysis, LiquidWithoutBeadsHasNoClass) {
+  PhaseVolume volume;
+  volume.shape = {6, 6, 6};
+  volume.voxel_size_m = 1e-5;
+  volume.phases.assign(volume.shape.voxels(), Phase::air);
+  for (std::size_t z = 2; z < 4; ++z)
+    for (std::size_t y = 2; y < 4; ++y)
+      for (std::size_t x = 2; x < 4; ++x)
+        volume.phases[volume.shape.index(z, y, x)] = Phase::liquid;
+  const TomographyMorphology m = analyse_volume(volume);
+  EXPECT_EQ(m.beads, 0u);
+  EXPECT_EQ(m.table.morphologies, 0u);
+  EXPECT_EQ(m.table.unattached, 1u);
+  EXPECT_DOUBLE_EQ(m.table.unattached_volume_m3, 8e-15);
+  EXPECT_DOUBLE_EQ(m.liquid_content, 0);
+}
+
+}  // namespace
+}  // namespace meniscus::morphology
