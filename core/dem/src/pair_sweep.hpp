@@ -1,0 +1,298 @@
+#pragma once
+// Force assembly: the pair loop over the half Verlet list, chunk by chunk. On one thread
+// (kDirect) Newton's third law is applied as each pair is met. On several threads the effects
+// write one output slot per pair, which a gather then sums per grain in list order; the plain
+// dry law sums each thread's own grains directly instead (team_schedule.hpp). Either way every
+// grain's force is summed in pair order: the same bits for any thread count.
+// The plain dry law evaluates its touching pairs in batches (contact_batch.hpp); the effects keep
+// the one-pair evaluator (pair_force.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "chunks.hpp"
+#include "contact_batch.hpp"
+#include "foreign_pairs.hpp"
+#include "list_upkeep.hpp"
+#include "pair_force.hpp"
+
+namespace meniscus::dem {
+
+PairConstants make_pair_constants(const EngineParams& params);
+
+// The plain dry law goes through ContactBatch.
+template <EffectSet E>
+inline constexpr bool kBatchedLaw = E == EffectSet{};
+
+template <EffectSet E>
+class PairSweep {
+ public:
+  static constexpr bool kBatched = kBatchedLaw<E>;
+
+  // Reads and writes the grains, the box and the list (with its histories) it is given.
+  PairSweep(const EngineParams& params, Particles& grains, const ShearBox& box,
+            ListUpkeep<E>& upkeep)
+      : constants_(make_pair_constants(params)),
+        grains_(grains),
+        box_(box),
+        list_(upkeep.list()),
+        history_(upkeep.history()) {
+    constants_.dt = params.integration.timestep_s;
+    size_sums();
+    tallies_.assign(chunk_count(grains_.size()), PairTally{});
+  }
+  PairSweep(const PairSweep&) = delete;
+  PairSweep& operator=(const PairSweep&) = delete;
+
+  const PairConstants& constants() const { return constants_; }
+  // Per chunk: the sums of its pairs in the last sweep.
+  const std::vector<PairTally>& tallies() const { return tallies_; }
+  // The per-pair outputs follow the list (several threads, the effects).
+  void size_outputs() { output_.assign(list_.pairs(), PairOutput<E>{}); }
+  // The per-grain lever and rolling sums (for the current grain count).
+  void size_sums() {
+    lever_.assign(grains_.size(), Vec3::Zero());
+    if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
+  }
+
+  // One thread: the pair loop with Newton's third law at once, then the torques; with `closing`,
+  // each chunk's closing half kick close(c) follows (the kick of a grain needs only its own
+  // force).
+  template <class Close>
+  void direct_forces(bool closing, Close&& close) {
+    clear_sums(0, grains_.size());
+    const std::size_t chunks = chunk_count(grains_.size());
+    for (std::size_t c = 0; c < chunks; ++c) evaluate_chunk<true>(c);
+    torques_and_close(0, chunks, closing, close);
+  }
+
+  // Zeroes the force, lever and rolling sums of grains [first, last).
+  void clear_sums(std::size_t first, std::size_t last) {
+    std::fill(grains_.force.begin() + first, grains_.force.begin() + last, Vec3::Zero());
+    std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
+    if constexpr (E.rolling_resistance)
+      std::fill(rolling_.begin() + first, rolling_.begin() + last, Vec3::Zero());
+  }
+
+  // The torques of chunks [first_chunk, last_chunk) from their sums, then (closing) their kicks.
+  template <class Close>
+  void torques_and_close(std::size_t first_chunk, std::size_t last_chunk, bool closing,
+                         Close&& close) {
+    for (std::size_t c = first_chunk; c < last_chunk; ++c) {
+      const std::size_t end = chunk_end(c, grains_.size());
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3 roll = Vec3::Zero();
+        if constexpr (E.rolling_resistance) roll = rolling_[i];
+        grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+      }
+      if (closing) close(c);
+    }
+  }
+
+  // Several threads: the forces and torques of one chunk of grains from the pair outputs, in the
+  // order the direct loop meets them (the same bits), then (closing) the chunk's closing kick.
+  template <class Close>
+  void gather_chunk(std::size_t c, bool closing, Close&& close) {
+    // The pairs where the grain is second from earlier rows, its own row, then those from later
+    // rows (pairs across the sliding boundary): the direct loop's order.
+    const std::size_t end = chunk_end(c, grains_.size());
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+      auto incoming = [&](std::uint32_t k) {
+        f -= output_[k].force;
+        arm += output_[k].normal_cross_tangential;
+        if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+      };
+      std::uint32_t q = list_.incoming_start[i];
+      const std::uint32_t q_end = list_.incoming_start[i + 1];
+      for (; q < q_end && list_.incoming_pair[q] < list_.row_start[i]; ++q)
+        incoming(list_.incoming_pair[q]);
+      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+        f += output_[k].force;
+        arm += output_[k].normal_cross_tangential;
+        if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+      }
+      for (; q < q_end; ++q) incoming(list_.incoming_pair[q]);
+      grains_.force[i] = f;
+      grains_.torque[i] = -grains_.radius[i] * arm + roll;
+    }
+    if (closing) close(c);
+  }
+
+  // The pairs of one chunk: the plain dry law evaluates its contacts in batches, the effects
+  // keep the one-pair evaluator. kDirect: Newton's third law at once, else one output per pair.
+  template <bool kDirect>
+  void evaluate_chunk(std::size_t c) {
+    if constexpr (kBatched) {
+      batched_chunk<kDirect>(c);
+    } else {
+      scalar_chunk<kDirect>(c);
+    }
+  }
+
+  // kDirect: Newton's third law at once, to second grains in [own_begin, own_end) only.
+  template <bool kDirect>
+  void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
+                     std::uint32_t own_end = UINT32_MAX);
+
+  // The forces of foreign pairs on their second grains (a thread's own), through the one-pair
+  // evaluator, which gives the batch's bits; their stress is the row owner's to count.
+  void second_grain_forces(const std::vector<ForeignPair>& pairs,
+                           std::vector<PairHistory<E>>& springs);
+
+ private:
+  template <bool kDirect>
+  void scalar_chunk(std::size_t c);
+  template <bool kDirect>
+  void flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin,
+                   std::uint32_t own_end);
+
+  PairConstants constants_;
+  Particles& grains_;
+  const ShearBox& box_;
+  const PairList& list_;
+  std::vector<PairHistory<E>>& history_;
+  std::vector<PairOutput<E>> output_;  // threads > 1, laws other than the plain dry one
+  std::vector<PairTally> tallies_;     // per chunk
+  std::vector<Vec3> lever_;            // sum of n x F_t per grain (direct loop)
+  std::vector<Vec3> rolling_;          // rolling torque per grain (direct loop)
+};
+
+// The pairs of one chunk through the one-pair evaluator (the effects).
+template <EffectSet E>
+template <bool kDirect>
+void PairSweep<E>::scalar_chunk(std::size_t c) {
+  PairTally tally;
+  PairOutput<E> local;
+  const std::size_t end = chunk_end(c, grains_.size());
+  for (std::size_t i = c * kChunk; i < end; ++i) {
+    const Vec3 r_i = grains_.position[i];
+    const Vec3 u_i = grains_.velocity[i];
+    const Vec3 w_i = grains_.angular_velocity[i];
+    const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
+    // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
+    [[maybe_unused]] Vec3 force_i, lever_i, rolling_i;
+    if constexpr (kDirect) {
+      force_i = grains_.force[i];
+      lever_i = lever_[i];
+      if constexpr (E.rolling_resistance) rolling_i = rolling_[i];
+    }
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+      // Computed only for interacting pairs. The explicit Vec3 return type matters: with a
+      // deduced one the lambda would return an Eigen expression over a dead temporary.
+      const auto v_rel = [&]() -> Vec3 {
+        return u_i - grains_.velocity[j] + box_.affine_velocity(d);
+      };
+      PairOutput<E>& out = kDirect ? local : output_[k];
+      const bool interacting =
+          evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
+                           v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
+      if (kDirect && interacting) {
+        // One thread: Newton's third law applied at once, in the same order as the gather.
+        force_i += out.force;
+        grains_.force[j] -= out.force;
+        lever_i += out.normal_cross_tangential;
+        lever_[j] += out.normal_cross_tangential;
+        if constexpr (E.rolling_resistance) {
+          rolling_i += out.rolling_torque;
+          rolling_[j] -= out.rolling_torque;
+        }
+      }
+    }
+    if constexpr (kDirect) {
+      grains_.force[i] = force_i;
+      lever_[i] = lever_i;
+      if constexpr (E.rolling_resistance) rolling_[i] = rolling_i;
+    }
+  }
+  tallies_[c] = tally;
+}
+
+// The pairs of one chunk: the apart ones settled at once, the touching ones gathered into batches
+// whose results are applied in pair order (the order of the one-pair loop: the same sums).
+template <EffectSet E>
+template <bool kDirect>
+void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin, std::uint32_t own_end) {
+  PairTally tally;
+  ContactBatch batch;
+  const std::size_t end = chunk_end(c, grains_.size());
+  for (std::size_t i = c * kChunk; i < end; ++i) {
+    const Vec3 r_i = grains_.position[i];
+    const double radius_i = grains_.radius[i];
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbor[k];
+      const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+      const double radius_j = grains_.radius[j];
+      const double contact = radius_i + radius_j;
+      if (!(d.squaredNorm() < contact * contact)) {
+        PairHistory<E>& h = history_[k];
+        if (h.tangential_stiffness != 0) h = PairHistory<E>{};
+        if constexpr (!kDirect) output_[k] = PairOutput<E>{};
+        continue;
+      }
+      const PairHistory<E>& h = history_[k];
+      batch.add(k, static_cast<std::uint32_t>(i), j, d, radius_i, radius_j, grains_.mass[i],
+                grains_.mass[j],
+                grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d),
+                radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
+                h.tangential_force, h.tangential_stiffness);
+      if (batch.full()) flush_batch<kDirect>(batch, tally, own_begin, own_end);
+    }
+  }
+  flush_batch<kDirect>(batch, tally, own_begin, own_end);
+  tallies_[c] = tally;
+}
+
+template <EffectSet E>
+template <bool kDirect>
+void PairSweep<E>::flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin,
+                               std::uint32_t own_end) {
+  batch.evaluate(constants_);
+  for (std::size_t m = 0; m < batch.size; ++m) {
+    const std::uint32_t k = batch.pair[m], i = batch.row[m], j = batch.col[m];
+    PairHistory<E>& h = history_[k];
+    h.tangential_force = Vec3(batch.ftx[m], batch.fty[m], batch.ftz[m]);
+    h.tangential_stiffness = batch.stiffness[m];
+    const Vec3 force(batch.fx[m], batch.fy[m], batch.fz[m]);
+    const Vec3 lever(batch.lx[m], batch.ly[m], batch.lz[m]);
+    tally.add_contact(force, Vec3(batch.dx[m], batch.dy[m], batch.dz[m]), batch.overlap[m],
+                      batch.radius_i[m], batch.radius_j[m]);
+    if constexpr (kDirect) {
+      grains_.force[i] += force;
+      lever_[i] += lever;
+      if (j >= own_begin && j < own_end) {
+        grains_.force[j] -= force;
+        lever_[j] += lever;
+      }
+    } else {
+      output_[k].force = force;
+      output_[k].normal_cross_tangential = lever;
+    }
+  }
+  batch.size = 0;
+}
+
+template <EffectSet E>
+void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
+                                       std::vector<PairHistory<E>>& springs) {
+  PairTally ignored;
+  PairOutput<E> out;
+  for (std::size_t m = 0; m < pairs.size(); ++m) {
+    const std::uint32_t i = pairs[m].row, j = list_.neighbor[pairs[m].pair];
+    const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
+    const auto v_rel = [&]() -> Vec3 {
+      return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+    };
+    if (evaluate_pair<E>(constants_,
+                         {grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]},
+                         d, v_rel, grains_.angular_velocity[i], grains_.angular_velocity[j],
+                         springs[m], out, ignored)) {
+      grains_.force[j] -= out.force;
+      lever_[j] += out.normal_cross_tangential;
+    }
+  }
+}
+
+}  // namespace meniscus::dem

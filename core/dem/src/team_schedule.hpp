@@ -1,0 +1,127 @@
+#pragma once
+// How a team of threads shares a step: each thread owns one range of chunks of grains and their
+// rows in every phase (the drift, the pair loop, the gather or the closing kicks), so that its
+// grains' cache lines stay in its core. The ranges follow the measured times (work_split.hpp).
+// The plain dry law sums each thread's own grains as one thread does, in pair order, from the
+// pairs of its rows and from its foreign pairs (foreign_pairs.hpp); the effects write one output
+// per pair and gather per grain in list order. The same bits as one thread either way.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "chunks.hpp"
+#include "foreign_pairs.hpp"
+#include "list_upkeep.hpp"
+#include "pair_sweep.hpp"
+#include "work_split.hpp"
+
+namespace meniscus::dem {
+
+template <EffectSet E>
+class TeamSchedule {
+ public:
+  static constexpr std::uint64_t kRebalanceSteps = 32;  // see after_step
+
+  TeamSchedule(int threads, PairSweep<E>& sweep, ListUpkeep<E>& upkeep)
+      : threads_(threads), sweep_(sweep), upkeep_(upkeep) {}
+  TeamSchedule(const TeamSchedule&) = delete;
+  TeamSchedule& operator=(const TeamSchedule&) = delete;
+
+  // The split starts from equal pairs, then follows the measured times; the foreign pairs (dry
+  // law) or the per-pair outputs (the effects) follow the list.
+  void after_list_changed() {
+    if (threads_ == 1) return;
+    if (split_.parts() == 0)
+      split_ = WorkSplit(split_chunks_by_pairs(upkeep_.list().row_start, kChunk, threads_));
+    if constexpr (PairSweep<E>::kBatched) {
+      find_foreign();
+    } else {
+      sweep_.size_outputs();
+    }
+  }
+
+  // This thread's parts of the split (parts me, me + team, ...): fn(chunk) over each, the time
+  // added to the part's (the results do not depend on the bounds).
+  template <class ChunkFn>
+  void run_share(std::size_t me, std::size_t team, ChunkFn&& fn) {
+    for (std::size_t p = me; p < split_.parts(); p += team) {
+      const auto start = std::chrono::steady_clock::now();
+      for (std::size_t c = split_.begin(p); c < split_.end(p); ++c) fn(c);
+      split_.record(
+          p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+
+  // This thread's share of the forces and torques, with a barrier inside; with `closing`, its
+  // grains' closing kicks close(c) (called by every thread of a team, inside a parallel region).
+  template <class Close>
+  void forces_on_team(std::size_t me, std::size_t team, bool closing, Close&& close) {
+    if constexpr (PairSweep<E>::kBatched) {
+      own_forces(me);
+#pragma omp barrier
+      own_close(me, closing, close);
+    } else {
+      run_share(me, team, [this](std::size_t c) { sweep_.template evaluate_chunk<false>(c); });
+#pragma omp barrier
+      run_share(me, team,
+                [this, closing, &close](std::size_t c) { sweep_.gather_chunk(c, closing, close); });
+    }
+  }
+
+  // The serial end of a team's step `step`: the bounds follow the times. A moved bound changes
+  // the foreign pairs (a scan of the list): the dry team rebalances on the times of
+  // kRebalanceSteps steps at once.
+  void after_step(std::uint64_t step) {
+    if constexpr (PairSweep<E>::kBatched) {
+      if (step % kRebalanceSteps == 0 && split_.rebalance()) find_foreign();
+    } else {
+      split_.rebalance();
+    }
+  }
+
+ private:
+  void find_foreign() {
+    foreign_ = find_foreign_pairs<E>(split_, upkeep_.list(), upkeep_.history());
+  }
+
+  // The dry law: the forces on this thread's grains, in pair order: the foreign pairs of rows
+  // below its range, its own rows, the foreign pairs of rows above. The closing kicks wait for
+  // every thread's pairs: a foreign pair reads the other thread's half-step velocities.
+  void own_forces(std::size_t me) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t n = upkeep_.list().grains();
+    const std::size_t first_chunk = split_.begin(me), last_chunk = split_.end(me);
+    const auto first = static_cast<std::uint32_t>(std::min(n, first_chunk * kChunk));
+    const auto last = static_cast<std::uint32_t>(std::min(n, last_chunk * kChunk));
+    sweep_.clear_sums(first, last);
+    ForeignPairs<E>& foreign = foreign_[me];
+    sweep_.second_grain_forces(foreign.below, foreign.below_history);
+    for (std::size_t c = first_chunk; c < last_chunk; ++c)
+      sweep_.template batched_chunk<true>(c, first, last);
+    sweep_.second_grain_forces(foreign.above, foreign.above_history);
+    split_.record(me,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+
+  template <class Close>
+  void own_close(std::size_t me, bool closing, Close&& close) {
+    const auto start = std::chrono::steady_clock::now();
+    sweep_.torques_and_close(split_.begin(me), split_.end(me), closing, close);
+    split_.record(me,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+
+  int threads_;
+  PairSweep<E>& sweep_;
+  ListUpkeep<E>& upkeep_;
+  // Each thread's chunks of grains (threads > 1), the same in the drift, the pair loop (their
+  // rows) and the gather.
+  WorkSplit split_;
+  std::vector<ForeignPairs<E>> foreign_;  // per thread (own_forces)
+};
+
+}  // namespace meniscus::dem
