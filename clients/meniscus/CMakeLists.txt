@@ -61,5 +61,5 @@ target_sources(meniscus PRIVATE cmd_calibrate.cpp)
 target_sources(meniscus PRIVATE cmd_keys.cpp cmd_priority.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::storage)
 # Tomography volumes (`morphology`): readers and analysis in meniscus::morphology.
-target_sources(meniscus PRIVATE cmd_morphology.cpp)
+target_sources(meniscus PRIVATE cmd_morphology.cpp tomography_message.cpp)
 target_link_libraries(meniscus PRIVATE meniscus::morphology)

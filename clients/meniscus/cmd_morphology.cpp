@@ -1,6 +1,6 @@
-// `meniscus morphology SIDECAR.json|STACK.tif [--json]`: the liquid morphology of a segmented
-// tomography volume (beads, liquid content, bridges and clusters per class), by the rule the
-// simulation uses. No daemon needed.
+// `meniscus morphology SIDECAR.json|STACK.tif [--json] [--store]`: the liquid morphology of a
+// segmented tomography volume (beads, liquid content, bridges and clusters per class), by the rule
+// the simulation uses. No daemon needed, unless --store sends the result to meniscusd.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "meniscus/morphology/tomography_analysis.hpp"
 #include "meniscus/morphology/volume_files.hpp"
 #include "subcommands.hpp"
+#include "tomography_message.hpp"
 
 namespace meniscus::cli {
 namespace {
@@ -18,6 +19,10 @@ namespace {
 struct MorphologyArgs {
   std::string volume;
   bool json = false;
+  bool store = false;
+  std::string name;
+  std::string material;
+  ApiOptions api;
 };
 
 void print_text(const morphology::TomographyMorphology& m) {
@@ -49,6 +54,16 @@ int run_morphology(const MorphologyArgs& args) {
   } else {
     print_text(result);
   }
+  if (args.store) {
+    v1::Request request;
+    *request.mutable_put_tomography()->mutable_morphology() =
+        tomography_message(result, volume.voxel_size_m, args.name, args.material);
+    const v1::StoredTomography stored =
+        call_daemon(args.api, std::move(request)).put_tomography().stored();
+    // On stderr with --json, so that stdout stays one JSON document.
+    (args.json ? std::cerr : std::cout)
+        << "stored as tomography " << stored.id() << " (" << stored.morphology().name() << ")\n";
+  }
   return 0;
 }
 
@@ -56,13 +71,19 @@ int run_morphology(const MorphologyArgs& args) {
 
 void register_morphology(CLI::App& app, Context& context) {
   auto args = std::make_shared<MorphologyArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "morphology",
-      "bridges and liquid clusters of a segmented tomography volume, per class (no daemon)");
+  CLI::App* cmd = app.add_subcommand("morphology",
+                                     "bridges and liquid clusters of a segmented tomography "
+                                     "volume, per class (no daemon unless --store)");
   cmd->add_option("VOLUME", args->volume, "a raw volume's JSON sidecar, or a TIFF stack")
       ->required();
   cmd->add_flag("--json", args->json, "print the result as JSON");
-  set_client_callback(*cmd, context, "morphology", [args] { return run_morphology(*args); });
+  cmd->add_flag("--store", args->store,
+                "also store the result in meniscusd's database (for `meniscus report`)");
+  cmd->add_option("--name", args->name,
+                  "the sample's label when stored (default: the file's stem)");
+  cmd->add_option("--material", args->material, "the beads' material when stored (e.g. PS, glass)");
+  set_daemon_callback(*cmd, context, args->api, "morphology",
+                      [args] { return run_morphology(*args); });
 }
 
 }  // namespace meniscus::cli

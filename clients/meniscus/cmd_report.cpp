@@ -3,16 +3,22 @@
 // steady states and comparisons in the database (read-only; fine while meniscusd runs).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "client_common.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/storage/database.hpp"
+#include "meniscus/storage/job_store.hpp"
+#include "meniscus/storage/tomography_store.hpp"
 #include "meniscus/storage/twin_store.hpp"
+#include "meniscus/twin/morphology_figures.hpp"
 #include "meniscus/twin/report_data.hpp"
 #include "meniscus/twin/report_selection.hpp"
 #include "meniscus/twin/stored_points.hpp"
@@ -29,6 +35,38 @@ struct ReportArgs {
   std::optional<double> liquid_content;
   std::string gnuplot = "gnuplot";
 };
+
+// As the report selects steady states (twin::select_for_report): a name that contains
+// --material, the liquid content of --liquid-content.
+bool tomography_selected(const v1::TomographyMorphology& t, const ReportArgs& args) {
+  const bool named = args.material.empty() || t.name().find(args.material) != std::string::npos ||
+                     t.material().find(args.material) != std::string::npos;
+  return named && twin::liquid_content_matches(twin::liquid_content_of(t), args.liquid_content);
+}
+
+// Fig. 4: the stored tomography volumes, and the selected simulations whose summary has a
+// morphology (averaged over the steady window of their steady-state row).
+std::vector<twin::FigureData> morphology_figures(storage::Database& db,
+                                                 std::span<const storage::StoredSteadyState> rows,
+                                                 std::span<const twin::SteadyPoint> simulations,
+                                                 const ReportArgs& args) {
+  std::vector<v1::TomographyMorphology> volumes;
+  for (auto& stored : storage::TomographyStore(db).list({}))
+    if (tomography_selected(stored.morphology(), args))
+      volumes.push_back(std::move(*stored.mutable_morphology()));
+  std::vector<twin::SimulatedMorphologyRun> runs;
+  storage::JobStore jobs(db);
+  for (const twin::SteadyPoint& point : simulations) {
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const auto& r) {
+      return r.source == "simulation" && r.job_id == point.owner_id;
+    });
+    const auto summary = jobs.result_summary(point.owner_id);
+    if (row == rows.end() || !summary || !summary->has_morphology()) continue;
+    runs.push_back({fmt::format("job {}", point.owner_id), point.material.liquid_content,
+                    row->from_strain, row->to_strain, summary->morphology()});
+  }
+  return twin::morphology_figures(volumes, runs);
+}
 
 int report(const ReportArgs& args) {
   if (!std::filesystem::exists(args.db)) throw InputError("--db", "no database at " + args.db);
@@ -47,7 +85,9 @@ int report(const ReportArgs& args) {
   std::vector<twin::Comparison> compared;
   for (const auto& c : comparisons) compared.push_back(twin::comparison_from_message(c));
 
-  const auto figures = twin::report_figures(experiments, simulations, compared);
+  auto figures = twin::report_figures(experiments, simulations, compared);
+  const std::vector<twin::FigureData> morphology = morphology_figures(db, rows, simulations, args);
+  figures.insert(figures.end(), morphology.begin(), morphology.end());
   const std::string heading = fmt::format(
       "{} experiment and {} simulation steady states, {} comparisons, from {}{}{}.",
       experiments.size(), simulations.size(), comparisons.size(), args.db,

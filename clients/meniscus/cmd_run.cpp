@@ -55,6 +55,11 @@ void write_outputs(const std::filesystem::path& dir, const runner::RunResult& re
   std::ostringstream csv;
   runner::write_series_csv(csv, result.series);
   write_file_atomically(dir / "timeseries.csv", csv.str());
+  if (!result.morphology_series.empty()) {
+    std::ostringstream morphology;
+    runner::write_morphology_csv(morphology, result.morphology_series);
+    write_file_atomically(dir / "morphology.csv", morphology.str());
+  }
   write_file_atomically(dir / "summary.json", runner::summary_to_json(result.summary) + "\n");
 }
 

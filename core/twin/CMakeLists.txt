@@ -9,7 +9,9 @@ meniscus_add_library(meniscus_twin ALIAS meniscus::twin INCLUDE include
     src/auto_scene.cpp
     src/report_data.cpp
     src/report_selection.cpp
-  PUBLIC meniscus::rheology meniscus::proto meniscus::common)
+    src/morphology_figures.cpp
+  PUBLIC meniscus::rheology meniscus::proto meniscus::common
+  PRIVATE fmt::fmt)
 
 # Adapter from stored rows (core/storage) to the twin's points, for the daemon and the CLI.
 if(TARGET meniscus::storage)

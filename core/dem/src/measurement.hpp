@@ -61,4 +61,24 @@ Measurement measure_state(const Particles& grains, const ShearBox& box, const Pa
   return m;
 }
 
+template <EffectSet E>
+std::vector<LiquidBridge> bridges_of(const Particles& grains, const ShearBox& box,
+                                     const PairList& list,
+                                     const std::vector<PairHistory<E>>& history) {
+  std::vector<LiquidBridge> bridges;
+  if constexpr (E.capillary) {
+    for (std::size_t i = 0; i < grains.size(); ++i) {
+      for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+        if (!history[k].bonded) continue;
+        const std::uint32_t j = list.neighbor[k];
+        const Vec3 d = box.minimum_image(grains.position[j] - grains.position[i]);
+        const double distance = d.norm();
+        bridges.push_back({static_cast<std::uint32_t>(i), j, d / distance,
+                           distance - grains.radius[i] - grains.radius[j]});
+      }
+    }
+  }
+  return bridges;
+}
+
 }  // namespace meniscus::dem

@@ -81,6 +81,9 @@ class ShearEngine final : public Engine {
     return stored_energy<E>(grains_, box_, upkeep_.list(), upkeep_.history(), sweep_.constants(),
                             audit_);
   }
+  std::vector<LiquidBridge> liquid_bridges() const override {
+    return bridges_of<E>(grains_, box_, upkeep_.list(), upkeep_.history());
+  }
   void reset_averages() override { stress_.reset_averages(); }
 
   const Clock& clock() const override { return clock_; }

@@ -50,4 +50,23 @@ void write_series_csv(std::ostream& out, const std::vector<SeriesRow>& series) {
   }
 }
 
+void write_morphology_csv(std::ostream& out, const std::vector<MorphologyRow>& rows) {
+  CsvWriter csv(out);
+  csv.cell("strain").cell("bridges_per_grain").cell("liquid_volume_per_bridge_m3");
+  csv.cell("merged_liquid_fraction");
+  if (!rows.empty()) {
+    for (const auto& c : rows.front().morphology.classes())
+      csv.cell(c.name() + "_count").cell(c.name() + "_frequency");
+  }
+  csv.end_record();
+  out << std::setprecision(10);
+  for (const MorphologyRow& row : rows) {
+    const auto& m = row.morphology;
+    csv.cell(row.strain).cell(m.bridges_per_grain()).cell(m.liquid_volume_per_bridge_m3());
+    csv.cell(m.merged_liquid_fraction());
+    for (const auto& c : m.classes()) csv.cell(c.count()).cell(c.frequency());
+    csv.end_record();
+  }
+}
+
 }  // namespace meniscus::runner

@@ -13,12 +13,14 @@
 namespace meniscus::runner {
 
 namespace {
-// v3 ends with a checksum of everything before it; v2 adds the (possibly extended) target of
-// sheared steps. v1 and v2 checkpoints, which have no checksum, still load as they are.
-constexpr std::string_view kMagic = "meniscus-run-checkpoint-v3";
+// v4 adds the morphology samples; v3 ends with a checksum of everything before it; v2 adds the
+// (possibly extended) target of sheared steps. v1 and v2 checkpoints, which have no checksum, still
+// load as they are.
+constexpr std::string_view kMagic = "meniscus-run-checkpoint-v4";
 // The magic of each format version, v1 first: version = index + 1.
-constexpr std::array<std::string_view, 3> kMagics = {"meniscus-run-checkpoint-v1",
-                                                     "meniscus-run-checkpoint-v2", kMagic};
+constexpr std::array<std::string_view, 4> kMagics = {"meniscus-run-checkpoint-v1",
+                                                     "meniscus-run-checkpoint-v2",
+                                                     "meniscus-run-checkpoint-v3", kMagic};
 
 using Checksum = std::array<unsigned char, crypto_generichash_BYTES>;
 // The checksum's place at the end: its length (as put_string writes it), then its bytes.
@@ -52,6 +54,7 @@ void for_each_field(State& s, Visit&& visit) {
            s.preparation_solid_fraction, s.max_overlap_over_d, s.stored_energy_at_shear_start_j);
   visit(s.target_shear_steps, 2);
   since_v1(s.series, s.extras);
+  visit(s.morphology, 4);
 }
 
 // 0 for no known format.
@@ -97,7 +100,7 @@ void load_run_state(const std::string& checkpoint, const std::string& scene_byte
       if (since <= version)
         r.get_field(field);
       else
-        field = {};  // target_shear_steps 0 in v1: the plan's
+        field = {};  // target_shear_steps 0 in v1: the plan's; no morphology before v4
     });
     engine_bytes = r.get_string();
     if (version >= 3) r.get_string();  // the checksum, checked above

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "meniscus/runner/runner.hpp"
+#include "morphology_sampler.hpp"
 
 namespace meniscus::runner {
 
@@ -31,6 +32,7 @@ struct RunState {
   std::uint64_t target_shear_steps = 0;  // 0: the plan's; more once extended towards a target
   std::vector<SeriesRow> series;
   std::vector<SampleExtras> extras;
+  std::vector<MorphologySample> morphology;  // one per sample with output.morphology, else none
 };
 
 // The checkpoint ends with a BLAKE2b checksum of its bytes; older checkpoints without one load.

@@ -270,6 +270,7 @@ class Run {
     state_.extras.push_back({m.stress_pa(0, 0), m.stress_pa(2, 2), m.coordination_non_rattlers,
                              m.bridges_per_grain, m.pairs_per_grain});
     state_.max_overlap_over_d = std::max(state_.max_overlap_over_d, m.max_overlap_over_d);
+    if (plan_.morphology) state_.morphology.push_back(sample_morphology(*engine_));
     if (options_.on_sample) options_.on_sample(row);
   }
 
@@ -343,6 +344,11 @@ class Run {
 RunResult Run::finish(const std::string& status) {
   RunResult result;
   result.series = state_.series;
+  for (std::size_t k = 0; k < state_.morphology.size() && k < state_.series.size(); ++k) {
+    result.morphology_series.push_back(
+        {state_.series[k].strain, summarize_morphology(std::span(state_.morphology).subspan(k, 1),
+                                                       plan_.engine.grains.count)});
+  }
   v1::Summary& s = result.summary;
   s.set_status(status);
   describe(s);
@@ -413,6 +419,10 @@ double Run::summarize_steady_flow(v1::Summary& s) const {
   }
   s.set_steady_from_strain(series[first].strain);
   s.set_steady_samples(static_cast<double>(n - first));
+  if (plan_.morphology && state_.morphology.size() == n) {
+    *s.mutable_morphology() = summarize_morphology(std::span(state_.morphology).subspan(first),
+                                                   plan_.engine.grains.count);
+  }
   auto stat = [&](const std::vector<double>& v) {
     const std::span<const double> tail(v.data() + first, n - first);
     if (tail.size() < 2) return rheology::Statistic{tail[0], 0, 0, 1, 1};

@@ -371,6 +371,10 @@ RunPlan plan_run(const v1::Scene& scene, int threads) {
   plan_timestep(scene.run(), plan);
   plan_run_length(scene.run(), threads, plan);
   plan_preparation(scene.preparation(), plan);
+  plan.morphology = scene.output().morphology();
+  if (plan.morphology && !scene.effects().has_capillary())
+    throw InputError("output.morphology",
+                     "needs effects.capillary: a dry scene has no liquid to analyse");
   return plan;
 }
 

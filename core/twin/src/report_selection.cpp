@@ -7,12 +7,16 @@ namespace meniscus::twin {
 namespace {
 
 bool liquid_content_selected(const SteadyPoint& p, const std::optional<double>& wanted) {
-  if (!wanted) return true;
-  if (*wanted == 0) return p.material.liquid_content == 0;
-  return std::abs(p.material.liquid_content - *wanted) <= 0.1 * *wanted;
+  return liquid_content_matches(p.material.liquid_content, wanted);
 }
 
 }  // namespace
+
+bool liquid_content_matches(double liquid_content, const std::optional<double>& wanted) {
+  if (!wanted) return true;
+  if (*wanted == 0) return liquid_content == 0;
+  return std::abs(liquid_content - *wanted) <= 0.1 * *wanted;
+}
 
 ReportSelection select_for_report(std::span<const SteadyPoint> points,
                                   std::span<const v1::Comparison> comparisons,

@@ -15,8 +15,9 @@ meniscus_add_test(NAME daemon_integration_tests LABEL integration TIMEOUT 300
     accuracy_model_test.cpp
     campaign_test.cpp
     calibration_test.cpp
+    morphology_store_test.cpp
   LIBS meniscus::bus meniscus::storage meniscus::runner meniscus::scene meniscus::accuracy
-       meniscus::campaign
+       meniscus::campaign meniscus::morphology
        Threads::Threads
   DEPENDS meniscusd meniscus)
 

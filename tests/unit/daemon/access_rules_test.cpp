@@ -57,6 +57,7 @@ TEST(RequiredRole, WritesNeedTheirRoleAndKeysAnAdmin) {
   EXPECT_EQ(required_role(R::kOpenRun), v1::ROLE_ACQUISITION);
   EXPECT_EQ(required_role(R::kAppendSamples), v1::ROLE_ACQUISITION);
   EXPECT_EQ(required_role(R::kFinishRun), v1::ROLE_ACQUISITION);
+  EXPECT_EQ(required_role(R::kPutTomography), v1::ROLE_ACQUISITION);  // lab data, as runs
   EXPECT_EQ(required_role(R::kPutAccuracyModel), v1::ROLE_ADMIN);
   EXPECT_EQ(required_role(R::kAllowKey), v1::ROLE_ADMIN);
   EXPECT_EQ(required_role(R::kRevokeKey), v1::ROLE_ADMIN);
@@ -64,7 +65,7 @@ TEST(RequiredRole, WritesNeedTheirRoleAndKeysAnAdmin) {
   for (const auto query :
        {R::kGetJob, R::kListJobs, R::kGetResult, R::kListRuns, R::kGetRunSeries, R::kGetRunSteady,
         R::kListComparisons, R::kListSteadyStates, R::kPing, R::kListAccuracyModels, R::kQuoteScene,
-        R::kGetCampaign, R::kListCampaigns}) {
+        R::kGetCampaign, R::kListCampaigns, R::kListTomographies}) {
     EXPECT_EQ(required_role(query), v1::ROLE_READER) << query;
   }
 }

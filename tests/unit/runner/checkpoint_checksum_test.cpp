@@ -77,24 +77,31 @@ TEST(CheckpointChecksum, DamageAtTheStartIsNotARunCheckpoint) {
             "checkpoint: not a run checkpoint, or a corrupt one");
 }
 
-// The same checkpoint as the previous format wrote it: magic v2 and no checksum at the end.
-std::string as_version_2(const std::string& v3) {
-  const std::string magic = "meniscus-run-checkpoint-v3";
-  std::string v2 = v3.substr(0, v3.size() - 8 - 32);
-  EXPECT_EQ(v2.substr(8, magic.size()), magic);
+// The same checkpoint as format v2 wrote it: magic v2, no morphology samples (v4's field, an
+// empty vector's 8-byte count just before the engine's bytes) and no checksum at the end.
+std::string as_version_2(const std::string& v4) {
+  const std::string magic = "meniscus-run-checkpoint-v4";
+  EXPECT_EQ(v4.substr(8, magic.size()), magic);
+  // The engine's bytes: their length, then their own tag (its length first).
+  const std::size_t engine_tag = v4.find("meniscus-engine-checkpoint-v1");
+  EXPECT_NE(engine_tag, std::string::npos);
+  const std::size_t morphology_count = engine_tag - 8 - 8 - 8;
+  EXPECT_EQ(v4.substr(morphology_count, 8), std::string(8, '\0'));
+  std::string v2 = v4.substr(0, morphology_count) +
+                   v4.substr(morphology_count + 8, v4.size() - 8 - 32 - morphology_count - 8);
   v2[8 + magic.size() - 1] = '2';
   return v2;
 }
 
 TEST(CheckpointChecksum, ACheckpointWithoutChecksumStillResumesToTheSameResult) {
-  const runner::RunResult from_v3 = resume_from(checkpoint());
+  const runner::RunResult from_v4 = resume_from(checkpoint());
   const runner::RunResult from_v2 = resume_from(as_version_2(checkpoint()));
-  ASSERT_EQ(from_v3.summary.status(), "ok");
+  ASSERT_EQ(from_v4.summary.status(), "ok");
   ASSERT_EQ(from_v2.summary.status(), "ok");
-  ASSERT_EQ(from_v2.series.size(), from_v3.series.size());
-  for (std::size_t i = 0; i < from_v3.series.size(); ++i)
-    EXPECT_EQ(from_v2.series[i].mu_eff, from_v3.series[i].mu_eff) << "row " << i;
-  EXPECT_EQ(from_v2.summary.mu_eff(), from_v3.summary.mu_eff());
+  ASSERT_EQ(from_v2.series.size(), from_v4.series.size());
+  for (std::size_t i = 0; i < from_v4.series.size(); ++i)
+    EXPECT_EQ(from_v2.series[i].mu_eff, from_v4.series[i].mu_eff) << "row " << i;
+  EXPECT_EQ(from_v2.summary.mu_eff(), from_v4.summary.mu_eff());
 }
 
 }  // namespace

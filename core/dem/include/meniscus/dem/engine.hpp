@@ -22,10 +22,10 @@ enum class Phase : std::uint8_t {
 // Measurements (physics.md section 5). Stresses are compressive-positive, averaged over the steps
 // since the last reset_averages(); the rest is the state after the last step.
 struct Measurement {
-  Tensor3 stress_pa;           // (1/V) [sum f_ij (x) r_ij + sum m u (x) u], step average
-  double mu_eff = 0;           // -sigma_xy / sigma_yy of the averaged stress
-  double solid_fraction = 0;   // sum V_grain / V_cell
-  double coordination = 0;     // 2 contacts / N
+  Tensor3 stress_pa;                     // (1/V) [sum f_ij (x) r_ij + sum m u (x) u], step average
+  double mu_eff = 0;                     // -sigma_xy / sigma_yy of the averaged stress
+  double solid_fraction = 0;             // sum V_grain / V_cell
+  double coordination = 0;               // 2 contacts / N
   double coordination_non_rattlers = 0;  // same without grains with fewer than 2 contacts
   double bridges_per_grain = 0;          // 2 bridges / N (wet only)
   double pairs_per_grain = 0;            // neighbour-list pairs / N
@@ -51,6 +51,16 @@ struct EnergyReport {
   }
 };
 
+// A liquid bridge between two grains (bonded, not yet ruptured), as the liquid's morphology reads
+// it: the grains (i < j by list order), the unit vector from grain i's centre to grain j's
+// (nearest image) and the surface gap (negative while the grains touch).
+struct LiquidBridge {
+  std::uint32_t grain_i = 0;
+  std::uint32_t grain_j = 0;
+  Vec3 direction_ij{1, 0, 0};
+  double gap_m = 0;
+};
+
 // Where the engine stands in time.
 struct Clock {
   std::uint64_t step = 0;
@@ -72,6 +82,9 @@ class Engine {
 
   virtual Measurement measure() const = 0;
   virtual EnergyReport energy() const = 0;
+  // The bridges after the last step; empty without the capillary effect. Costs a pass over the
+  // pairs: for samples, not for every step.
+  virtual std::vector<LiquidBridge> liquid_bridges() const = 0;
   virtual void reset_averages() = 0;
 
   virtual const Clock& clock() const = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "meniscus/v1/accuracy.pb.h"
+#include "meniscus/v1/morphology.pb.h"
 #include "meniscus/v1/result.pb.h"
 #include "meniscus/v1/scene.pb.h"
 
@@ -66,9 +67,17 @@ struct RunOptions {
   std::optional<meniscus::v1::CostAndErrorModel> accuracy_model;
 };
 
+// The liquid's morphology at one sample (output.morphology only): its classes and fractions as
+// summary.json's morphology has them, for that sample alone.
+struct MorphologyRow {
+  double strain = 0;
+  meniscus::v1::SimulatedMorphology morphology;
+};
+
 struct RunResult {
   meniscus::v1::Summary summary;  // status "ok", "cancelled", "suspended" or an error text
   std::vector<SeriesRow> series;
+  std::vector<MorphologyRow> morphology_series;  // empty unless the scene asks for it
 };
 
 // An accuracy-targeted scene is first resolved into N, strain, f and kappa by the model; a run

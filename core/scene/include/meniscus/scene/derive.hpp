@@ -38,6 +38,7 @@ struct RunPlan {
   std::uint64_t seed = 1;
   double preparation_max_time_s = 0;
   double inertial_time_s = 0;  // d sqrt(rho / sigma_n)
+  bool morphology = false;     // output.morphology: the liquid's clusters at every sample
 };
 
 // Throws meniscus::InputError naming the field and the reason.

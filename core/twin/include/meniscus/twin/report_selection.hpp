@@ -27,6 +27,9 @@ struct ReportSelection {
   std::vector<v1::Comparison> comparisons;
 };
 
+// The filter's liquid content rule: within 10 % of `wanted`, exactly 0 for 0, any without one.
+bool liquid_content_matches(double liquid_content, const std::optional<double>& wanted);
+
 ReportSelection select_for_report(std::span<const SteadyPoint> points,
                                   std::span<const v1::Comparison> comparisons,
                                   const ReportFilter& filter);
