@@ -2,7 +2,9 @@
 // Counters: particle_steps_per_s (the figure of merit), pairs_per_particle, contacts per grain.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "shear_engine.hpp"
 #include "sheared_box.hpp"
@@ -39,28 +41,34 @@ void dry(benchmark::State& state) {
   run(state, spec);
 }
 
+// Row 0 is dry; row r > 0 is the r-th effect of the list with the effects it requires.
+meniscus::dem::EffectSet effect_row(std::int64_t row, std::string& label) {
+  using meniscus::dem::Effects;
+  using meniscus::dem::EffectSet;
+  EffectSet set;
+  label = "dry";
+  std::int64_t r = 0;
+  Effects::for_each([&]<class Fx>() {
+    if (++r != row) return;
+    set.effects |= EffectSet::bit<Fx>();
+    Fx::Requires::for_each([&]<class Needed>() { set.effects |= EffectSet::bit<Needed>(); });
+  });
+  if (row == 0) return set;
+  label.clear();
+  Effects::for_each([&]<class Fx>() {
+    if (set.has<Fx>()) label += (label.empty() ? "" : "+") + std::string(Fx::kName);
+  });
+  return set;
+}
+
 void effects(benchmark::State& state) {
   BoxSpec spec;
   spec.base_grains = 1000;
   spec.tiles = {2, 2, 1};  // N = 4000, the state of dry/N:4000
   spec.threads = 1;
-  switch (state.range(0)) {
-    case 0:
-      break;
-    case 1:
-      spec.effects.capillary = true;
-      break;
-    case 2:
-      spec.effects.capillary = true;
-      spec.effects.viscous_bridge = true;
-      break;
-    case 3:
-      spec.effects.rolling_resistance = true;
-      break;
-  }
-  static const char* names[] = {"dry", "capillary", "capillary+viscous_bridge",
-                                "rolling_resistance"};
-  state.SetLabel(names[state.range(0)]);
+  std::string label;
+  spec.effects = effect_row(state.range(0), label);
+  state.SetLabel(label);
   run(state, spec);
 }
 
@@ -113,7 +121,7 @@ BENCHMARK(dry)
     ->UseRealTime()
     ->MinTime(2.0);
 BENCHMARK(effects)
-    ->DenseRange(0, 3)
+    ->DenseRange(0, meniscus::dem::Effects::size)
     ->ArgNames({"effects"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

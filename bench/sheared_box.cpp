@@ -43,14 +43,16 @@ dem::EngineParams benchmark_params(const BoxSpec& spec) {
   p.integration.timestep_s = 1e-6;
   p.integration.skin_m = 0.1 * 0.0005;
   p.integration.threads = spec.threads;
-  if (spec.effects.capillary) {
+  if (spec.effects.has<dem::Capillary>()) {
     const double d = 0.0005;
     // The lab's silicone oil at 3 degrees, liquid content 0.03 shared by 6 bridges per grain.
-    p.effects.capillary = dem::CapillaryParams{
+    p.effects.get<dem::Capillary>() = dem::CapillaryParams{
         0.0206, 3 * kPi / 180, formulas::bridge_volume(0.03, d, 6), dem::CapillaryLaw::kMaugis};
   }
-  if (spec.effects.viscous_bridge) p.effects.viscous_bridge = dem::ViscousBridgeParams{0.05, 5e-7};
-  if (spec.effects.rolling_resistance) p.effects.rolling_resistance = dem::RollingParams{0.05};
+  if (spec.effects.has<dem::ViscousBridge>())
+    p.effects.get<dem::ViscousBridge>() = dem::ViscousBridgeParams{0.05, 5e-7};
+  if (spec.effects.has<dem::RollingResistance>())
+    p.effects.get<dem::RollingResistance>() = dem::RollingParams{0.05};
   return p;
 }
 
@@ -82,15 +84,25 @@ std::unique_ptr<dem::Engine> make_sheared_box_uncached(const BoxSpec& spec);
 
 // With MENISCUS_BENCH_CACHE=DIR the warmed-up state is kept there as an engine checkpoint, so a
 // rerun (or a run under valgrind) skips the preparation.
+namespace {
+
+// One digit per effect of the list, 1 when on (the cache file's name).
+std::string effect_digits(dem::EffectSet effects) {
+  std::string digits;
+  dem::Effects::for_each([&]<class Fx>() { digits += effects.has<Fx>() ? '1' : '0'; });
+  return digits;
+}
+
+}  // namespace
+
 std::unique_ptr<dem::Engine> make_sheared_box(const BoxSpec& spec) {
   const char* cache = std::getenv("MENISCUS_BENCH_CACHE");
   if (!cache) return make_sheared_box_uncached(spec);
-  const std::string path =
-      std::string(cache) + "/box-" + std::to_string(spec.base_grains) + "x" +
-      std::to_string(spec.tiles[0]) + std::to_string(spec.tiles[1]) +
-      std::to_string(spec.tiles[2]) + "-phi" + std::to_string(spec.solid_fraction) + "-fx" +
-      std::to_string(spec.effects.capillary) + std::to_string(spec.effects.viscous_bridge) +
-      std::to_string(spec.effects.rolling_resistance) + ".bin";
+  const std::string path = std::string(cache) + "/box-" + std::to_string(spec.base_grains) + "x" +
+                           std::to_string(spec.tiles[0]) + std::to_string(spec.tiles[1]) +
+                           std::to_string(spec.tiles[2]) + "-phi" +
+                           std::to_string(spec.solid_fraction) + "-fx" +
+                           effect_digits(spec.effects) + ".bin";
   if (std::ifstream in(path, std::ios::binary); in) {
     std::ostringstream bytes;
     bytes << in.rdbuf();

@@ -42,9 +42,9 @@ void refine_with_job(v1::CostCalibration& calibration, const v1::Scene& scene,
           .cpu_s;
   const auto& effects = plan.engine.effects;
   accuracy::fold_in_job(calibration,
-                        {.capillary = effects.capillary.has_value(),
-                         .viscous_bridge = effects.viscous_bridge.has_value(),
-                         .rolling_resistance = effects.rolling_resistance.has_value()},
+                        {.capillary = effects.has<dem::Capillary>(),
+                         .viscous_bridge = effects.has<dem::ViscousBridge>(),
+                         .rolling_resistance = effects.has<dem::RollingResistance>()},
                         summary.cpu_s(), predicted_cpu_s);
 }
 

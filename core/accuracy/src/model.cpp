@@ -4,13 +4,29 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "meniscus/common/error.hpp"
+#include "meniscus/dem/effects.hpp"
 #include "meniscus/proto/json.hpp"
 #include "meniscus/scene/derive.hpp"
 
 namespace meniscus::accuracy {
+
+namespace {
+
+// The model's field for effect Fx's cost factor: <name>_cost_factor (accuracy.proto).
+template <class Fx>
+const google::protobuf::FieldDescriptor* cost_factor_field() {
+  const auto* field =
+      v1::CostAndErrorModel::descriptor()->FindFieldByName(std::string(Fx::kName) + "_cost_factor");
+  if (field == nullptr)
+    throw std::logic_error("accuracy.proto has no " + std::string(Fx::kName) + "_cost_factor");
+  return field;
+}
+
+}  // namespace
 
 v1::CostAndErrorModel default_model() {
   v1::CostAndErrorModel m;
@@ -26,9 +42,10 @@ v1::CostAndErrorModel default_model() {
   // a wet run costs 0.85e-7 x 2.3 = 1.5e-7 x 1.3, the capillary law's own 1.3. The study's
   // preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(0.85e-7);
-  m.set_capillary_cost_factor(2.3);
-  m.set_viscous_bridge_cost_factor(1.07);
-  m.set_rolling_resistance_cost_factor(2.5);
+  // Capillary 2.3 (above), viscous bridge 1.07, rolling resistance 2.5: each effect's kCostFactor.
+  dem::Effects::for_each([&]<class Fx>() {
+    m.GetReflection()->SetDouble(&m, cost_factor_field<Fx>(), Fx::kCostFactor);
+  });
   m.set_preparation_inertial_times(12);
   m.set_transient_strain(1.0);
   // mu_eff's statistics term is relative to the prior mu_eff (see prior_mu_eff): 0.42-0.63 in
@@ -72,13 +89,17 @@ std::optional<ModelProblem> check_coefficient(const std::string& field, double v
 
 std::optional<ModelProblem> check_model(const v1::CostAndErrorModel& model) {
   // A missing cost (0) would make an effect or the whole run free: every cost must be given.
-  const std::pair<const char*, double> costs[] = {
-      {"cpu_s_per_particle_step", model.cpu_s_per_particle_step()},
-      {"capillary_cost_factor", model.capillary_cost_factor()},
-      {"viscous_bridge_cost_factor", model.viscous_bridge_cost_factor()},
-      {"rolling_resistance_cost_factor", model.rolling_resistance_cost_factor()}};
-  for (const auto& [field, value] : costs)
-    if (auto problem = check_coefficient(field, value, true)) return problem;
+  if (auto problem =
+          check_coefficient("cpu_s_per_particle_step", model.cpu_s_per_particle_step(), true))
+    return problem;
+  std::optional<ModelProblem> effect_problem;
+  dem::Effects::for_each([&]<class Fx>() {
+    const auto* field = cost_factor_field<Fx>();
+    if (!effect_problem)
+      effect_problem =
+          check_coefficient(field->name(), model.GetReflection()->GetDouble(model, field), true);
+  });
+  if (effect_problem) return effect_problem;
   const std::pair<const char*, double> lengths[] = {
       {"preparation_inertial_times", model.preparation_inertial_times()},
       {"transient_strain", model.transient_strain()}};
@@ -167,6 +188,15 @@ double prior_mu_eff(const v1::Scene& scene) {
   return prior_from_plan(scene::plan_run(scene, 1));
 }
 
+double effects_cost_factor(const dem::EffectParams& effects, const v1::CostAndErrorModel& model) {
+  double factor = 1;
+  dem::Effects::for_each([&]<class Fx>() {
+    if (effects.has<Fx>())
+      factor *= model.GetReflection()->GetDouble(model, cost_factor_field<Fx>());
+  });
+  return factor;
+}
+
 Prediction predict_plan(const scene::RunPlan& plan, double n, double strain,
                         const v1::CostAndErrorModel& model) {
   Prediction p;
@@ -174,10 +204,7 @@ Prediction predict_plan(const scene::RunPlan& plan, double n, double strain,
   p.kappa = plan.kappa;
   p.shear_steps = std::ceil(strain / (plan.shear_rate_per_s * dt));
   p.preparation_steps = std::ceil(model.preparation_inertial_times() * plan.inertial_time_s / dt);
-  double factor = 1;
-  if (plan.engine.effects.capillary) factor *= model.capillary_cost_factor();
-  if (plan.engine.effects.viscous_bridge) factor *= model.viscous_bridge_cost_factor();
-  if (plan.engine.effects.rolling_resistance) factor *= model.rolling_resistance_cost_factor();
+  const double factor = effects_cost_factor(plan.engine.effects, model);
   p.cpu_s = model.cpu_s_per_particle_step() * factor * n * (p.shear_steps + p.preparation_steps);
   const double window = averaging_window(strain, model);
   const double f = plan.timestep_fraction;

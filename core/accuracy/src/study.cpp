@@ -377,11 +377,7 @@ FitRow fit_row(const StudyConfiguration& configuration, const v1::Summary& summa
   // The summary does not count preparation steps: the model's own estimate, as in predict().
   row.preparation_steps =
       predict_plan(plan, summary.particles(), summary.strain(), model).preparation_steps;
-  row.cost_factor = 1;
-  if (plan.engine.effects.capillary) row.cost_factor *= model.capillary_cost_factor();
-  if (plan.engine.effects.viscous_bridge) row.cost_factor *= model.viscous_bridge_cost_factor();
-  if (plan.engine.effects.rolling_resistance)
-    row.cost_factor *= model.rolling_resistance_cost_factor();
+  row.cost_factor = effects_cost_factor(plan.engine.effects, model);
   row.cpu_s = summary.cpu_s();
   row.window = averaging_window(summary.strain(), model);
   row.prior_mu_eff = prior_mu_eff(configuration.scene);

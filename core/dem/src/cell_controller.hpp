@@ -17,10 +17,10 @@
 // critical damping the cell drifted for a strain of 2 at I = 0.5 (mean sigma_yy 30 % low); with
 // the values here the mean is within 0.3 % at I = 0.05 and 0.5.
 // |s| is capped at 0.5 / t_i (a guard only: a collisional flow at I = 0.5 dilates at ~ gamma_dot).
-// Preparation: an approach at s = -r_a (1 - p / sigma_n), r_a = 0.05 / t_i, on all three lengths until the mean
-// stress p first reaches sigma_n (a loose gas has no modulus), then the same law on p, isotropic,
-// with L = V^(1/3). Volume mode: the preparation compresses at r_max to
-// the target solid fraction at r_a; the shear phase runs at constant volume.
+// Preparation: an approach at s = -r_a (1 - p / sigma_n), r_a = 0.05 / t_i, on all three lengths
+// until the mean stress p first reaches sigma_n (a loose gas has no modulus), then the same law on
+// p, isotropic, with L = V^(1/3). Volume mode: the preparation compresses at r_max to the target
+// solid fraction at r_a; the shear phase runs at constant volume.
 #include <algorithm>
 #include <cmath>
 
@@ -38,8 +38,8 @@ struct CellController {
   double target_solid_fraction = 0;
   double inertial_time_s = 0;  // t_i
   double density_kg_m3 = 0;
-  double approach_rate = 0;  // r_a [1/s]
-  double max_rate = 0;       // guard on |s| [1/s]
+  double approach_rate = 0;    // r_a [1/s]
+  double max_rate = 0;         // guard on |s| [1/s]
   bool approach_done = false;  // the preparation's mean stress has reached the target once
 
   // `current` is the cell's strain rate now; returns the rate for the next step.
@@ -68,8 +68,7 @@ struct CellController {
   }
 
  private:
-  double wall(double rate, double measured, double solid_fraction, double length,
-              double dt) const {
+  double wall(double rate, double measured, double solid_fraction, double length, double dt) const {
     const double bulk_density = solid_fraction * density_kg_m3 * kWallMassFraction;
     const double damping =
         kWallDampingFactor * 2.0 * std::sqrt(target_stress_pa / bulk_density) / length;

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
-#include "meniscus/common/control_formulas.hpp"
-#include "meniscus/dem/capillary.hpp"
 #include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/neighbor_list.hpp"
 #include "pair_force.hpp"
@@ -37,10 +36,9 @@ class EnergyAudit {
   double dissipated_j() const { return dissipated_j_; }
 
   // The audit's part of a checkpoint, in file order.
-  template <class Self, class Visit>
-  static void for_each_checkpoint_field(Self& self, Visit&& visit) {
-    visit(self.boundary_work_j_);
-    visit(self.dissipated_j_);
+  template <class Self>
+  static auto checkpoint_fields(Self& self) {
+    return std::tie(self.boundary_work_j_, self.dissipated_j_);
   }
 
  private:
@@ -74,16 +72,10 @@ EnergyReport stored_energy(const Particles& grains, const ShearBox& box, const P
       const PairHistory<E>& h = history[k];
       if (h.tangential_stiffness > 0)
         e.elastic_tangential_j += h.tangential_force.squaredNorm() / (2 * h.tangential_stiffness);
-      if constexpr (E.capillary) {
-        if (h.bonded && gap <= constants.rupture_distance) {
-          const double f0 =
-              formulas::pair_capillary_force_max(constants.surface_tension_cos, r_star);
-          e.capillary_j +=
-              capillary::bridge_energy(constants.law, f0, r_star, constants.bridge_volume,
-                                       std::max(gap, 0.0), constants.rupture_distance) +
-              (gap < 0 ? f0 * gap : 0.0);
-        }
-      }
+      for_each_effect_of<E>([&]<class Fx>() {
+        if constexpr (requires { &Fx::template add_stored_energy<PairConstants, EnergyReport>; })
+          Fx::add_stored_energy(constants, h.template of<Fx>(), r_star, gap, e);
+      });
     }
   }
   e.audited = E.energy_audit;

@@ -38,7 +38,8 @@ Measurement measure_state(const Particles& grains, const ShearBox& box, const Pa
         ++contacts[j];
         ++total;
       }
-      if constexpr (E.capillary) bridges += history[k].bonded ? 1 : 0;
+      if constexpr (E.template has<Capillary>())
+        bridges += history[k].template of<Capillary>().bonded ? 1 : 0;
     }
   }
   m.coordination = 2.0 * total / n;

@@ -1,59 +1,46 @@
 #pragma once
 // One evaluator for one pair, inlined into the generic pair loop. The contact law is always on
-// (Hertz + damping + Mindlin with Coulomb sliding); the effects compile in only when enabled.
+// (Hertz + damping + Mindlin with Coulomb sliding); the effects compile in only when enabled, each
+// through the terms its type defines (effect_list.hpp), called in the order of the list.
 #include <cmath>
+#include <tuple>
 #include <type_traits>
 
-#include "capillary_pair.hpp"
-#include "meniscus/common/control_formulas.hpp"
-#include "meniscus/dem/capillary.hpp"
-#include "meniscus/dem/viscous_bridge.hpp"
+#include "meniscus/dem/carry_onto_plane.hpp"
+#include "meniscus/dem/effects.hpp"
 #include "pair_state.hpp"
 
 namespace meniscus::dem {
 
-// Run constants of the pair law (plain data; the effect fields are read only when compiled in).
+template <class List>
+struct EffectConstantsOf;
+template <class... Fx>
+struct EffectConstantsOf<EffectList<Fx...>> {
+  using type = std::tuple<typename Fx::Constants...>;
+};
+
+// Run constants of the pair law (plain data; an effect's are read only when it is compiled in).
 struct PairConstants {
   double effective_modulus = 0;  // E*
   double tangential_ratio = 0;   // k_t / k_n
   double friction = 0;           // mu
   double two_zeta = 0;           // 2 zeta
   double dt = 0;
-  // capillary
-  double surface_tension_cos = 0;  // Gamma cos(theta)
-  double bridge_volume = 0;
-  double rupture_distance = 0;  // D0
-  CapillaryLaw law = CapillaryLaw::kMaugis;
-  // viscous bridge
-  double viscosity = 0;
-  double min_gap = 0;
-  // rolling resistance
-  double rolling_coefficient = 0;
+  EffectConstantsOf<Effects>::type effects;
+
+  template <class Fx>
+  typename Fx::Constants& of() {
+    return std::get<Effects::index_of<Fx>()>(effects);
+  }
+  template <class Fx>
+  const typename Fx::Constants& of() const {
+    return std::get<Effects::index_of<Fx>()>(effects);
+  }
 };
 
 struct PairGrains {
   double radius_i, radius_j, mass_i, mass_j;
 };
-
-// Rotates a stored tangential vector onto the plane normal to n, keeping its magnitude.
-// The rescale is 1/sqrt(1 - x), x = (n.t)^2 / |t|^2 the fraction of |t|^2 that the projection
-// removes. A contact turns by a tiny angle per step (x ~ 1e-10), where the series
-// 1 + x/2 + 3x^2/8 is exact to below rounding (next term 5x^3/16 < 4e-19 for x < 1e-6) and saves
-// a square root and a division per contact on the pair loop's longest chain.
-inline void carry_onto_plane(Vec3& t, const Vec3& n) {
-  const double before2 = t.squaredNorm();
-  if (before2 == 0) return;
-  const double along = n.dot(t);
-  t -= n * along;
-  const double removed2 = along * along;
-  if (removed2 < 1e-6 * before2) {
-    const double x = removed2 / before2;
-    t *= 1.0 + x * (0.5 + 0.375 * x);
-    return;
-  }
-  const double after2 = t.squaredNorm();
-  if (after2 > 0) t *= std::sqrt(before2 / after2);
-}
 
 // The relative velocity of the centres, given as a value or as a callable that computes it only
 // for pairs that interact (most listed pairs do not).
@@ -64,6 +51,51 @@ inline Vec3 relative_velocity(const V& v) {
   } else {
     return v;
   }
+}
+
+// The effects' terms the evaluator calls, where an effect defines them.
+template <class Fx>
+concept HoldsApart = requires(const typename Fx::History& h) {
+  Fx::holds_apart(h);
+};
+template <class Fx>
+concept HasApartForce = requires {
+  &Fx::template apart_force<PairConstants>;
+};
+template <class Fx>
+concept LosesContact = requires(typename Fx::History& h) {
+  Fx::lose_contact(h);
+};
+template <class Fx>
+concept Touches = requires {
+  &Fx::template touch<false, PairConstants>;
+};
+template <class Fx>
+concept HasContactNormal = requires {
+  &Fx::template contact_normal<PairConstants>;
+};
+template <class Fx>
+concept HasContactCouple = requires {
+  &Fx::template contact_couple<PairConstants>;
+};
+
+// Whether an effect of E keeps a pair interacting while its grains are apart (a bridge).
+template <EffectSet E>
+inline constexpr bool kHoldsApart = [] {
+  bool any = false;
+  for_each_effect_of<E>([&]<class Fx>() { any = any || HoldsApart<Fx>; });
+  return any;
+}();
+
+// The force between two bonded grains apart (0 < gap), from the effects' apart terms in order.
+template <EffectSet E>
+inline ApartForce apart_force(const PairConstants& k, double r_star, double m_star, double gap,
+                              double v_n) {
+  ApartForce f;
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (HasApartForce<Fx>) Fx::apart_force(k, r_star, m_star, gap, v_n, f);
+  });
+  return f;
 }
 
 // d = r_i - r_j (nearest image), v_rel = u_i - u_j + G d (the relative velocity of the centres),
@@ -78,7 +110,9 @@ template <EffectSet E, typename V>
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
   bool apart = !touching;
-  if constexpr (E.capillary) apart = apart && !history.bonded;
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (HoldsApart<Fx>) apart = apart && !Fx::holds_apart(history.template of<Fx>());
+  });
   if (apart) {
     // Most listed pairs are apart: reset only what an earlier contact left behind.
     if (history.tangential_stiffness != 0) {
@@ -102,10 +136,10 @@ template <EffectSet E, typename V>
   const Vec3 v_rel = relative_velocity(v_rel_of);
   const double v_n = v_rel.dot(n);
 
-  if constexpr (E.capillary) {
+  if constexpr (kHoldsApart<E>) {
     if (!touching) {
       // A bonded pair apart: the bridge acts until the rupture distance, then is gone.
-      const CapillaryPairForce f = capillary_pair_force<E>(k, r_star, m_star, gap, v_n);
+      const ApartForce f = apart_force<E>(k, r_star, m_star, gap, v_n);
       if (!f.intact) {
         history = PairHistory<E>{};
         out = PairOutput<E>{};
@@ -118,24 +152,21 @@ template <EffectSet E, typename V>
       }
       history.tangential_force.setZero();
       history.tangential_stiffness = 0;
-      if constexpr (E.rolling_resistance) history.rolling_torque.setZero();
+      for_each_effect_of<E>([&]<class Fx>() {
+        if constexpr (LosesContact<Fx>) Fx::lose_contact(history.template of<Fx>());
+      });
       out = PairOutput<E>{};
       out.force = f.normal * n;
       tally.contact_stress.add_outer(out.force, d);
       if constexpr (E.energy_audit) tally.dissipated_j += f.viscous_coefficient * v_n * v_n * k.dt;
       return true;
     }
-    if constexpr (E.energy_audit) {
-      // Forming a bridge releases its binding energy (the hysteresis of the rheology).
-      if (!history.bonded) {
-        const double f0 = formulas::pair_capillary_force_max(k.surface_tension_cos, r_star);
-        tally.dissipated_j -=
-            capillary::bridge_energy(k.law, f0, r_star, k.bridge_volume, 0.0, k.rupture_distance) +
-            f0 * gap;
-      }
-    }
-    history.bonded = 1;  // contact forms (or keeps) the bridge
   }
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (Touches<Fx>)
+      Fx::template touch<E.energy_audit>(k, r_star, gap, history.template of<Fx>(),
+                                         tally.dissipated_j);
+  });
 
   // Hertz: F_H = (4/3) E* sqrt(R*) delta^(3/2) = (2/3) k_n delta, k_n = 2 E* sqrt(R* delta).
   const double overlap = -gap;
@@ -144,8 +175,9 @@ template <EffectSet E, typename V>
   const double damping = k.two_zeta * std::sqrt(m_star * k_n);
   double f_normal = f_hertz - damping * v_n;
   if constexpr (E.energy_audit) tally.dissipated_j += damping * v_n * v_n * k.dt;
-  if constexpr (E.capillary)
-    f_normal -= formulas::pair_capillary_force_max(k.surface_tension_cos, r_star);
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (HasContactNormal<Fx>) Fx::contact_normal(k, r_star, f_normal);
+  });
 
   // Tangential: incremental Mindlin spring carried with the contact, Coulomb cap on F_H.
   const Vec3 v_contact = v_rel - (g.radius_i * w_i + g.radius_j * w_j).cross(n);
@@ -174,19 +206,11 @@ template <EffectSet E, typename V>
   out.force = f_normal * n + f_t;
   out.normal_cross_tangential = n.cross(f_t);
 
-  if constexpr (E.rolling_resistance) {
-    // Elastic-plastic rolling spring (Ai et al. 2011, type C): k_r = k_t R*^2, |M_r| <= mu_r R*
-    // F_H.
-    Vec3& m_r = history.rolling_torque;
-    carry_onto_plane(m_r, n);
-    const Vec3 w_rel = w_i - w_j;
-    const Vec3 w_roll = w_rel - n * w_rel.dot(n);
-    m_r -= (k_t * r_star * r_star * k.dt) * w_roll;
-    const double m_cap = k.rolling_coefficient * r_star * f_hertz;
-    const double m2 = m_r.squaredNorm();
-    if (m2 > m_cap * m_cap) m_r *= m_cap / std::sqrt(m2);
-    out.rolling_torque = m_r;
-  }
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (HasContactCouple<Fx>)
+      Fx::contact_couple(k, n, w_i, w_j, k_t, r_star, f_hertz, history.template of<Fx>(),
+                         out.template of<Fx>());
+  });
 
   tally.add_contact(out.force, d, overlap, g.radius_i, g.radius_j);
   return true;

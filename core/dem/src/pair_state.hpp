@@ -1,7 +1,10 @@
 #pragma once
 // Per-pair data, shaped at compile time by the enabled effects: a dry run stores and moves only
-// the Mindlin spring; a wet one adds the bridge flag; rolling resistance adds its torque spring.
+// the Mindlin spring; each enabled effect adds its History (and Output) in one slot of its own,
+// an empty member otherwise. Generated from the list of effects (effects.hpp).
+#include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <type_traits>
 
 #include "meniscus/dem/effect_set.hpp"
@@ -9,42 +12,133 @@
 
 namespace meniscus::dem {
 
-struct Nothing {};
+// The same effects with an effect of the list: each in order, those of E only.
+template <EffectSet E, class F>
+constexpr void for_each_effect_of(F&& f) {
+  Effects::for_each([&]<class Fx>() {
+    if constexpr (E.template has<Fx>()) f.template operator()<Fx>();
+  });
+}
 
-// A zero Vec3 where an effect needs one, Nothing where it is compiled out.
-template <bool kOn>
-constexpr auto zero_vector_or_nothing() {
-  if constexpr (kOn) {
-    return Vec3(0, 0, 0);
+template <class Fx>
+concept HasHistory = requires {
+  typename Fx::History;
+};
+template <class Fx>
+concept HasOutput = requires {
+  typename Fx::Output;
+};
+
+// Slot I of a pair's record: the History (or Output) of the I-th effect when E enables it and it
+// has one, else an empty member of a type of its own (so that empty slots take no room).
+template <std::size_t I>
+struct EmptySlot {
+  void flip() {}
+};
+template <class Fx>
+using HistoryOf = typename Fx::History;
+template <class Fx>
+using OutputOf = typename Fx::Output;
+template <EffectSet E, std::size_t I, template <class> class Part>
+constexpr auto slot_value() {
+  if constexpr (I < Effects::size) {
+    using Fx = typename Effects::template at<I>;
+    if constexpr (requires { typename Part<Fx>; } && E.template has<Fx>()) {
+      return Part<Fx>{};
+    } else {
+      return EmptySlot<I>{};
+    }
   } else {
-    return Nothing{};
+    return EmptySlot<I>{};
   }
 }
 
+// Eight slots, one per possible effect (EffectSet has eight bits); plain members, so that the
+// records stay standard layout (checkpoints copy them as bytes).
+template <template <EffectSet, std::size_t> class Slot, EffectSet E>
+struct EffectSlots {
+  [[no_unique_address]] typename Slot<E, 0>::type s0{};
+  [[no_unique_address]] typename Slot<E, 1>::type s1{};
+  [[no_unique_address]] typename Slot<E, 2>::type s2{};
+  [[no_unique_address]] typename Slot<E, 3>::type s3{};
+  [[no_unique_address]] typename Slot<E, 4>::type s4{};
+  [[no_unique_address]] typename Slot<E, 5>::type s5{};
+  [[no_unique_address]] typename Slot<E, 6>::type s6{};
+  [[no_unique_address]] typename Slot<E, 7>::type s7{};
+};
+
+template <std::size_t I, class Slots>
+constexpr auto& slot(Slots& s) {
+  return std::get<I>(std::tie(s.s0, s.s1, s.s2, s.s3, s.s4, s.s5, s.s6, s.s7));
+}
+
+template <EffectSet E, std::size_t I>
+struct HistorySlot {
+  using type = decltype(slot_value<E, I, HistoryOf>());
+};
+template <EffectSet E, std::size_t I>
+struct OutputSlot {
+  using type = decltype(slot_value<E, I, OutputOf>());
+};
+
+// A pair record's effect part (its member `effects`): of<Fx>() is effect Fx's slot.
+template <class Record>
+struct EffectAccess {
+  template <class Fx>
+  auto& of() {
+    return slot<Effects::index_of<Fx>()>(static_cast<Record&>(*this).effects);
+  }
+  template <class Fx>
+  const auto& of() const {
+    return slot<Effects::index_of<Fx>()>(static_cast<const Record&>(*this).effects);
+  }
+};
+
 template <EffectSet E>
-struct PairHistory {
+struct PairHistory : EffectAccess<PairHistory<E>> {
   Vec3 tangential_force{0, 0, 0};   // elastic Mindlin force on the row grain [N]
   double tangential_stiffness = 0;  // k_t at the previous step [N/m]
-  [[no_unique_address]] std::conditional_t<E.rolling_resistance, Vec3, Nothing> rolling_torque =
-      zero_vector_or_nothing<E.rolling_resistance>();
-  [[no_unique_address]] std::conditional_t<E.capillary, std::uint8_t, Nothing> bonded{};
+  [[no_unique_address]] EffectSlots<HistorySlot, E> effects;
 
   // The same pair seen from the other grain.
   void flip() {
     tangential_force = -tangential_force;
-    if constexpr (E.rolling_resistance) rolling_torque = -rolling_torque;
+    for_each_effect_of<E>([&]<class Fx>() {
+      if constexpr (HasHistory<Fx>) this->template of<Fx>().flip();
+    });
   }
 };
 
 // What the pair loop leaves for the gather: the force on the row grain i (the second grain gets
-// minus it) and n x F_t, from which each grain's torque is -R n x F_t.
+// minus it), n x F_t, from which each grain's torque is -R n x F_t, and the effects' outputs.
 template <EffectSet E>
-struct PairOutput {
+struct PairOutput : EffectAccess<PairOutput<E>> {
   Vec3 force{0, 0, 0};
   Vec3 normal_cross_tangential{0, 0, 0};
-  [[no_unique_address]] std::conditional_t<E.rolling_resistance, Vec3, Nothing> rolling_torque =
-      zero_vector_or_nothing<E.rolling_resistance>();
+  [[no_unique_address]] EffectSlots<OutputSlot, E> effects;
 };
+
+// Whether an effect of E leaves a couple (a torque on the row grain, minus it on the second).
+template <EffectSet E>
+inline constexpr bool kHasCouple = [] {
+  bool any = false;
+  for_each_effect_of<E>([&]<class Fx>() { any = any || HasOutput<Fx>; });
+  return any;
+}();
+
+// visit(couple) for each couple of an output, in effect order.
+template <EffectSet E, class Visit>
+inline void for_each_couple(const PairOutput<E>& out, Visit&& visit) {
+  for_each_effect_of<E>([&]<class Fx>() {
+    if constexpr (HasOutput<Fx>) visit(out.template of<Fx>().couple());
+  });
+}
+
+static_assert(sizeof(PairHistory<EffectSet{}>) == sizeof(Vec3) + sizeof(double),
+              "a dry pair carries the Mindlin spring only");
+static_assert(sizeof(PairOutput<EffectSet{}>) == 2 * sizeof(Vec3));
+static_assert(std::is_standard_layout_v<PairHistory<EffectSet{0xff}>>,
+              "checkpoints copy the histories as bytes");
 
 // Sums a chunk of the pair loop hands back; reduced in chunk order so that the result does not
 // depend on the number of threads.

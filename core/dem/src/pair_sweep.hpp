@@ -49,10 +49,10 @@ class PairSweep {
   const std::vector<PairTally>& tallies() const { return tallies_; }
   // The per-pair outputs follow the list (several threads, the effects).
   void size_outputs() { output_.assign(list_.pairs(), PairOutput<E>{}); }
-  // The per-grain lever and rolling sums (for the current grain count).
+  // The per-grain lever and couple sums (for the current grain count).
   void size_sums() {
     lever_.assign(grains_.size(), Vec3::Zero());
-    if constexpr (E.rolling_resistance) rolling_.assign(grains_.size(), Vec3::Zero());
+    if constexpr (kHasCouple<E>) couple_.assign(grains_.size(), Vec3::Zero());
   }
 
   // One thread: the pair loop with Newton's third law at once, then the torques; with `closing`,
@@ -66,12 +66,12 @@ class PairSweep {
     torques_and_close(0, chunks, closing, close);
   }
 
-  // Zeroes the force, lever and rolling sums of grains [first, last).
+  // Zeroes the force, lever and couple sums of grains [first, last).
   void clear_sums(std::size_t first, std::size_t last) {
     std::fill(grains_.force.begin() + first, grains_.force.begin() + last, Vec3::Zero());
     std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
-    if constexpr (E.rolling_resistance)
-      std::fill(rolling_.begin() + first, rolling_.begin() + last, Vec3::Zero());
+    if constexpr (kHasCouple<E>)
+      std::fill(couple_.begin() + first, couple_.begin() + last, Vec3::Zero());
   }
 
   // The torques of chunks [first_chunk, last_chunk) from their sums, then (closing) their kicks.
@@ -82,7 +82,7 @@ class PairSweep {
       const std::size_t end = chunk_end(c, grains_.size());
       for (std::size_t i = c * kChunk; i < end; ++i) {
         Vec3 roll = Vec3::Zero();
-        if constexpr (E.rolling_resistance) roll = rolling_[i];
+        if constexpr (kHasCouple<E>) roll = couple_[i];
         grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
       }
       if (closing) close(c);
@@ -101,7 +101,7 @@ class PairSweep {
       auto incoming = [&](std::uint32_t k) {
         f -= output_[k].force;
         arm += output_[k].normal_cross_tangential;
-        if constexpr (E.rolling_resistance) roll -= output_[k].rolling_torque;
+        for_each_couple(output_[k], [&](const Vec3& m) { roll -= m; });
       };
       std::uint32_t q = list_.incoming_start[i];
       const std::uint32_t q_end = list_.incoming_start[i + 1];
@@ -110,7 +110,7 @@ class PairSweep {
       for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
         f += output_[k].force;
         arm += output_[k].normal_cross_tangential;
-        if constexpr (E.rolling_resistance) roll += output_[k].rolling_torque;
+        for_each_couple(output_[k], [&](const Vec3& m) { roll += m; });
       }
       for (; q < q_end; ++q) incoming(list_.incoming_pair[q]);
       grains_.force[i] = f;
@@ -155,7 +155,7 @@ class PairSweep {
   std::vector<PairOutput<E>> output_;  // threads > 1, laws other than the plain dry one
   std::vector<PairTally> tallies_;     // per chunk
   std::vector<Vec3> lever_;            // sum of n x F_t per grain (direct loop)
-  std::vector<Vec3> rolling_;          // rolling torque per grain (direct loop)
+  std::vector<Vec3> couple_;           // the effects' couples per grain (direct loop)
 };
 
 // The pairs of one chunk through the one-pair evaluator (the effects).
@@ -171,11 +171,11 @@ void PairSweep<E>::scalar_chunk(std::size_t c) {
     const Vec3 w_i = grains_.angular_velocity[i];
     const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
     // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
-    [[maybe_unused]] Vec3 force_i, lever_i, rolling_i;
+    [[maybe_unused]] Vec3 force_i, lever_i, couple_i;
     if constexpr (kDirect) {
       force_i = grains_.force[i];
       lever_i = lever_[i];
-      if constexpr (E.rolling_resistance) rolling_i = rolling_[i];
+      if constexpr (kHasCouple<E>) couple_i = couple_[i];
     }
     for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
       const std::uint32_t j = list_.neighbor[k];
@@ -195,16 +195,16 @@ void PairSweep<E>::scalar_chunk(std::size_t c) {
         grains_.force[j] -= out.force;
         lever_i += out.normal_cross_tangential;
         lever_[j] += out.normal_cross_tangential;
-        if constexpr (E.rolling_resistance) {
-          rolling_i += out.rolling_torque;
-          rolling_[j] -= out.rolling_torque;
-        }
+        for_each_couple(out, [&](const Vec3& m) {
+          couple_i += m;
+          couple_[j] -= m;
+        });
       }
     }
     if constexpr (kDirect) {
       grains_.force[i] = force_i;
       lever_[i] = lever_i;
-      if constexpr (E.rolling_resistance) rolling_[i] = rolling_i;
+      if constexpr (kHasCouple<E>) couple_[i] = couple_i;
     }
   }
   tallies_[c] = tally;

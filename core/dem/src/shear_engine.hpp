@@ -13,6 +13,7 @@
 #include <cmath>
 #include <exception>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cell_controller.hpp"
@@ -193,8 +194,11 @@ class ShearEngine final : public Engine {
     for_each_grain_array(self.grains_, visit);
     ListUpkeep<E>::for_each_checkpoint_field(self.upkeep_, visit);
     visit(self.controller_.approach_done);
-    StressSampler::for_each_checkpoint_field(self.stress_, visit);
-    EnergyAudit::for_each_checkpoint_field(self.audit_, visit);
+    auto visit_each = [&visit](auto fields) {
+      std::apply([&visit](auto&... field) { (visit(field), ...); }, fields);
+    };
+    visit_each(StressSampler::checkpoint_fields(self.stress_));
+    visit_each(EnergyAudit::checkpoint_fields(self.audit_));
   }
 
   EngineParams params_;

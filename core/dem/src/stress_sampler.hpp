@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "chunks.hpp"
@@ -81,12 +82,9 @@ class StressSampler {
   double step_dissipated_j() const { return step_dissipated_j_; }
 
   // The sampler's part of a checkpoint, in file order.
-  template <class Self, class Visit>
-  static void for_each_checkpoint_field(Self& self, Visit&& visit) {
-    visit(self.step_stress_);
-    visit(self.stress_sum_);
-    visit(self.steps_averaged_);
-    visit(self.max_overlap_);
+  template <class Self>
+  static auto checkpoint_fields(Self& self) {
+    return std::tie(self.step_stress_, self.stress_sum_, self.steps_averaged_, self.max_overlap_);
   }
 
  private:

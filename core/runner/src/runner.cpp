@@ -442,7 +442,7 @@ double Run::summarize_steady_flow(v1::Summary& s) const {
   s.set_normal_stress_difference_1_pa(sigma_xx - sigma_yy);
   s.set_normal_stress_difference_2_pa(sigma_yy - sigma_zz);
   s.set_cell_height_m(mean_of([&](std::size_t i) { return series[i].cell_height_m; }));
-  if (plan_.engine.effects.capillary)
+  if (plan_.engine.effects.has<dem::Capillary>())
     s.set_bridges_per_particle(mean_of([&](std::size_t i) { return ex[i].bridges_per_grain; }));
   return sigma_yy;
 }

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "meniscus/common/constants.hpp"
 #include "meniscus/common/control_formulas.hpp"
 #include "meniscus/common/error.hpp"
 #include "meniscus/common/printable.hpp"
 #include "meniscus/dem/capillary.hpp"
+#include "meniscus/dem/engine.hpp"
 #include "meniscus/dem/restitution.hpp"
 
 namespace meniscus::scene {
@@ -127,7 +129,7 @@ void plan_capillary(const v1::Capillary& c, double d, RunPlan& plan) {
     throw InputError("effects.capillary.law",
                      "must be \"maugis\" or \"willett\" (got \"" + printable(law) + "\")");
   }
-  plan.engine.effects.capillary = cap;
+  plan.engine.effects.get<dem::Capillary>() = cap;
   plan.capillary_force_n =
       formulas::capillary_force_max(d, cap.surface_tension_n_m, cap.contact_angle_rad);
   plan.rupture_distance_m =
@@ -164,15 +166,17 @@ void plan_effects(const v1::Effects& fx, RunPlan& plan) {
     throw InputError("effects.gravity",
                      "a homogeneous periodic shear cell cannot carry gravity "
                      "(it is for scenes with walls)");
-  if (fx.has_viscous_bridge() && !fx.has_capillary())
-    throw InputError("effects.viscous_bridge",
-                     "requires the capillary effect (add effects."
-                     "capillary)");
+  // Each effect's scene block is the field of Effects named as the effect.
+  dem::check_requirements([&fx](std::string_view name) {
+    const auto* field = fx.GetDescriptor()->FindFieldByName(std::string(name));
+    return field != nullptr && fx.GetReflection()->HasField(fx, field);
+  });
   if (fx.has_capillary()) plan_capillary(fx.capillary(), d, plan);
   if (fx.has_viscous_bridge())
-    plan.engine.effects.viscous_bridge = plan_viscous_bridge(fx.viscous_bridge(), d);
+    plan.engine.effects.get<dem::ViscousBridge>() = plan_viscous_bridge(fx.viscous_bridge(), d);
   if (fx.has_rolling_resistance())
-    plan.engine.effects.rolling_resistance = plan_rolling_resistance(fx.rolling_resistance());
+    plan.engine.effects.get<dem::RollingResistance>() =
+        plan_rolling_resistance(fx.rolling_resistance());
 }
 
 // The imposed normal stress: given, from P*, or (constant volume) only a scale.

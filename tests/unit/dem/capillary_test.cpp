@@ -19,7 +19,7 @@
 namespace meniscus::dem {
 namespace {
 
-constexpr EffectSet kWet{.capillary = true};
+constexpr EffectSet kWet = EffectSet::of<Capillary>();
 
 // The lab's liquid (silicone oil, Gamma = 20.6 mN/m, theta = 3 deg) on d = 0.5 mm beads, with
 // liquid content 0.03 and 6 bridges per grain: V = 2 eps (pi d^3 / 6) / 6 (physics.md section 3).
@@ -70,10 +70,10 @@ struct WetPair {
     k.friction = 0.3;
     k.two_zeta = 0;
     k.dt = 1e-7;
-    k.surface_tension_cos = kGamma * std::cos(kTheta);
-    k.bridge_volume = kVolume;
-    k.rupture_distance = capillary::rupture_distance(kVolume, kTheta);
-    k.law = law;
+    k.of<Capillary>().surface_tension_cos = kGamma * std::cos(kTheta);
+    k.of<Capillary>().bridge_volume = kVolume;
+    k.of<Capillary>().rupture_distance = capillary::rupture_distance(kVolume, kTheta);
+    k.of<Capillary>().law = law;
     const double mass = 1e-7;
     g = {a, b, mass, mass};
   }
@@ -124,7 +124,7 @@ TEST(Capillary, PairForceOfABondedPairFollowsTheLaw) {
     for (auto [a, b] : {std::pair{0.25e-3, 0.25e-3}, std::pair{0.3e-3, 0.2e-3}}) {
       WetPair pair(a, b, law);
       pair.at(-1e-7);  // touch: the bridge forms
-      ASSERT_TRUE(pair.history.bonded);
+      ASSERT_TRUE(pair.history.of<Capillary>().bonded);
       for (double h : twenty_gaps()) {
         double seen = 0;
         const double f = pair.at(h, &seen);
@@ -133,7 +133,7 @@ TEST(Capillary, PairForceOfABondedPairFollowsTheLaw) {
         // Attractive along n, magnitude the law, and purely normal (no tangential capillary force).
         EXPECT_NEAR(-f, expected, 1e-12 * expected) << "h = " << h;
         EXPECT_NEAR((pair.out.force - f * pair.n).norm(), 0, 1e-13 * expected);
-        ASSERT_TRUE(pair.history.bonded) << "h = " << h;
+        ASSERT_TRUE(pair.history.of<Capillary>().bonded) << "h = " << h;
       }
     }
   }
@@ -142,16 +142,15 @@ TEST(Capillary, PairForceOfABondedPairFollowsTheLaw) {
 TEST(Capillary, BridgeBreaksExactlyAtTheRuptureDistance) {
   const double r_star = 0.125e-3;
   PairConstants k;
-  k.surface_tension_cos = kGamma * std::cos(kTheta);
-  k.bridge_volume = kVolume;
-  k.rupture_distance = d0_formula();
+  k.of<Capillary>().surface_tension_cos = kGamma * std::cos(kTheta);
+  k.of<Capillary>().bridge_volume = kVolume;
+  k.of<Capillary>().rupture_distance = d0_formula();
   // physics.md: "it breaks when h exceeds D0": intact at D0, gone at the next double above it.
-  const auto at_d0 = capillary_pair_force<kWet>(k, r_star, 1e-7, d0_formula(), 0.0);
+  const auto at_d0 = apart_force<kWet>(k, r_star, 1e-7, d0_formula(), 0.0);
   EXPECT_TRUE(at_d0.intact);
   EXPECT_NEAR(-at_d0.normal, maugis_formula(0.25e-3, 0.25e-3, d0_formula()),
               1e-12 * f0_formula(0.25e-3, 0.25e-3));
-  const auto beyond =
-      capillary_pair_force<kWet>(k, r_star, 1e-7, std::nextafter(d0_formula(), 1.0), 0.0);
+  const auto beyond = apart_force<kWet>(k, r_star, 1e-7, std::nextafter(d0_formula(), 1.0), 0.0);
   EXPECT_FALSE(beyond.intact);
   EXPECT_EQ(beyond.normal, 0.0);
 
@@ -159,9 +158,9 @@ TEST(Capillary, BridgeBreaksExactlyAtTheRuptureDistance) {
   WetPair pair;
   pair.at(-1e-7);
   EXPECT_LT(pair.at(d0_formula() * (1 - 1e-9)), 0);
-  EXPECT_TRUE(pair.history.bonded);
+  EXPECT_TRUE(pair.history.of<Capillary>().bonded);
   EXPECT_EQ(pair.at(d0_formula() * (1 + 1e-9)), 0);
-  EXPECT_FALSE(pair.history.bonded);
+  EXPECT_FALSE(pair.history.of<Capillary>().bonded);
   EXPECT_EQ(pair.out.force, Vec3::Zero());
 }
 
@@ -172,26 +171,26 @@ TEST(Capillary, HysteresisFormsOnContactPersistsToRuptureThenIsGone) {
   // 1. Approaching from 2 D0: nothing acts before contact.
   for (double h = 2 * d0; h > 1e-4 * d0; h *= 0.8) {
     EXPECT_EQ(pair.at(h), 0.0) << "approach, h = " << h;
-    EXPECT_FALSE(pair.history.bonded);
+    EXPECT_FALSE(pair.history.of<Capillary>().bonded);
   }
   // 2. Contact: F_N = F_H - F0 (DMT-like, no damping here).
   const double overlap = 2e-7;
   double seen = 0;
   const double in_contact = pair.at(-overlap, &seen);
   EXPECT_NEAR(in_contact, pair.hertz(-seen) - f0, 1e-12 * f0);
-  EXPECT_TRUE(pair.history.bonded);
+  EXPECT_TRUE(pair.history.of<Capillary>().bonded);
   // 3. Separating: the law up to D0, then nothing.
   for (double h = 1e-4 * d0; h < d0; h *= 1.25) {
     const double f = pair.at(h, &seen);
     EXPECT_NEAR(-f, maugis_formula(pair.a, pair.b, seen), 1e-12 * f0) << "separating, h = " << h;
   }
   EXPECT_EQ(pair.at(1.01 * d0), 0.0);
-  EXPECT_FALSE(pair.history.bonded);
+  EXPECT_FALSE(pair.history.of<Capillary>().bonded);
   // 4. Coming back without touching: still nothing (the bridge does not re-form at a distance).
   for (double h = 1.01 * d0; h > 1e-4 * d0; h *= 0.8) EXPECT_EQ(pair.at(h), 0.0) << "h = " << h;
   // 5. Re-contact re-forms the bridge.
   pair.at(-overlap);
-  EXPECT_TRUE(pair.history.bonded);
+  EXPECT_TRUE(pair.history.of<Capillary>().bonded);
   const double f = pair.at(0.5 * d0, &seen);
   EXPECT_NEAR(-f, maugis_formula(pair.a, pair.b, seen), 1e-12 * f0);
 }
@@ -231,7 +230,7 @@ TEST(Capillary, BondedGrainsAtRestSitWhereHertzBalancesF0) {
   const double dt = 2 * kPi / omega / 200;
 
   auto params = testing::fixed_box_params(2, mat, dt, 0.1 * kDiameter);
-  params.effects.capillary = CapillaryParams{kGamma, kTheta, kVolume, CapillaryLaw::kMaugis};
+  params.effects.get<Capillary>() = CapillaryParams{kGamma, kTheta, kVolume, CapillaryLaw::kMaugis};
   const double side = 12 * kDiameter;
   ShearBox box;
   box.length = Vec3(side, side, side);
@@ -267,24 +266,24 @@ TEST(Capillary, BondedGrainsAtRestSitWhereHertzBalancesF0) {
 // added to the capillary law for 0 < h <= D0. The engine applies the coefficient c as an implicit
 // step would, c / (1 + c dt / m*); with c dt / m* < 1e-14 here that is c to 1e-14.
 TEST(ViscousBridge, BondedSeparatingPairFeelsThePitoisForce) {
-  constexpr EffectSet kViscous{.capillary = true, .viscous_bridge = true};
+  constexpr EffectSet kViscous = EffectSet::of<Capillary, ViscousBridge>();
   const double eta = 0.05, h_min = 5e-7;  // the lab's oil; h_min = 1e-3 d
   const double a = 0.25e-3, b = 0.25e-3, radius = 2 * a * b / (a + b);
   PairConstants k;
   k.effective_modulus = 1e7 / (2 * (1 - 0.09));
   k.tangential_ratio = 2 * (1 - 0.3) / (2 - 0.3);
   k.dt = 1e-15;
-  k.surface_tension_cos = kGamma * std::cos(kTheta);
-  k.bridge_volume = kVolume;
-  k.rupture_distance = d0_formula();
-  k.viscosity = eta;
-  k.min_gap = h_min;
+  k.of<Capillary>().surface_tension_cos = kGamma * std::cos(kTheta);
+  k.of<Capillary>().bridge_volume = kVolume;
+  k.of<Capillary>().rupture_distance = d0_formula();
+  k.of<ViscousBridge>().viscosity = eta;
+  k.of<ViscousBridge>().min_gap = h_min;
   const PairGrains g{a, b, 1.0, 1.0};  // m* = 0.5 kg: c dt / m* ~ 1e-16
   const Vec3 n(0, 0, 1);
   for (double v_n : {1e-3, -2e-2}) {
     for (double h : twenty_gaps()) {
       PairHistory<kViscous> history;
-      history.bonded = 1;
+      history.of<Capillary>().bonded = 1;
       PairOutput<kViscous> out;
       PairTally tally;
       const Vec3 d = n * (a + b + h);
@@ -315,8 +314,8 @@ TEST(Capillary, ScenePlanDerivesF0AndD0FromTheLiquidContent) {
   const double f0 = kPi * kDiameter * kGamma * std::cos(kTheta);
   ASSERT_TRUE(plan.capillary_force_n.has_value());
   EXPECT_NEAR(*plan.capillary_force_n, f0, 1e-12 * f0);
-  ASSERT_TRUE(plan.engine.effects.capillary.has_value());
-  EXPECT_NEAR(plan.engine.effects.capillary->bridge_volume_m3, kVolume, 1e-12 * kVolume);
+  ASSERT_TRUE(plan.engine.effects.has<Capillary>());
+  EXPECT_NEAR(plan.engine.effects.get<Capillary>()->bridge_volume_m3, kVolume, 1e-12 * kVolume);
   ASSERT_TRUE(plan.rupture_distance_m.has_value());
   EXPECT_NEAR(*plan.rupture_distance_m, d0_formula(), 1e-12 * d0_formula());
   // P* = sigma_n d^2 / F0 = 1: sigma_n = F0 / d^2 (129.4 Pa for the lab's oil, physics.md s. 1).

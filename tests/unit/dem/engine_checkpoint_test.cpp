@@ -151,7 +151,7 @@ TEST(EngineDeterminism, TooLargeAStepFailsTheSameWayOnOneAndTwoThreads) {
 // both continue exactly as the original.
 TEST(EngineCheckpoint, WetStateWithBridgesContinuesBitForBitOnOneAndTwoThreads) {
   const scene::RunPlan plan = small_plan("small-wet.json");
-  ASSERT_TRUE(plan.engine.effects.capillary.has_value());
+  ASSERT_TRUE(plan.engine.effects.has<Capillary>());
   auto original = dense_and_sheared(plan);
   const Measurement m = original->measure();
   ASSERT_GT(m.bridges_per_grain, m.coordination);  // some bridges are stretched, not in contact

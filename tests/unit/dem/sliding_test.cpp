@@ -189,25 +189,26 @@ TEST(SlidingThreshold, SeparatedDryGrainsFeelNothingAndForget) {
 // mu_r R* F_H; below the cap the engine's elastic-plastic spring (Ai et al. 2011, type C) has
 // stiffness k_r = k_t R*^2, so |M_r| grows by k_r * omega_roll * dt per step.
 TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz) {
-  constexpr EffectSet kRolling{.rolling_resistance = true};
+  constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
   SlidingContact c;
   PairConstants k = c.k;
-  k.rolling_coefficient = 0.05;
+  k.of<RollingResistance>().coefficient = 0.05;
   PairHistory<kRolling> history;
   PairOutput<kRolling> out;
   PairTally tally;
   const double overlap = 1e-6;
   const double f_h = c.hertz(overlap), r_star = c.r_star();
   const double k_r = c.k_t(overlap) * r_star * r_star;
-  const double cap = k.rolling_coefficient * r_star * f_h;
+  const double cap = k.of<RollingResistance>().coefficient * r_star * f_h;
   const Vec3 w_i(0, 0, 2.0);  // rolling about z, normal along y
   const Vec3 d = kNormal * (2 * c.radius - overlap);
   bool capped = false;
   for (int s = 1; s <= 400; ++s) {
     evaluate_pair<kRolling>(k, c.g, d, Vec3::Zero(), w_i, Vec3::Zero(), history, out, tally);
     const double elastic = k_r * w_i.norm() * c.dt * s;
-    const double m = out.rolling_torque.norm();
-    ASSERT_NEAR(out.rolling_torque.normalized().dot(w_i.normalized()), -1.0, 1e-12);
+    const double m = out.of<RollingResistance>().rolling_torque.norm();
+    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque.normalized().dot(w_i.normalized()), -1.0,
+                1e-12);
     if (elastic < cap) {
       ASSERT_NEAR(m, elastic, 1e-10 * elastic) << "step " << s;
     } else {

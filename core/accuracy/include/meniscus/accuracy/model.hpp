@@ -46,6 +46,10 @@ Prediction predict(const v1::Scene& scene, const v1::CostAndErrorModel& model);
 
 // The same from a plan, for N grains sheared to `strain` (the plan's own N and strain ignored):
 // the timestep and kappa do not depend on either, so a grid needs one plan per (f, kappa).
+// The product of the cost factors of the enabled effects: the model's <name>_cost_factor of each
+// effect of the list (meniscus/dem/effects.hpp), in list order.
+double effects_cost_factor(const dem::EffectParams& effects, const v1::CostAndErrorModel& model);
+
 Prediction predict_plan(const scene::RunPlan& plan, double n, double strain,
                         const v1::CostAndErrorModel& model);
 

@@ -11,7 +11,11 @@
 
 #include "meniscus/common/constants.hpp"
 #include "meniscus/common/control_formulas.hpp"
-#include "meniscus/dem/params.hpp"
+namespace meniscus::dem {
+
+enum class CapillaryLaw { kMaugis, kWillett };
+
+}  // namespace meniscus::dem
 
 namespace meniscus::dem::capillary {
 

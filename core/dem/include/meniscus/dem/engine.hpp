@@ -2,8 +2,10 @@
 // The engine's public face: a sheared periodic cell of grains, advanced step by step.
 // make_engine() picks, once per run, the instantiation compiled for the enabled effects.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meniscus/dem/effect_set.hpp"
@@ -22,10 +24,10 @@ enum class Phase : std::uint8_t {
 // Measurements (physics.md section 5). Stresses are compressive-positive, averaged over the steps
 // since the last reset_averages(); the rest is the state after the last step.
 struct Measurement {
-  Tensor3 stress_pa;           // (1/V) [sum f_ij (x) r_ij + sum m u (x) u], step average
-  double mu_eff = 0;           // -sigma_xy / sigma_yy of the averaged stress
-  double solid_fraction = 0;   // sum V_grain / V_cell
-  double coordination = 0;     // 2 contacts / N
+  Tensor3 stress_pa;                     // (1/V) [sum f_ij (x) r_ij + sum m u (x) u], step average
+  double mu_eff = 0;                     // -sigma_xy / sigma_yy of the averaged stress
+  double solid_fraction = 0;             // sum V_grain / V_cell
+  double coordination = 0;               // 2 contacts / N
   double coordination_non_rattlers = 0;  // same without grains with fewer than 2 contacts
   double bridges_per_grain = 0;          // 2 bridges / N (wet only)
   double pairs_per_grain = 0;            // neighbour-list pairs / N
@@ -96,5 +98,13 @@ std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains
 
 // The supported combinations, for documentation and tests.
 std::vector<EffectSet> supported_effect_sets();
+
+// The names of the effects in the list (effects.hpp), in order.
+std::vector<std::string_view> effect_names_in_list();
+
+// Throws meniscus::InputError("effects.<name>", "requires the <other> effect (add
+// effects.<other>)") for the first effect that `enabled(name)` says is on and that lacks an
+// effect it requires (a scene's validation, before its blocks are converted).
+void check_requirements(const std::function<bool(std::string_view)>& enabled);
 
 }  // namespace meniscus::dem

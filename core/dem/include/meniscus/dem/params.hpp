@@ -3,6 +3,10 @@
 // SI units throughout.
 #include <cstdint>
 #include <optional>
+#include <tuple>
+
+#include "meniscus/dem/effect_set.hpp"
+#include "meniscus/dem/effects.hpp"
 
 namespace meniscus::dem {
 
@@ -28,30 +32,38 @@ struct ContactParams {
   }
 };
 
-enum class CapillaryLaw { kMaugis, kWillett };
+// Which effects run: each one's parameters are present only when the scene enables it.
+template <class List>
+class EffectParamsOf;
+template <class... Fx>
+class EffectParamsOf<EffectList<Fx...>> {
+ public:
+  template <class T>
+  std::optional<typename T::Params>& get() {
+    return std::get<EffectList<Fx...>::template index_of<T>()>(params_);
+  }
+  template <class T>
+  const std::optional<typename T::Params>& get() const {
+    return std::get<EffectList<Fx...>::template index_of<T>()>(params_);
+  }
+  template <class T>
+  bool has() const {
+    return get<T>().has_value();
+  }
 
-struct CapillaryParams {
-  double surface_tension_n_m = 0;
-  double contact_angle_rad = 0;
-  double bridge_volume_m3 = 0;
-  CapillaryLaw law = CapillaryLaw::kMaugis;
+ private:
+  std::tuple<std::optional<typename Fx::Params>...> params_;
 };
+using EffectParams = EffectParamsOf<Effects>;
 
-struct ViscousBridgeParams {
-  double viscosity_pa_s = 0;
-  double min_gap_m = 0;
-};
-
-struct RollingParams {
-  double coefficient = 0;  // mu_r
-};
-
-// Which effects run; each optional is present only when the scene enables it.
-struct EffectParams {
-  std::optional<CapillaryParams> capillary;
-  std::optional<ViscousBridgeParams> viscous_bridge;
-  std::optional<RollingParams> rolling_resistance;
-};
+// The effects whose parameters are present.
+inline EffectSet enabled_effects(const EffectParams& params) {
+  EffectSet set;
+  Effects::for_each([&]<class Fx>() {
+    if (params.has<Fx>()) set.effects |= EffectSet::bit<Fx>();
+  });
+  return set;
+}
 
 enum class CellMode {
   kPressure,  // L_y moves so that sigma_yy equals the imposed normal stress

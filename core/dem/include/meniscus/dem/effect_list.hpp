@@ -1,0 +1,55 @@
+#pragma once
+// A compile-time list of effect types (effects.hpp holds the engine's one list), and the pieces
+// that are generated from it rather than written per effect or per combination of effects.
+// An effect type (effects/*.hpp) carries:
+//   kName                 its name in scenes, summaries and the accuracy model (<name>_cost_factor)
+//   Params                its parameters (SI), present in EffectParams when the scene enables it
+//   Requires              the effects it needs (an EffectList)
+//   kAuditable            whether the energy audit books its dissipation
+//   kCostFactor           its shipped cost factor for core/accuracy (x the dry cost)
+//   extra_range(params)   its neighbour range beyond contact [m]
+//   Constants, constants(params)  its run constants, from the engine's parameters
+// and optionally, per pair: History (with flip()), Output (with couple()), and the terms the pair
+// evaluator calls (pair_force.hpp): holds_apart, apart_force, lose_contact, touch,
+// contact_normal, contact_couple, add_stored_energy.
+#include <cstddef>
+#include <tuple>
+#include <type_traits>
+
+namespace meniscus::dem {
+
+template <class... Fx>
+struct EffectList {
+  static constexpr std::size_t size = sizeof...(Fx);
+
+  // f.template operator()<Fx>() for each effect, in list order.
+  template <class F>
+  static constexpr void for_each(F&& f) {
+    (f.template operator()<Fx>(), ...);
+  }
+
+  template <std::size_t I>
+  using at = std::tuple_element_t<I, std::tuple<Fx...>>;
+
+  template <class T>
+  static constexpr bool contains = (std::is_same_v<T, Fx> || ...);
+
+  // The position of T in the list.
+  template <class T>
+  static constexpr std::size_t index_of() {
+    static_assert(contains<T>, "not an effect of this list");
+    std::size_t i = 0, found = 0;
+    ((std::is_same_v<T, Fx> ? (found = i, ++i) : ++i), ...);
+    return found;
+  }
+};
+
+// The force of a bridge between two grains that are apart, as the effects' apart_force terms
+// build it in list order.
+struct ApartForce {
+  bool intact = false;
+  double normal = 0;               // along n (from j to i); negative = attraction
+  double viscous_coefficient = 0;  // c in F_v = -c v_n
+};
+
+}  // namespace meniscus::dem
