@@ -4,7 +4,6 @@
 // ruptures at D0 = (1 + theta/2) V^(1/3) (Lian et al. 1993). Formulas: meniscus/dem/capillary.hpp.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <string_view>
 
 #include "meniscus/common/control_formulas.hpp"
@@ -47,12 +46,14 @@ struct Capillary {
   }
 
   struct History {
-    std::uint8_t bonded = 0;  // the pair has touched since its last rupture
+    // The pair has touched since its last rupture. A bool, not a char type: a store of a char
+    // may alias anything, and the pair loop would reload its pointers after each.
+    bool bonded = false;
     void flip() {}
   };
 
   // A bonded pair interacts while apart.
-  static bool holds_apart(const History& h) { return h.bonded != 0; }
+  static bool holds_apart(const History& h) { return h.bonded; }
 
   // The bridge of a bonded pair apart (gap > 0): gone beyond D0.
   template <class K>
@@ -77,7 +78,7 @@ struct Capillary {
             f0 * gap;
       }
     }
-    h.bonded = 1;
+    h.bonded = true;
   }
 
   // In contact the bridge pulls with F0.
