@@ -2,8 +2,10 @@
 // The engine's public face: a sheared periodic cell of grains, advanced step by step.
 // make_engine() picks, once per run, the instantiation compiled for the enabled effects.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meniscus/dem/effect_set.hpp"
@@ -109,5 +111,13 @@ std::unique_ptr<Engine> make_engine(const EngineParams& params, Particles grains
 
 // The supported combinations, for documentation and tests.
 std::vector<EffectSet> supported_effect_sets();
+
+// The names of the effects in the list (effects.hpp), in order.
+std::vector<std::string_view> effect_names_in_list();
+
+// Throws meniscus::InputError("effects.<name>", "requires the <other> effect (add
+// effects.<other>)") for the first effect that `enabled(name)` says is on and that lacks an
+// effect it requires (a scene's validation, before its blocks are converted).
+void check_requirements(const std::function<bool(std::string_view)>& enabled);
 
 }  // namespace meniscus::dem
