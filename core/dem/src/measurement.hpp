@@ -67,10 +67,10 @@ std::vector<LiquidBridge> bridges_of(const Particles& grains, const ShearBox& bo
                                      const PairList& list,
                                      const std::vector<PairHistory<E>>& history) {
   std::vector<LiquidBridge> bridges;
-  if constexpr (E.capillary) {
+  if constexpr (E.template has<Capillary>()) {
     for (std::size_t i = 0; i < grains.size(); ++i) {
       for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
-        if (!history[k].bonded) continue;
+        if (!history[k].template of<Capillary>().bonded) continue;
         const std::uint32_t j = list.neighbor[k];
         const Vec3 d = box.minimum_image(grains.position[j] - grains.position[i]);
         const double distance = d.norm();

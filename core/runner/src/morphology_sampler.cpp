@@ -30,8 +30,9 @@ std::pair<double, double> cap_angles(double volume_m3, double radius_i, double r
 
 MorphologySample sample_morphology(const dem::Engine& engine) {
   MorphologySample s;
-  if (!engine.params().effects.capillary) return s;  // dry: no liquid (plan_run refuses this)
-  const dem::CapillaryParams& liquid = *engine.params().effects.capillary;
+  const auto& capillary = engine.params().effects.get<dem::Capillary>();
+  if (!capillary) return s;  // dry: no liquid (plan_run refuses this)
+  const dem::CapillaryParams& liquid = *capillary;
   const dem::Particles& grains = engine.particles();
   std::vector<morphology::BridgeRecord> records;
   std::vector<std::size_t> bridges_on(grains.size(), 0);
