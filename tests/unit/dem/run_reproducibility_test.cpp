@@ -89,6 +89,11 @@ void expect_same_physics(const v1::Summary& a, const v1::Summary& b, bool same_t
       case google::protobuf::FieldDescriptor::CPPTYPE_STRING:
         EXPECT_EQ(reflection->GetString(a, field), reflection->GetString(b, field)) << name;
         break;
+      case google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE:  // morphology: bytes alike
+        EXPECT_EQ(reflection->GetMessage(a, field).SerializeAsString(),
+                  reflection->GetMessage(b, field).SerializeAsString())
+            << name;
+        break;
       default:
         ADD_FAILURE() << "summary field " << name << " of a type this test does not compare";
     }
