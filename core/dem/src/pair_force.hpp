@@ -83,16 +83,16 @@ concept HasContactCouple = requires {
 template <EffectSet E>
 inline constexpr bool kHoldsApart = [] {
   bool any = false;
-  for_each_effect_of<E>([&]<class Fx>() { any = any || HoldsApart<Fx>; });
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE { any = any || HoldsApart<Fx>; });
   return any;
 }();
 
 // The force between two bonded grains apart (0 < gap), from the effects' apart terms in order.
 template <EffectSet E>
-inline ApartForce apart_force(const PairConstants& k, double r_star, double m_star, double gap,
-                              double v_n) {
+[[gnu::always_inline]] inline ApartForce apart_force(const PairConstants& k, double r_star,
+                                                     double m_star, double gap, double v_n) {
   ApartForce f;
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HasApartForce<Fx>) Fx::apart_force(k, r_star, m_star, gap, v_n, f);
   });
   return f;
@@ -110,7 +110,7 @@ template <EffectSet E, typename V>
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
   bool apart = !touching;
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HoldsApart<Fx>) apart = apart && !Fx::holds_apart(history.template of<Fx>());
   });
   if (apart) {
@@ -152,7 +152,7 @@ template <EffectSet E, typename V>
       }
       history.tangential_force.setZero();
       history.tangential_stiffness = 0;
-      for_each_effect_of<E>([&]<class Fx>() {
+      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
         if constexpr (LosesContact<Fx>) Fx::lose_contact(history.template of<Fx>());
       });
       out = PairOutput<E>{};
@@ -162,7 +162,7 @@ template <EffectSet E, typename V>
       return true;
     }
   }
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (Touches<Fx>)
       Fx::template touch<E.energy_audit>(k, r_star, gap, history.template of<Fx>(),
                                          tally.dissipated_j);
@@ -175,7 +175,7 @@ template <EffectSet E, typename V>
   const double damping = k.two_zeta * std::sqrt(m_star * k_n);
   double f_normal = f_hertz - damping * v_n;
   if constexpr (E.energy_audit) tally.dissipated_j += damping * v_n * v_n * k.dt;
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HasContactNormal<Fx>) Fx::contact_normal(k, r_star, f_normal);
   });
 
@@ -206,7 +206,7 @@ template <EffectSet E, typename V>
   out.force = f_normal * n + f_t;
   out.normal_cross_tangential = n.cross(f_t);
 
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HasContactCouple<Fx>)
       Fx::contact_couple(k, n, w_i, w_j, k_t, r_star, f_hertz, history.template of<Fx>(),
                          out.template of<Fx>());

@@ -14,8 +14,8 @@ namespace meniscus::dem {
 
 // The same effects with an effect of the list: each in order, those of E only.
 template <EffectSet E, class F>
-constexpr void for_each_effect_of(F&& f) {
-  Effects::for_each([&]<class Fx>() {
+[[gnu::always_inline]] constexpr void for_each_effect_of(F&& f) {
+  Effects::for_each([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (E.template has<Fx>()) f.template operator()<Fx>();
   });
 }
@@ -103,7 +103,7 @@ struct PairHistory : EffectAccess<PairHistory<E>> {
   // The same pair seen from the other grain.
   void flip() {
     tangential_force = -tangential_force;
-    for_each_effect_of<E>([&]<class Fx>() {
+    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
       if constexpr (HasHistory<Fx>) this->template of<Fx>().flip();
     });
   }
@@ -129,7 +129,7 @@ inline constexpr bool kHasCouple = [] {
 // visit(couple) for each couple of an output, in effect order.
 template <EffectSet E, class Visit>
 inline void for_each_couple(const PairOutput<E>& out, Visit&& visit) {
-  for_each_effect_of<E>([&]<class Fx>() {
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HasOutput<Fx>) visit(out.template of<Fx>().couple());
   });
 }

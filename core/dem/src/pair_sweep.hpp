@@ -20,7 +20,8 @@ namespace meniscus::dem {
 
 PairConstants make_pair_constants(const EngineParams& params);
 
-// The plain dry law goes through ContactBatch.
+// The plain dry law goes through ContactBatch. The chunk functions are inlined into the step's
+// loops, as they were when they were the engine's members.
 template <EffectSet E>
 inline constexpr bool kBatchedLaw = E == EffectSet{};
 
@@ -132,8 +133,8 @@ class PairSweep {
 
   // kDirect: Newton's third law at once, to second grains in [own_begin, own_end) only.
   template <bool kDirect>
-  void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
-                     std::uint32_t own_end = UINT32_MAX);
+  [[gnu::always_inline]] void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
+                                            std::uint32_t own_end = UINT32_MAX);
 
   // The forces of foreign pairs on their second grains (a thread's own), through the one-pair
   // evaluator, which gives the batch's bits; their stress is the row owner's to count.
@@ -142,10 +143,10 @@ class PairSweep {
 
  private:
   template <bool kDirect>
-  void scalar_chunk(std::size_t c);
+  [[gnu::always_inline]] void scalar_chunk(std::size_t c);
   template <bool kDirect>
-  void flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin,
-                   std::uint32_t own_end);
+  [[gnu::always_inline]] void flush_batch(ContactBatch& batch, PairTally& tally,
+                                          std::uint32_t own_begin, std::uint32_t own_end);
 
   PairConstants constants_;
   Particles& grains_;
@@ -161,7 +162,7 @@ class PairSweep {
 // The pairs of one chunk through the one-pair evaluator (the effects).
 template <EffectSet E>
 template <bool kDirect>
-void PairSweep<E>::scalar_chunk(std::size_t c) {
+inline void PairSweep<E>::scalar_chunk(std::size_t c) {
   PairTally tally;
   PairOutput<E> local;
   const std::size_t end = chunk_end(c, grains_.size());
@@ -214,7 +215,8 @@ void PairSweep<E>::scalar_chunk(std::size_t c) {
 // whose results are applied in pair order (the order of the one-pair loop: the same sums).
 template <EffectSet E>
 template <bool kDirect>
-void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin, std::uint32_t own_end) {
+inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
+                                        std::uint32_t own_end) {
   PairTally tally;
   ContactBatch batch;
   const std::size_t end = chunk_end(c, grains_.size());
@@ -247,8 +249,8 @@ void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin, std::ui
 
 template <EffectSet E>
 template <bool kDirect>
-void PairSweep<E>::flush_batch(ContactBatch& batch, PairTally& tally, std::uint32_t own_begin,
-                               std::uint32_t own_end) {
+inline void PairSweep<E>::flush_batch(ContactBatch& batch, PairTally& tally,
+                                      std::uint32_t own_begin, std::uint32_t own_end) {
   batch.evaluate(constants_);
   for (std::size_t m = 0; m < batch.size; ++m) {
     const std::uint32_t k = batch.pair[m], i = batch.row[m], j = batch.col[m];

@@ -16,6 +16,10 @@
 #include <tuple>
 #include <type_traits>
 
+// On a lambda: inlined into its caller even in the long pair loop, where the inliner's budget
+// would otherwise leave the loop's own small calls (Tensor3::add_outer) out of line.
+#define MENISCUS_INLINE __attribute__((always_inline))
+
 namespace meniscus::dem {
 
 template <class... Fx>
@@ -24,7 +28,7 @@ struct EffectList {
 
   // f.template operator()<Fx>() for each effect, in list order.
   template <class F>
-  static constexpr void for_each(F&& f) {
+  [[gnu::always_inline]] static constexpr void for_each(F&& f) {
     (f.template operator()<Fx>(), ...);
   }
 

@@ -53,11 +53,12 @@ struct Capillary {
   };
 
   // A bonded pair interacts while apart.
-  static bool holds_apart(const History& h) { return h.bonded; }
+  [[gnu::always_inline]] static bool holds_apart(const History& h) { return h.bonded; }
 
   // The bridge of a bonded pair apart (gap > 0): gone beyond D0.
   template <class K>
-  static void apart_force(const K& k, double r_star, double, double gap, double, ApartForce& f) {
+  [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double, double gap,
+                                                 double, ApartForce& f) {
     const Constants& c = k.template of<Capillary>();
     if (gap > c.rupture_distance) return;
     f.intact = true;
@@ -68,7 +69,8 @@ struct Capillary {
   // Contact forms (or keeps) the bridge; forming one releases its binding energy (the
   // hysteresis of the rheology), which the audit books as dissipated.
   template <bool kAudit, class K>
-  static void touch(const K& k, double r_star, double gap, History& h, double& dissipated_j) {
+  [[gnu::always_inline]] static void touch(const K& k, double r_star, double gap, History& h,
+                                           double& dissipated_j) {
     if constexpr (kAudit) {
       if (!h.bonded) {
         const Constants& c = k.template of<Capillary>();
@@ -83,7 +85,7 @@ struct Capillary {
 
   // In contact the bridge pulls with F0.
   template <class K>
-  static void contact_normal(const K& k, double r_star, double& f_normal) {
+  [[gnu::always_inline]] static void contact_normal(const K& k, double r_star, double& f_normal) {
     f_normal -=
         formulas::pair_capillary_force_max(k.template of<Capillary>().surface_tension_cos, r_star);
   }

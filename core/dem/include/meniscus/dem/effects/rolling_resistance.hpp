@@ -38,12 +38,13 @@ struct RollingResistance {
   };
 
   // A bonded pair apart (capillary) has no rolling contact.
-  static void lose_contact(History& h) { h.rolling_torque.setZero(); }
+  [[gnu::always_inline]] static void lose_contact(History& h) { h.rolling_torque.setZero(); }
 
   // w_i, w_j the angular velocities, n from j to i, k_t the contact's tangential stiffness.
   template <class K>
-  static void contact_couple(const K& k, const Vec3& n, const Vec3& w_i, const Vec3& w_j,
-                             double k_t, double r_star, double f_hertz, History& h, Output& out) {
+  [[gnu::always_inline]] static void contact_couple(const K& k, const Vec3& n, const Vec3& w_i,
+                                                    const Vec3& w_j, double k_t, double r_star,
+                                                    double f_hertz, History& h, Output& out) {
     Vec3& m_r = h.rolling_torque;
     carry_onto_plane(m_r, n);
     const Vec3 w_rel = w_i - w_j;

@@ -33,8 +33,8 @@ struct ViscousBridge {
   // able to reverse the relative normal velocity within one step, which an explicit c could near
   // h_min (c dt / m* ~ 20 there at the lab's viscosity), making the integration unstable.
   template <class K>
-  static void apart_force(const K& k, double r_star, double m_star, double gap, double v_n,
-                          ApartForce& f) {
+  [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double m_star,
+                                                 double gap, double v_n, ApartForce& f) {
     if (!f.intact) return;
     const ViscousBridge::Constants& v = k.template of<ViscousBridge>();
     const double c = viscous_bridge::coefficient(
