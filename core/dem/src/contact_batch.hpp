@@ -1,63 +1,104 @@
 #pragma once
-// The dry contact law (Hertz, damping, incremental Mindlin with the Coulomb cap) over a batch of
-// touching pairs stored by component, so that the compiler evaluates several contacts per vector
-// instruction. Branches become selects; every operation is the one evaluate_pair does, in the
-// same order and without contraction, so both give the same bits (tests/unit/dem).
+// The pair law over batches of pairs stored by component, so that the compiler evaluates several
+// pairs per vector instruction: ContactBatch holds touching pairs (Hertz, damping, incremental
+// Mindlin with the Coulomb cap, the effects' contact terms), BridgeBatch the bonded pairs that
+// are apart (the effects' apart terms: the capillary bridge and its rupture, the viscous bridge).
+// Branches become selects; every operation is the one evaluate_pair does, in the same order and
+// without contraction, so both give the same bits (tests/unit/dem/contact_batch_test.cpp). What
+// is not arithmetic on a lane (a bridge formed or lost, a couple's spring) follows in finish(),
+// pair by pair.
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "pair_force.hpp"
 
+// A build for a target without AVX2 (a generic x86-64 binary) carries the batch kernels for
+// three instruction sets and the loader picks the best one the machine has (GCC's function
+// multi-versioning); a build for a given machine compiles them once, for it. The kernels have
+// the same bits on every path: no contraction, and IEEE square roots and divisions.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
+#define MENISCUS_BATCH_KERNEL \
+  [[gnu::target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"), gnu::noinline]]
+#else
+#define MENISCUS_BATCH_KERNEL
+#endif
+
 namespace meniscus::dem {
 
-struct ContactBatch {
-  static constexpr std::size_t kCapacity = 64;
+inline constexpr std::size_t kBatchCapacity = 64;
+using BatchColumn = std::array<double, kBatchCapacity>;
+using BatchIndex = std::array<std::uint32_t, kBatchCapacity>;
+
+// One vector into entry m of three component arrays, and back.
+inline void store(BatchColumn& x, BatchColumn& y, BatchColumn& z, std::size_t m, const Vec3& v) {
+  x[m] = v.x();
+  y[m] = v.y();
+  z[m] = v.z();
+}
+inline Vec3 load(const BatchColumn& x, const BatchColumn& y, const BatchColumn& z,
+                 std::size_t m) {
+  return {x[m], y[m], z[m]};
+}
+
+// The grains of a pair and their motion, as the pair loop hands them over: d = r_i - r_j
+// (nearest image), v = u_i - u_j + G d.
+struct PairBatchInput {
+  std::uint32_t pair, row, col;  // pair index k, grains i and j
+  const Vec3& d;
+  double radius_i, radius_j, mass_i, mass_j;
+  const Vec3& v;
+};
+
+// What both batches store of a pair.
+struct PairColumns {
   std::size_t size = 0;
+  BatchIndex pair, row, col;
+  BatchColumn dx, dy, dz, radius_i, radius_j, mass_i, mass_j, vx, vy, vz;
 
-  // Filled per contact by the pair loop.
-  std::array<std::uint32_t, kCapacity> pair, row, col;  // pair index k, grains i and j
-  std::array<double, kCapacity> dx, dy, dz;             // r_i - r_j (nearest image)
-  std::array<double, kCapacity> radius_i, radius_j, mass_i, mass_j;
-  std::array<double, kCapacity> vx, vy, vz;  // u_i - u_j + G d
-  std::array<double, kCapacity> wx, wy, wz;  // r_i w_i + r_j w_j
-  // The Mindlin spring: read from the history, updated in place.
-  std::array<double, kCapacity> ftx, fty, ftz, stiffness;
-  // Results: the force on i, n x F_t, and the overlap.
-  std::array<double, kCapacity> fx, fy, fz, lx, ly, lz, overlap;
-
-  bool full() const { return size == kCapacity; }
-
-  // One vector into entry m of three component arrays.
-  using Column = std::array<double, kCapacity>;
-  static void store(Column& x, Column& y, Column& z, std::size_t m, const Vec3& v) {
-    x[m] = v.x();
-    y[m] = v.y();
-    z[m] = v.z();
-  }
-
-  // Appends touching pair k = (i, j): d = r_i - r_j, v = u_i - u_j + G d, w = r_i w_i + r_j w_j,
-  // and its Mindlin spring (force and previous stiffness).
-  void add(std::uint32_t k, std::uint32_t i, std::uint32_t j, const Vec3& d, double r_i, double r_j,
-           double m_i, double m_j, const Vec3& v, const Vec3& w, const Vec3& spring,
-           double spring_stiffness) {
+  bool full() const { return size == kBatchCapacity; }
+  std::size_t add(const PairBatchInput& p) {
     const std::size_t m = size++;
-    pair[m] = k;
-    row[m] = i;
-    col[m] = j;
-    store(dx, dy, dz, m, d);
-    radius_i[m] = r_i;
-    radius_j[m] = r_j;
-    mass_i[m] = m_i;
-    mass_j[m] = m_j;
-    store(vx, vy, vz, m, v);
+    pair[m] = p.pair;
+    row[m] = p.row;
+    col[m] = p.col;
+    store(dx, dy, dz, m, p.d);
+    radius_i[m] = p.radius_i;
+    radius_j[m] = p.radius_j;
+    mass_i[m] = p.mass_i;
+    mass_j[m] = p.mass_j;
+    store(vx, vy, vz, m, p.v);
+    return m;
+  }
+  Vec3 separation(std::size_t m) const { return load(dx, dy, dz, m); }
+};
+
+// Touching pairs.
+template <EffectSet E>
+struct ContactBatch : PairColumns {
+  static constexpr std::size_t kCapacity = kBatchCapacity;
+  // R* for the effects' contact terms; n and F_H for their couples.
+  static constexpr bool kKeepsRadius = !(E == EffectSet{});
+  static constexpr bool kKeepsNormal = kHasCouple<E>;
+
+  BatchColumn wx, wy, wz;  // r_i w_i + r_j w_j
+  // The Mindlin spring: read from the history, updated in place.
+  BatchColumn ftx, fty, ftz, stiffness;
+  // Results: the force on i, n x F_t, and the overlap; what finish() needs.
+  BatchColumn fx, fy, fz, lx, ly, lz, overlap;
+  BatchColumn r_star, nx, ny, nz, f_hertz;
+
+  // Appends a touching pair, w = r_i w_i + r_j w_j, and its Mindlin spring.
+  void add(const PairBatchInput& p, const Vec3& w, const PairHistory<E>& h) {
+    const std::size_t m = PairColumns::add(p);
     store(wx, wy, wz, m, w);
-    store(ftx, fty, ftz, m, spring);
-    stiffness[m] = spring_stiffness;
+    store(ftx, fty, ftz, m, h.tangential_force);
+    stiffness[m] = h.tangential_stiffness;
   }
 
-  void evaluate(const PairConstants& k) {
+  MENISCUS_BATCH_KERNEL void evaluate(const PairConstants& k) {
     const double two_e = 2.0 * k.effective_modulus;
     const std::size_t count = size;
 #pragma omp simd
@@ -67,36 +108,39 @@ struct ContactBatch {
       const double contact = radius_i[m] + radius_j[m];
       const double dist = std::sqrt(r2);
       const double inverse_dist = 1.0 / dist;
-      const double nx = ddx * inverse_dist, ny = ddy * inverse_dist, nz = ddz * inverse_dist;
+      const double n_x = ddx * inverse_dist, n_y = ddy * inverse_dist, n_z = ddz * inverse_dist;
       const double gap = dist - contact;
       const double mass_sum = mass_i[m] + mass_j[m];
       const double inverse = 1.0 / (contact * mass_sum);
-      const double r_star = radius_i[m] * radius_j[m] * mass_sum * inverse;
+      const double radius = radius_i[m] * radius_j[m] * mass_sum * inverse;
       const double m_star = mass_i[m] * mass_j[m] * contact * inverse;
       const double rvx = vx[m], rvy = vy[m], rvz = vz[m];
-      const double v_n = rvx * nx + rvy * ny + rvz * nz;
+      const double v_n = rvx * n_x + rvy * n_y + rvz * n_z;
 
       const double depth = -gap;
-      const double k_n = two_e * std::sqrt(r_star * depth);
-      const double f_hertz = (2.0 / 3.0) * k_n * depth;
+      const double k_n = two_e * std::sqrt(radius * depth);
+      const double hertz = (2.0 / 3.0) * k_n * depth;
       const double damping = k.two_zeta * std::sqrt(m_star * k_n);
-      const double f_normal = f_hertz - damping * v_n;
+      double f_normal = hertz - damping * v_n;
+      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+        if constexpr (HasContactNormal<Fx>) Fx::contact_normal(k, radius, f_normal);
+      });
 
       // v_contact = v_rel - (r_i w_i + r_j w_j) x n; v_t its part in the tangent plane.
       const double sx = wx[m], sy = wy[m], sz = wz[m];
-      const double cx = rvx - (sy * nz - sz * ny);
-      const double cy = rvy - (sz * nx - sx * nz);
-      const double cz = rvz - (sx * ny - sy * nx);
-      const double c_n = cx * nx + cy * ny + cz * nz;
-      const double tx = cx - nx * c_n, ty = cy - ny * c_n, tz = cz - nz * c_n;
+      const double cx = rvx - (sy * n_z - sz * n_y);
+      const double cy = rvy - (sz * n_x - sx * n_z);
+      const double cz = rvz - (sx * n_y - sy * n_x);
+      const double c_n = cx * n_x + cy * n_y + cz * n_z;
+      const double tx = cx - n_x * c_n, ty = cy - n_y * c_n, tz = cz - n_z * c_n;
 
       // carry_onto_plane, its three cases as selects.
       double fx_t = ftx[m], fy_t = fty[m], fz_t = ftz[m];
       const double before2 = fx_t * fx_t + fy_t * fy_t + fz_t * fz_t;
-      const double along = nx * fx_t + ny * fy_t + nz * fz_t;
-      fx_t -= nx * along;
-      fy_t -= ny * along;
-      fz_t -= nz * along;
+      const double along = n_x * fx_t + n_y * fy_t + n_z * fz_t;
+      fx_t -= n_x * along;
+      fy_t -= n_y * along;
+      fz_t -= n_z * along;
       const double removed2 = along * along;
       const double x = removed2 / before2;
       const double after2 = fx_t * fx_t + fy_t * fy_t + fz_t * fz_t;
@@ -118,7 +162,7 @@ struct ContactBatch {
       fx_t -= spring * tx;
       fy_t -= spring * ty;
       fz_t -= spring * tz;
-      const double cap = k.friction * f_hertz;
+      const double cap = k.friction * hertz;
       const double f_t2 = fx_t * fx_t + fy_t * fy_t + fz_t * fz_t;
       const double slide = f_t2 > cap * cap ? cap / std::sqrt(f_t2) : 1.0;
       fx_t *= slide;
@@ -128,14 +172,108 @@ struct ContactBatch {
       fty[m] = fy_t;
       ftz[m] = fz_t;
 
-      fx[m] = f_normal * nx + fx_t;
-      fy[m] = f_normal * ny + fy_t;
-      fz[m] = f_normal * nz + fz_t;
-      lx[m] = ny * fz_t - nz * fy_t;
-      ly[m] = nz * fx_t - nx * fz_t;
-      lz[m] = nx * fy_t - ny * fx_t;
+      fx[m] = f_normal * n_x + fx_t;
+      fy[m] = f_normal * n_y + fy_t;
+      fz[m] = f_normal * n_z + fz_t;
+      lx[m] = n_y * fz_t - n_z * fy_t;
+      ly[m] = n_z * fx_t - n_x * fz_t;
+      lz[m] = n_x * fy_t - n_y * fx_t;
       overlap[m] = depth;
+      if constexpr (kKeepsRadius) r_star[m] = radius;
+      if constexpr (kKeepsNormal) {
+        nx[m] = n_x;
+        ny[m] = n_y;
+        nz[m] = n_z;
+        f_hertz[m] = hertz;
+      }
     }
+  }
+
+  // After evaluate(): contact m's history and output, with the effects' per-pair terms (a
+  // bridge formed, the couples), as evaluate_pair leaves them. w_i, w_j: the angular velocities.
+  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k,
+                                     [[maybe_unused]] const Vec3& w_i,
+                                     [[maybe_unused]] const Vec3& w_j, PairHistory<E>& h,
+                                     PairOutput<E>& out) const {
+    h.tangential_force = load(ftx, fty, ftz, m);
+    h.tangential_stiffness = stiffness[m];
+    [[maybe_unused]] double not_audited = 0;
+    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+      if constexpr (Touches<Fx>)
+        Fx::template touch<false>(k, r_star[m], -overlap[m], h.template of<Fx>(), not_audited);
+    });
+    out.force = load(fx, fy, fz, m);
+    out.normal_cross_tangential = load(lx, ly, lz, m);
+    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+      if constexpr (HasContactCouple<Fx>)
+        Fx::contact_couple(k, load(nx, ny, nz, m), w_i, w_j, stiffness[m], r_star[m], f_hertz[m],
+                           h.template of<Fx>(), out.template of<Fx>());
+    });
+  }
+};
+
+// Bonded pairs apart (0 < gap): the bridge's force, or its rupture beyond its reach.
+template <EffectSet E>
+struct BridgeBatch : PairColumns {
+  BatchColumn fx, fy, fz;  // the force on i
+  std::array<bool, kBatchCapacity> intact;
+
+  void add(const PairBatchInput& p) { PairColumns::add(p); }
+
+  MENISCUS_BATCH_KERNEL void evaluate(const PairConstants& k) {
+    const std::size_t count = size;
+#pragma omp simd
+    for (std::size_t m = 0; m < count; ++m) {
+      const double ddx = dx[m], ddy = dy[m], ddz = dz[m];
+      const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+      const double contact = radius_i[m] + radius_j[m];
+      const double dist = std::sqrt(r2);
+      const double inverse_dist = 1.0 / dist;
+      const double n_x = ddx * inverse_dist, n_y = ddy * inverse_dist, n_z = ddz * inverse_dist;
+      const double gap = dist - contact;
+      const double mass_sum = mass_i[m] + mass_j[m];
+      const double inverse = 1.0 / (contact * mass_sum);
+      const double r_star = radius_i[m] * radius_j[m] * mass_sum * inverse;
+      const double m_star = mass_i[m] * mass_j[m] * contact * inverse;
+      const double v_n = vx[m] * n_x + vy[m] * n_y + vz[m] * n_z;
+      const ApartForce f = apart_force<E>(k, r_star, m_star, gap, v_n);
+      fx[m] = f.normal * n_x;
+      fy[m] = f.normal * n_y;
+      fz[m] = f.normal * n_z;
+      intact[m] = f.intact;
+    }
+  }
+
+  // After evaluate(): pair m's history and output as evaluate_pair leaves them; false when the
+  // bridge ruptured (the pair no longer interacts).
+  [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h, PairOutput<E>& out) const {
+    out = PairOutput<E>{};
+    if (!intact[m]) {
+      h = PairHistory<E>{};
+      return false;
+    }
+    h.tangential_force.setZero();
+    h.tangential_stiffness = 0;
+    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+      if constexpr (LosesContact<Fx>) Fx::lose_contact(h.template of<Fx>());
+    });
+    out.force = load(fx, fy, fz, m);
+    return true;
+  }
+};
+
+// A law without bridges has no BridgeBatch.
+struct NoBridges {};
+
+// The two batches of a chunk of the pair loop; their results are applied in pair order.
+template <EffectSet E>
+struct PairBatches {
+  ContactBatch<E> contacts;
+  [[no_unique_address]] std::conditional_t<kHoldsApart<E>, BridgeBatch<E>, NoBridges> bridges;
+
+  bool full() const {
+    if constexpr (kHoldsApart<E>) return contacts.full() || bridges.full();
+    return contacts.full();
   }
 };
 

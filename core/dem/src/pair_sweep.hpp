@@ -1,11 +1,11 @@
 #pragma once
 // Force assembly: the pair loop over the half Verlet list, chunk by chunk. On one thread
-// (kDirect) Newton's third law is applied as each pair is met. On several threads the effects
-// write one output slot per pair, which a gather then sums per grain in list order; the plain
-// dry law sums each thread's own grains directly instead (team_schedule.hpp). Either way every
+// (kDirect) Newton's third law is applied as each pair is met. On several threads each thread
+// sums its own grains directly (team_schedule.hpp); the energy audit's laws write one output
+// slot per pair instead, which a gather then sums per grain in list order. Either way every
 // grain's force is summed in pair order: the same bits for any thread count.
-// The plain dry law evaluates its touching pairs in batches (contact_batch.hpp); the effects keep
-// the one-pair evaluator (pair_force.hpp).
+// The pairs are evaluated in batches (contact_batch.hpp), dry or wet; the energy audit, a
+// diagnostic that books each pair's losses, keeps the one-pair evaluator (pair_force.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -20,10 +20,10 @@ namespace meniscus::dem {
 
 PairConstants make_pair_constants(const EngineParams& params);
 
-// The plain dry law goes through ContactBatch. The chunk functions are inlined into the step's
-// loops, as they were when they were the engine's members.
+// Every law but the audited ones goes through the batches. The chunk functions are inlined into
+// the step's loops, as they were when they were the engine's members.
 template <EffectSet E>
-inline constexpr bool kBatchedLaw = E == EffectSet{};
+inline constexpr bool kBatchedLaw = !E.energy_audit;
 
 template <EffectSet E>
 class PairSweep {
@@ -120,8 +120,8 @@ class PairSweep {
     if (closing) close(c);
   }
 
-  // The pairs of one chunk: the plain dry law evaluates its contacts in batches, the effects
-  // keep the one-pair evaluator. kDirect: Newton's third law at once, else one output per pair.
+  // The pairs of one chunk, in batches or (the audit) one by one. kDirect: Newton's third law at
+  // once, else one output per pair.
   template <bool kDirect>
   void evaluate_chunk(std::size_t c) {
     if constexpr (kBatched) {
@@ -145,21 +145,21 @@ class PairSweep {
   template <bool kDirect>
   [[gnu::always_inline]] void scalar_chunk(std::size_t c);
   template <bool kDirect>
-  [[gnu::always_inline]] void flush_batch(ContactBatch& batch, PairTally& tally,
-                                          std::uint32_t own_begin, std::uint32_t own_end);
+  [[gnu::always_inline]] void flush_batches(PairBatches<E>& batches, PairTally& tally,
+                                            std::uint32_t own_begin, std::uint32_t own_end);
 
   PairConstants constants_;
   Particles& grains_;
   const ShearBox& box_;
   const PairList& list_;
   std::vector<PairHistory<E>>& history_;
-  std::vector<PairOutput<E>> output_;  // threads > 1, laws other than the plain dry one
+  std::vector<PairOutput<E>> output_;  // threads > 1, the audited laws
   std::vector<PairTally> tallies_;     // per chunk
   std::vector<Vec3> lever_;            // sum of n x F_t per grain (direct loop)
   std::vector<Vec3> couple_;           // the effects' couples per grain (direct loop)
 };
 
-// The pairs of one chunk through the one-pair evaluator (the effects).
+// The pairs of one chunk through the one-pair evaluator (the audited laws).
 template <EffectSet E>
 template <bool kDirect>
 inline void PairSweep<E>::scalar_chunk(std::size_t c) {
@@ -211,14 +211,15 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
   tallies_[c] = tally;
 }
 
-// The pairs of one chunk: the apart ones settled at once, the touching ones gathered into batches
-// whose results are applied in pair order (the order of the one-pair loop: the same sums).
+// The pairs of one chunk: the ones apart settled at once, the touching ones and the bridges
+// gathered into batches whose results are applied in pair order (the order of the one-pair loop:
+// the same sums).
 template <EffectSet E>
 template <bool kDirect>
 inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                                         std::uint32_t own_end) {
   PairTally tally;
-  ContactBatch batch;
+  PairBatches<E> batches;
   const std::size_t end = chunk_end(c, grains_.size());
   for (std::size_t i = c * kChunk; i < end; ++i) {
     const Vec3 r_i = grains_.position[i];
@@ -228,52 +229,96 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
       const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
       const double radius_j = grains_.radius[j];
       const double contact = radius_i + radius_j;
-      if (!(d.squaredNorm() < contact * contact)) {
-        PairHistory<E>& h = history_[k];
+      const bool touching = d.squaredNorm() < contact * contact;
+      PairHistory<E>& h = history_[k];
+      bool held = false;
+      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+        if constexpr (HoldsApart<Fx>) held = held || Fx::holds_apart(h.template of<Fx>());
+      });
+      if (!touching && !held) {
         if (h.tangential_stiffness != 0) h = PairHistory<E>{};
         if constexpr (!kDirect) output_[k] = PairOutput<E>{};
         continue;
       }
-      const PairHistory<E>& h = history_[k];
-      batch.add(k, static_cast<std::uint32_t>(i), j, d, radius_i, radius_j, grains_.mass[i],
-                grains_.mass[j],
-                grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d),
-                radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
-                h.tangential_force, h.tangential_stiffness);
-      if (batch.full()) flush_batch<kDirect>(batch, tally, own_begin, own_end);
+      const PairBatchInput pair{k,
+                                static_cast<std::uint32_t>(i),
+                                j,
+                                d,
+                                radius_i,
+                                radius_j,
+                                grains_.mass[i],
+                                grains_.mass[j],
+                                grains_.velocity[i] - grains_.velocity[j] +
+                                    box_.affine_velocity(d)};
+      if constexpr (kHoldsApart<E>) {
+        if (!touching) {
+          batches.bridges.add(pair);
+          if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+          continue;
+        }
+      }
+      batches.contacts.add(
+          pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
+          h);
+      if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
     }
   }
-  flush_batch<kDirect>(batch, tally, own_begin, own_end);
+  flush_batches<kDirect>(batches, tally, own_begin, own_end);
   tallies_[c] = tally;
 }
 
 template <EffectSet E>
 template <bool kDirect>
-inline void PairSweep<E>::flush_batch(ContactBatch& batch, PairTally& tally,
-                                      std::uint32_t own_begin, std::uint32_t own_end) {
-  batch.evaluate(constants_);
-  for (std::size_t m = 0; m < batch.size; ++m) {
-    const std::uint32_t k = batch.pair[m], i = batch.row[m], j = batch.col[m];
-    PairHistory<E>& h = history_[k];
-    h.tangential_force = Vec3(batch.ftx[m], batch.fty[m], batch.ftz[m]);
-    h.tangential_stiffness = batch.stiffness[m];
-    const Vec3 force(batch.fx[m], batch.fy[m], batch.fz[m]);
-    const Vec3 lever(batch.lx[m], batch.ly[m], batch.lz[m]);
-    tally.add_contact(force, Vec3(batch.dx[m], batch.dy[m], batch.dz[m]), batch.overlap[m],
-                      batch.radius_i[m], batch.radius_j[m]);
+inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tally,
+                                        std::uint32_t own_begin, std::uint32_t own_end) {
+  ContactBatch<E>& contacts = batches.contacts;
+  contacts.evaluate(constants_);
+  if constexpr (kHoldsApart<E>) batches.bridges.evaluate(constants_);
+  // Newton's third law at once (to second grains in [own_begin, own_end)), or one output per pair.
+  const auto apply = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j,
+                         const PairOutput<E>& out) MENISCUS_INLINE {
     if constexpr (kDirect) {
-      grains_.force[i] += force;
-      lever_[i] += lever;
+      grains_.force[i] += out.force;
+      lever_[i] += out.normal_cross_tangential;
+      for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[i] += couple; });
       if (j >= own_begin && j < own_end) {
-        grains_.force[j] -= force;
-        lever_[j] += lever;
+        grains_.force[j] -= out.force;
+        lever_[j] += out.normal_cross_tangential;
+        for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[j] -= couple; });
       }
     } else {
-      output_[k].force = force;
-      output_[k].normal_cross_tangential = lever;
+      output_[k] = out;
     }
+  };
+  PairOutput<E> out;
+  const auto apply_contact = [&](std::size_t m) MENISCUS_INLINE {
+    const std::uint32_t k = contacts.pair[m], i = contacts.row[m], j = contacts.col[m];
+    contacts.finish(m, constants_, grains_.angular_velocity[i], grains_.angular_velocity[j],
+                    history_[k], out);
+    tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m],
+                      contacts.radius_i[m], contacts.radius_j[m]);
+    apply(k, i, j, out);
+  };
+  if constexpr (kHoldsApart<E>) {
+    BridgeBatch<E>& bridges = batches.bridges;
+    // Both batches are in pair order: merged, their results are applied in the list's order.
+    std::size_t m = 0;
+    for (std::size_t b = 0; b < bridges.size; ++b) {
+      const std::uint32_t k = bridges.pair[b];
+      for (; m < contacts.size && contacts.pair[m] < k; ++m) apply_contact(m);
+      if (bridges.finish(b, history_[k], out)) {
+        tally.contact_stress.add_outer(out.force, bridges.separation(b));
+        apply(k, bridges.row[b], bridges.col[b], out);
+      } else if constexpr (!kDirect) {
+        output_[k] = out;
+      }
+    }
+    for (; m < contacts.size; ++m) apply_contact(m);
+    bridges.size = 0;
+  } else {
+    for (std::size_t m = 0; m < contacts.size; ++m) apply_contact(m);
   }
-  batch.size = 0;
+  contacts.size = 0;
 }
 
 template <EffectSet E>
@@ -293,6 +338,7 @@ void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
                          springs[m], out, ignored)) {
       grains_.force[j] -= out.force;
       lever_[j] += out.normal_cross_tangential;
+      for_each_couple(out, [&](const Vec3& couple) { couple_[j] -= couple; });
     }
   }
 }

@@ -2,9 +2,9 @@
 // How a team of threads shares a step: each thread owns one range of chunks of grains and their
 // rows in every phase (the drift, the pair loop, the gather or the closing kicks), so that its
 // grains' cache lines stay in its core. The ranges follow the measured times (work_split.hpp).
-// The plain dry law sums each thread's own grains as one thread does, in pair order, from the
-// pairs of its rows and from its foreign pairs (foreign_pairs.hpp); the effects write one output
-// per pair and gather per grain in list order. The same bits as one thread either way.
+// Each thread sums its own grains as one thread does, in pair order, from the pairs of its rows
+// and from its foreign pairs (foreign_pairs.hpp); the audited laws write one output per pair and
+// gather per grain in list order. The same bits as one thread either way.
 #include <omp.h>
 
 #include <algorithm>
@@ -31,8 +31,8 @@ class TeamSchedule {
   TeamSchedule(const TeamSchedule&) = delete;
   TeamSchedule& operator=(const TeamSchedule&) = delete;
 
-  // The split starts from equal pairs, then follows the measured times; the foreign pairs (dry
-  // law) or the per-pair outputs (the effects) follow the list.
+  // The split starts from equal pairs, then follows the measured times; the foreign pairs (batched
+  // laws) or the per-pair outputs (the audit) follow the list.
   void after_list_changed() {
     if (threads_ == 1) return;
     if (split_.parts() == 0)
@@ -73,7 +73,7 @@ class TeamSchedule {
   }
 
   // The serial end of a team's step `step`: the bounds follow the times. A moved bound changes
-  // the foreign pairs (a scan of the list): the dry team rebalances on the times of
+  // the foreign pairs (a scan of the list): a batched team rebalances on the times of
   // kRebalanceSteps steps at once.
   void after_step(std::uint64_t step) {
     if constexpr (PairSweep<E>::kBatched) {
@@ -88,7 +88,7 @@ class TeamSchedule {
     foreign_ = find_foreign_pairs<E>(split_, upkeep_.list(), upkeep_.history());
   }
 
-  // The dry law: the forces on this thread's grains, in pair order: the foreign pairs of rows
+  // The forces on this thread's grains, in pair order: the foreign pairs of rows
   // below its range, its own rows, the foreign pairs of rows above. The closing kicks wait for
   // every thread's pairs: a foreign pair reads the other thread's half-step velocities.
   void own_forces(std::size_t me) {

@@ -22,7 +22,7 @@ meniscus_add_test(NAME dem_tests LABEL unit
   DEFINITIONS DEM_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes")
 # Compiled as the engine is (core/dem/CMakeLists.txt): without contraction, so
 # that bit-for-bit comparisons of two evaluators compare the evaluators.
-target_compile_options(dem_tests PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(dem_tests PRIVATE meniscus_dem_floating_point)
 if(TARGET meniscus)
   # The scene-validation test checks the CLI's exit code.
   add_dependencies(dem_tests meniscus)

@@ -151,8 +151,8 @@ TEST(Capillary, BridgeBreaksExactlyAtTheRuptureDistance) {
   EXPECT_NEAR(-at_d0.normal, maugis_formula(0.25e-3, 0.25e-3, d0_formula()),
               1e-12 * f0_formula(0.25e-3, 0.25e-3));
   const auto beyond = apart_force<kWet>(k, r_star, 1e-7, std::nextafter(d0_formula(), 1.0), 0.0);
+  // (Its force is computed anyway, so that the batch loop has no branch, and discarded.)
   EXPECT_FALSE(beyond.intact);
-  EXPECT_EQ(beyond.normal, 0.0);
 
   // Through the pair law: just inside D0 the law acts, just beyond it the bridge is gone.
   WetPair pair;

@@ -1,12 +1,16 @@
-// The batched dry contact law (core/dem/src/contact_batch.hpp) against the one-pair evaluator
-// it replaces in the dry pair loop: over random touching pairs (sticking, sliding, unloading,
-// turning contacts, fresh contacts with no spring yet), every output and the updated spring
-// have the same bits. Both are meant to do the same operations in the same order, so the
-// tolerance is zero; the loop runs several steps so that the carried spring is exercised.
+// The batched pair law (core/dem/src/contact_batch.hpp) against the one-pair evaluator it
+// replaces in the pair loop: over random pairs, every output and the updated history have the
+// same bits. Both are meant to do the same operations in the same order, so the tolerance is
+// zero; each test runs several steps so that the carried springs and bonds are exercised.
+// - dry: sticking, sliding, unloading, turning contacts, fresh contacts with no spring yet;
+// - wet (capillary + viscous bridge + rolling resistance, both capillary laws): the same contacts
+//   with their bridges, bonded pairs apart within the bridge's reach, bridges that rupture,
+//   fresh bridges, and turning grains for the rolling spring.
 #include "contact_batch.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -18,97 +22,204 @@ namespace meniscus::dem {
 namespace {
 
 constexpr EffectSet kDry{};
+constexpr EffectSet kWet = EffectSet::of<Capillary, ViscousBridge, RollingResistance>();
 
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-struct RandomContact {
-  PairGrains grains;
-  Vec3 d, v_rel, w_i, w_j;
-  double depth;  // mean overlap [m]
-};
+void expect_same(const Vec3& expected, const Vec3& got, const char* what) {
+  for (int q = 0; q < 3; ++q)
+    EXPECT_TRUE(same_bits(expected[q], got[q]))
+        << what << "[" << q << "]: " << expected[q] << " vs " << got[q];
+}
 
-TEST(ContactBatch, SameBitsAsTheOnePairEvaluator) {
+// Everything the pair loop reads of a pair's history and output, field by field.
+template <EffectSet E>
+void expect_same(const PairHistory<E>& expected, const PairHistory<E>& got) {
+  expect_same(expected.tangential_force, got.tangential_force, "spring");
+  EXPECT_TRUE(same_bits(expected.tangential_stiffness, got.tangential_stiffness));
+  if constexpr (E.has<Capillary>()) {
+    EXPECT_EQ(expected.template of<Capillary>().bonded, got.template of<Capillary>().bonded);
+  }
+  if constexpr (E.has<RollingResistance>()) {
+    expect_same(expected.template of<RollingResistance>().rolling_torque,
+                got.template of<RollingResistance>().rolling_torque, "rolling spring");
+  }
+}
+template <EffectSet E>
+void expect_same(const PairOutput<E>& expected, const PairOutput<E>& got) {
+  expect_same(expected.force, got.force, "force");
+  expect_same(expected.normal_cross_tangential, got.normal_cross_tangential, "n x F_t");
+  if constexpr (E.has<RollingResistance>()) {
+    expect_same(expected.template of<RollingResistance>().rolling_torque,
+                got.template of<RollingResistance>().rolling_torque, "couple");
+  }
+}
+
+// The dry law of 0.5 mm polystyrene beads.
+PairConstants dry_constants() {
   PairConstants k;
   k.effective_modulus = 1.14e8 / (2 * (1 - 0.35 * 0.35));
   k.tangential_ratio = 2 * (1 - 0.35) / (2 - 0.35);
   k.friction = 0.09;
   k.two_zeta = 0.4;
   k.dt = 1e-6;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> radius(2.25e-4, 2.75e-4), unit(-1, 1), depth(1e-9, 2e-5);
-  const std::size_t count = ContactBatch::kCapacity - 3;  // a partly filled batch
-  std::vector<RandomContact> contacts(count);
-  for (RandomContact& c : contacts) {
+  return k;
+}
+
+// The lab's silicone oil (Gamma = 20.6 mN/m, theta = 3 deg, eta = 0.05 Pa s), liquid content
+// 0.03 on 0.5 mm beads, rolling coefficient 0.05.
+PairConstants wet_constants(CapillaryLaw law) {
+  PairConstants k = dry_constants();
+  const double volume = 2 * 0.03 * (kPi * 1.25e-10 / 6) / 6;
+  k.of<Capillary>() = Capillary::constants({0.0206, 3.0 * kPi / 180.0, volume, law});
+  k.of<ViscousBridge>() = ViscousBridge::constants({0.05, 1e-8});
+  k.of<RollingResistance>() = RollingResistance::constants({0.05});
+  return k;
+}
+
+template <EffectSet E>
+bool bonded(const PairHistory<E>& h) {
+  if constexpr (kHoldsApart<E>) return h.template of<Capillary>().bonded;
+  return false;
+}
+
+struct RandomPair {
+  PairGrains grains;
+  Vec3 d, v_rel, w_i, w_j;
+};
+
+struct Cases {
+  std::size_t contacts = 0, sliding = 0, carried = 0, bridges = 0, ruptured = 0, formed = 0;
+};
+
+// Steps of random pairs through both evaluators. `apart` is the chance that a pair is apart in a
+// step, at a gap up to 1.3 times `reach` (beyond it a bridge ruptures).
+template <EffectSet E>
+Cases compare_over_steps(const PairConstants& k, double apart, double reach, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> radius(2.25e-4, 2.75e-4), unit(-1, 1), depth(1e-9, 2e-5),
+      chance(0, 1);
+  // A partly filled batch of each kind.
+  const std::size_t count = kBatchCapacity - 3;
+  std::vector<RandomPair> pairs(count);
+  for (RandomPair& p : pairs) {
     const double ri = radius(rng), rj = radius(rng);
-    c.grains = {ri, rj, 1050 * 4.19 * ri * ri * ri, 1050 * 4.19 * rj * rj * rj};
-    Vec3 n(unit(rng), unit(rng), unit(rng));
-    n.normalize();
-    c.depth = depth(rng);
-    c.d = n * (ri + rj - c.depth);
+    p.grains = {ri, rj, 1050 * 4.19 * ri * ri * ri, 1050 * 4.19 * rj * rj * rj};
+    p.d = Vec3(unit(rng), unit(rng), unit(rng)).normalized() * (ri + rj);
     // 1e-3 to 1 m/s: slow contacts stick, fast ones reach the Coulomb cap within a step or two.
-    c.v_rel = Vec3(unit(rng), unit(rng), unit(rng)) * std::pow(10.0, -3 + 1.5 * (1 + unit(rng)));
-    c.w_i = Vec3(unit(rng), unit(rng), unit(rng)) * 20.0;
-    c.w_j = Vec3(unit(rng), unit(rng), unit(rng)) * 20.0;
+    p.v_rel = Vec3(unit(rng), unit(rng), unit(rng)) * std::pow(10.0, -3 + 1.5 * (1 + unit(rng)));
+    p.w_i = Vec3(unit(rng), unit(rng), unit(rng)) * 20.0;
+    p.w_j = Vec3(unit(rng), unit(rng), unit(rng)) * 20.0;
   }
-  std::vector<PairHistory<kDry>> history(count);
-  ContactBatch batch;
-  std::size_t sliding = 0, carried = 0;
-  for (int step = 0; step < 6; ++step) {
-    batch.size = 0;
+  std::vector<PairHistory<E>> expected_history(count), history(count);
+  Cases cases;
+  for (int step = 0; step < 8; ++step) {
+    PairBatches<E> batches;
+    // Turn each pair a little and set its distance: touching (squeezed or unloading) or apart.
     for (std::size_t m = 0; m < count; ++m) {
-      RandomContact& c = contacts[m];
-      // Turn and squeeze the contacts a little each step: the spring must be carried and
-      // (for some) softened.
+      RandomPair& p = pairs[m];
       const Vec3 n =
           (Eigen::AngleAxisd(0.01 * unit(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized()) *
-           c.d)
+           p.d)
               .normalized();
-      c.d = n * (c.grains.radius_i + c.grains.radius_j - c.depth * (1 + 0.3 * unit(rng)));
-      const Vec3 w = c.grains.radius_i * c.w_i + c.grains.radius_j * c.w_j;
+      const double contact = p.grains.radius_i + p.grains.radius_j;
+      const double gap = chance(rng) < apart ? 1.3 * reach * chance(rng) + 1e-12 : -depth(rng);
+      p.d = n * (contact + gap);
       const auto index = static_cast<std::uint32_t>(m);
-      batch.add(index, index, index, c.d, c.grains.radius_i, c.grains.radius_j, c.grains.mass_i,
-                c.grains.mass_j, c.v_rel, w, history[m].tangential_force,
-                history[m].tangential_stiffness);
-      if (history[m].tangential_stiffness > 0) ++carried;
-    }
-    batch.evaluate(k);
-    for (std::size_t m = 0; m < count; ++m) {
-      SCOPED_TRACE(testing::Message() << "step " << step << ", contact " << m);
-      const RandomContact& c = contacts[m];
-      PairOutput<kDry> out;
-      PairTally tally;
-      ASSERT_TRUE(
-          evaluate_pair<kDry>(k, c.grains, c.d, c.v_rel, c.w_i, c.w_j, history[m], out, tally));
-      const double expected[] = {out.force.x(),
-                                 out.force.y(),
-                                 out.force.z(),
-                                 out.normal_cross_tangential.x(),
-                                 out.normal_cross_tangential.y(),
-                                 out.normal_cross_tangential.z(),
-                                 history[m].tangential_force.x(),
-                                 history[m].tangential_force.y(),
-                                 history[m].tangential_force.z(),
-                                 history[m].tangential_stiffness,
-                                 tally.max_overlap};
-      const double got[] = {batch.fx[m],  batch.fy[m],        batch.fz[m],     batch.lx[m],
-                            batch.ly[m],  batch.lz[m],        batch.ftx[m],    batch.fty[m],
-                            batch.ftz[m], batch.stiffness[m], batch.overlap[m]};
-      for (std::size_t q = 0; q < std::size(expected); ++q) {
-        EXPECT_TRUE(same_bits(expected[q], got[q]))
-            << "component " << q << ": " << expected[q] << " vs " << got[q];
+      const PairBatchInput input{index,
+                                 index,
+                                 index,
+                                 p.d,
+                                 p.grains.radius_i,
+                                 p.grains.radius_j,
+                                 p.grains.mass_i,
+                                 p.grains.mass_j,
+                                 p.v_rel};
+      if (gap < 0) {
+        batches.contacts.add(input, p.grains.radius_i * p.w_i + p.grains.radius_j * p.w_j,
+                             history[m]);
+        if (history[m].tangential_stiffness > 0) ++cases.carried;
+      } else if (bonded(history[m])) {
+        if constexpr (kHoldsApart<E>) batches.bridges.add(input);
+      } else if (history[m].tangential_stiffness != 0) {
+        history[m] = PairHistory<E>{};  // as the pair loop does
       }
-      const double r_star =
-          c.grains.radius_i * c.grains.radius_j / (c.grains.radius_i + c.grains.radius_j);
-      const double cap = k.friction * 4.0 / 3.0 * k.effective_modulus * std::sqrt(r_star) *
-                         std::pow(tally.max_overlap, 1.5);
-      if (history[m].tangential_force.norm() > 0.999 * cap) ++sliding;
+    }
+    batches.contacts.evaluate(k);
+    if constexpr (kHoldsApart<E>) batches.bridges.evaluate(k);
+
+    std::size_t contact = 0, bridge = 0;
+    for (std::size_t m = 0; m < count; ++m) {
+      SCOPED_TRACE(testing::Message() << "step " << step << ", pair " << m);
+      const RandomPair& p = pairs[m];
+      PairOutput<E> expected, got;
+      PairTally tally;
+      const bool was_bonded = bonded(expected_history[m]);
+      const bool interacting = evaluate_pair<E>(k, p.grains, p.d, p.v_rel, p.w_i, p.w_j,
+                                                expected_history[m], expected, tally);
+      if (contact < batches.contacts.size && batches.contacts.pair[contact] == m) {
+        EXPECT_TRUE(interacting);
+        batches.contacts.finish(contact, k, p.w_i, p.w_j, history[m], got);
+        EXPECT_TRUE(same_bits(tally.max_overlap, batches.contacts.overlap[contact]));
+        ++contact;
+        ++cases.contacts;
+        if (kHoldsApart<E> && !was_bonded) ++cases.formed;
+        const double cap = k.friction * 4.0 / 3.0 * k.effective_modulus *
+                           std::sqrt(p.grains.radius_i * p.grains.radius_j /
+                                     (p.grains.radius_i + p.grains.radius_j)) *
+                           std::pow(tally.max_overlap, 1.5);
+        if (history[m].tangential_force.norm() > 0.999 * cap) ++cases.sliding;
+      } else if constexpr (kHoldsApart<E>) {
+        if (bridge < batches.bridges.size && batches.bridges.pair[bridge] == m) {
+          EXPECT_EQ(interacting, batches.bridges.finish(bridge, history[m], got));
+          ++bridge;
+          ++(interacting ? cases.bridges : cases.ruptured);
+        } else {
+          EXPECT_FALSE(interacting);  // apart and never bonded: the loop skips it
+          continue;
+        }
+      } else {
+        EXPECT_FALSE(interacting);
+        continue;
+      }
+      expect_same(expected_history[m], history[m]);
+      if (interacting) expect_same(expected, got);
     }
   }
+  return cases;
+}
+
+TEST(ContactBatch, DryLawHasTheBitsOfTheOnePairEvaluator) {
+  const Cases cases = compare_over_steps<kDry>(dry_constants(), 0.0, 0.0, 11);
   // The cases the selects stand for all occurred.
-  EXPECT_GT(sliding, 0u);
-  EXPECT_GT(carried, 0u);
+  EXPECT_GT(cases.sliding, 0u);
+  EXPECT_GT(cases.carried, 0u);
+}
+
+TEST(ContactBatch, WetLawsHaveTheBitsOfTheOnePairEvaluator) {
+  for (const CapillaryLaw law : {CapillaryLaw::kMaugis, CapillaryLaw::kWillett}) {
+    SCOPED_TRACE(law == CapillaryLaw::kMaugis ? "Maugis" : "Willett");
+    const PairConstants k = wet_constants(law);
+    const Cases cases =
+        compare_over_steps<kWet>(k, 0.45, k.of<Capillary>().rupture_distance, 12);
+    EXPECT_GT(cases.sliding, 0u);
+    EXPECT_GT(cases.carried, 0u);
+    EXPECT_GT(cases.formed, 0u);
+    EXPECT_GT(cases.bridges, 0u);
+    EXPECT_GT(cases.ruptured, 0u);
+  }
+}
+
+// Capillary alone (the wet-quick scene's law): no couple, no viscous term.
+TEST(ContactBatch, CapillaryAloneHasTheBitsOfTheOnePairEvaluator) {
+  constexpr EffectSet kCapillary = EffectSet::of<Capillary>();
+  const PairConstants k = wet_constants(CapillaryLaw::kMaugis);
+  const Cases cases =
+      compare_over_steps<kCapillary>(k, 0.45, k.of<Capillary>().rupture_distance, 13);
+  EXPECT_GT(cases.bridges, 0u);
+  EXPECT_GT(cases.ruptured, 0u);
 }
 
 }  // namespace

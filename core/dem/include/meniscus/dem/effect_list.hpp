@@ -11,7 +11,11 @@
 //   Constants, constants(params)  its run constants, from the engine's parameters
 // and optionally, per pair: History (with flip()), Output (with couple()), and the terms the pair
 // evaluator calls (pair_force.hpp): holds_apart, apart_force, lose_contact, touch,
-// contact_normal, contact_couple, add_stored_energy.
+// contact_normal, contact_couple, add_stored_energy. holds_apart, apart_force and contact_normal
+// run inside the batch loops (contact_batch.hpp), which the compiler vectorises only when they
+// have no branch: an apart_force computes its term for every bonded pair apart, whether the bridge
+// is intact or not (a ruptured pair's force is discarded), and chooses by select (?:), not by an
+// early return.
 #include <cstddef>
 #include <tuple>
 #include <type_traits>
@@ -49,7 +53,7 @@ struct EffectList {
 };
 
 // The force of a bridge between two grains that are apart, as the effects' apart_force terms
-// build it in list order.
+// build it in list order; meaningful only when intact.
 struct ApartForce {
   bool intact = false;
   double normal = 0;               // along n (from j to i); negative = attraction

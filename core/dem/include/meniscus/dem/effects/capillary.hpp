@@ -60,8 +60,7 @@ struct Capillary {
   [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double, double gap,
                                                  double, ApartForce& f) {
     const Constants& c = k.template of<Capillary>();
-    if (gap > c.rupture_distance) return;
-    f.intact = true;
+    f.intact = gap <= c.rupture_distance;
     const double f0 = formulas::pair_capillary_force_max(c.surface_tension_cos, r_star);
     f.normal = -capillary::bridge_force(c.law, f0, r_star, c.bridge_volume, gap);
   }

@@ -35,7 +35,6 @@ struct ViscousBridge {
   template <class K>
   [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double m_star,
                                                  double gap, double v_n, ApartForce& f) {
-    if (!f.intact) return;
     const ViscousBridge::Constants& v = k.template of<ViscousBridge>();
     const double c = viscous_bridge::coefficient(
         v.viscosity, r_star, k.template of<Capillary>().bridge_volume, gap, v.min_gap);
