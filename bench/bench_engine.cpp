@@ -41,33 +41,13 @@ void dry(benchmark::State& state) {
   run(state, spec);
 }
 
-// Row 0 is dry; row r > 0 is the r-th effect of the list with the effects it requires.
-meniscus::dem::EffectSet effect_row(std::int64_t row, std::string& label) {
-  using meniscus::dem::Effects;
-  using meniscus::dem::EffectSet;
-  EffectSet set;
-  label = "dry";
-  std::int64_t r = 0;
-  Effects::for_each([&]<class Fx>() {
-    if (++r != row) return;
-    set.effects |= EffectSet::bit<Fx>();
-    Fx::Requires::for_each([&]<class Needed>() { set.effects |= EffectSet::bit<Needed>(); });
-  });
-  if (row == 0) return set;
-  label.clear();
-  Effects::for_each([&]<class Fx>() {
-    if (set.has<Fx>()) label += (label.empty() ? "" : "+") + std::string(Fx::kName);
-  });
-  return set;
-}
-
 void effects(benchmark::State& state) {
   BoxSpec spec;
   spec.base_grains = 1000;
   spec.tiles = {2, 2, 1};  // N = 4000, the state of dry/N:4000
   spec.threads = 1;
   std::string label;
-  spec.effects = effect_row(state.range(0), label);
+  spec.effects = meniscus::bench::effect_row(state.range(0), label);
   state.SetLabel(label);
   run(state, spec);
 }

@@ -16,18 +16,8 @@ mkdir -p docs
 "$bin" --benchmark_format=csv --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
   > "$csv" 2> /tmp/bench_engine.err || { cat /tmp/bench_engine.err; exit 1; }
 
-# value CSV COLUMN ROW-REGEX...: the COLUMN (a header name) of the first row of CSV whose first
-# field matches every ROW-REGEX (the benchmark programs write CSV, a header line first).
-value() {
-  local file=$1 column=$2
-  shift 2
-  awk -F, -v column="$column" -v patterns="$*" '
-    NR == 1 { for (i = 1; i <= NF; ++i) { h = $i; gsub(/"/, "", h); col[h] = i }; n = split(patterns, p, " "); next }
-    { for (k = 1; k <= n; ++k) if ($1 !~ p[k]) next; print $(col[column]); exit }' "$file"
-}
-# rate NAME-REGEX [CSV] [ROW-REGEX]: the particle-steps/s of the benchmark whose name matches,
-# from the row matching ROW-REGEX (default: the median of the repetitions) of CSV (default: $csv).
-rate() { value "${2:-$csv}" particle_steps_per_s "$1" "${3:-_median\"?$}"; }
+# value, rate, ratio: the CSV helpers (bench/csv_values.sh).
+. bench/csv_values.sh
 
 table() {  # $1: name filter (regex); one row per benchmark: median and spread of 3 repetitions
   awk -F, -v filter="$1" '
@@ -50,7 +40,6 @@ table() {  # $1: name filter (regex); one row per benchmark: median and spread o
 }
 header="| benchmark | label | particle-steps/s (median of 3) | spread (cv) | pairs/particle | contacts x2/particle |
 | --- | --- | --- | --- | --- | --- |"
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 
 lammps_line="LAMMPS not installed here (apt-get install lammps), no side-by-side run."
 if command -v lmp >/dev/null; then
@@ -66,7 +55,6 @@ if command -v lmp >/dev/null; then
     meniscus_rates+=("$(printf '%.4g' "$(rate 'dry/N:4000/threads:1/' "$csv.one" '.')")")
   done
   rm -f "$csv.one" "$csv.lammps"
-  median() { printf '%s\n' "$@" | sort -g | sed -n 3p; }
   lammps_rate=$(median "${lammps_rates[@]}")
   meniscus_4000=$(median "${meniscus_rates[@]}")
   paired=$(for k in 0 1 2 3 4; do ratio "${meniscus_rates[$k]}" "${lammps_rates[$k]}"; echo; done | tr '\n' ' ')
@@ -192,6 +180,7 @@ selection=$(ratio "$(rate 'selection/direct:0/')" "$(rate 'selection/direct:1/')
   echo
   cat bench/benchmarks-reading.md
   echo
+  if [[ -f docs/benchmarks-portable.md ]]; then cat docs/benchmarks-portable.md; echo; fi
   if [[ -f docs/benchmarks-ingest.md ]]; then cat docs/benchmarks-ingest.md; fi
 } > docs/benchmarks.md
 echo "wrote docs/benchmarks.md"

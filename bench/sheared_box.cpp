@@ -28,6 +28,27 @@ BoxSpec dry_box_of(int n) {
   return spec;
 }
 
+dem::EffectSet effect_row(std::int64_t row, std::string& label) {
+  using dem::Effects;
+  using dem::EffectSet;
+  EffectSet set;
+  label = "dry";
+  std::int64_t r = 0;
+  Effects::for_each([&]<class Fx>() {
+    if (++r != row) return;
+    set.effects |= EffectSet::bit<Fx>();
+    Fx::Requires::for_each([&]<class Needed>() { set.effects |= EffectSet::bit<Needed>(); });
+  });
+  if (row == 0) return set;
+  label.clear();
+  Effects::for_each([&]<class Fx>() {
+    if (!set.has<Fx>()) return;
+    if (!label.empty()) label += '+';
+    label += Fx::kName;
+  });
+  return set;
+}
+
 dem::EngineParams benchmark_params(const BoxSpec& spec) {
   dem::EngineParams p;
   p.grains = {spec.grains(), 0.0005, 0.0, 1050};

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "meniscus/dem/effect_set.hpp"
 #include "meniscus/dem/engine.hpp"
@@ -27,6 +28,10 @@ struct BoxSpec {
 // The dry box of n grains tiled from the 1000-grain cell (1x1x1, 2x2x1, 4x2x2, 4x4x4); throws
 // std::invalid_argument for another n.
 BoxSpec dry_box_of(int n);
+
+// The effect rows of the benchmarks: row 0 is dry; row r > 0 the r-th effect of the list with the
+// effects it requires. `label` gets their names joined by '+' ("dry" for row 0).
+dem::EffectSet effect_row(std::int64_t row, std::string& label);
 
 dem::EngineParams benchmark_params(const BoxSpec& spec);
 

@@ -8,7 +8,9 @@
 //   two      the two-thread engine.
 // Per round: speedup = two / one and ceiling = copies / one. Prints one CSV row per round, then
 // rows median, q25 and q75 with each column's median and quartiles over the rounds.
-// Usage: thread_pairs N [rounds=20] [burst_s=0.2]   (N = 1000, 4000, 16000 or 64000)
+// Usage: thread_pairs N [rounds=20] [burst_s=0.2] [effects=0]
+//   N = 1000, 4000, 16000 or 64000; effects: the row of bench_engine's effects benchmark (0 dry,
+//   1 capillary, 2 capillary + viscous bridge, 3 rolling resistance), on the same state.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -59,13 +61,16 @@ void pin_to(int cpu, const cpu_set_t& all) {
 
 int main(int argc, char** argv) try {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: thread_pairs N [rounds=20] [burst_s=0.2]\n");
+    std::fprintf(stderr, "usage: thread_pairs N [rounds=20] [burst_s=0.2] [effects=0]\n");
     return 2;
   }
   const int n = std::stoi(argv[1]);
   const int rounds = argc > 2 ? std::stoi(argv[2]) : 20;
   const double burst_s = argc > 3 ? std::stod(argv[3]) : 0.2;
-  const BoxSpec spec = meniscus::bench::dry_box_of(n);
+  BoxSpec spec = meniscus::bench::dry_box_of(n);
+  std::string law;
+  spec.effects = meniscus::bench::effect_row(argc > 4 ? std::stoi(argv[4]) : 0, law);
+  std::fprintf(stderr, "thread_pairs: N = %d, %s\n", n, law.c_str());
   const std::string state = meniscus::bench::make_sheared_box(spec)->save();
   auto one = engine_from(spec, 1, state);
   auto copy = engine_from(spec, 1, state);

@@ -38,8 +38,7 @@ inline void store(BatchColumn& x, BatchColumn& y, BatchColumn& z, std::size_t m,
   y[m] = v.y();
   z[m] = v.z();
 }
-inline Vec3 load(const BatchColumn& x, const BatchColumn& y, const BatchColumn& z,
-                 std::size_t m) {
+inline Vec3 load(const BatchColumn& x, const BatchColumn& y, const BatchColumn& z, std::size_t m) {
   return {x[m], y[m], z[m]};
 }
 
@@ -59,7 +58,7 @@ struct PairColumns {
   BatchColumn dx, dy, dz, radius_i, radius_j, mass_i, mass_j, vx, vy, vz;
 
   bool full() const { return size == kBatchCapacity; }
-  std::size_t add(const PairBatchInput& p) {
+  [[gnu::always_inline]] std::size_t add(const PairBatchInput& p) {
     const std::size_t m = size++;
     pair[m] = p.pair;
     row[m] = p.row;
@@ -91,7 +90,7 @@ struct ContactBatch : PairColumns {
   BatchColumn r_star, nx, ny, nz, f_hertz;
 
   // Appends a touching pair, w = r_i w_i + r_j w_j, and its Mindlin spring.
-  void add(const PairBatchInput& p, const Vec3& w, const PairHistory<E>& h) {
+  [[gnu::always_inline]] void add(const PairBatchInput& p, const Vec3& w, const PairHistory<E>& h) {
     const std::size_t m = PairColumns::add(p);
     store(wx, wy, wz, m, w);
     store(ftx, fty, ftz, m, h.tangential_force);
@@ -218,7 +217,7 @@ struct BridgeBatch : PairColumns {
   BatchColumn fx, fy, fz;  // the force on i
   std::array<bool, kBatchCapacity> intact;
 
-  void add(const PairBatchInput& p) { PairColumns::add(p); }
+  [[gnu::always_inline]] void add(const PairBatchInput& p) { PairColumns::add(p); }
 
   MENISCUS_BATCH_KERNEL void evaluate(const PairConstants& k) {
     const std::size_t count = size;

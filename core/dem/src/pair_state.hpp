@@ -150,8 +150,8 @@ struct PairTally {
 
   // A contact's share: its force on the row grain at separation d, and its overlap (an overlap
   // beyond either radius means the time step is too large for the state).
-  void add_contact(const Vec3& force, const Vec3& d, double overlap, double radius_i,
-                   double radius_j) {
+  [[gnu::always_inline]] void add_contact(const Vec3& force, const Vec3& d, double overlap,
+                                          double radius_i, double radius_j) {
     contact_stress.add_outer(force, d);
     if (overlap > max_overlap) max_overlap = overlap;
     if (overlap > radius_i || overlap > radius_j) overlap_too_large = true;

@@ -231,7 +231,7 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
       const double contact = radius_i + radius_j;
       const bool touching = d.squaredNorm() < contact * contact;
       PairHistory<E>& h = history_[k];
-      bool held = false;
+      bool held = false;  // a bridge keeps a pair apart interacting
       for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
         if constexpr (HoldsApart<Fx>) held = held || Fx::holds_apart(h.template of<Fx>());
       });
@@ -240,16 +240,16 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
         if constexpr (!kDirect) output_[k] = PairOutput<E>{};
         continue;
       }
-      const PairBatchInput pair{k,
-                                static_cast<std::uint32_t>(i),
-                                j,
-                                d,
-                                radius_i,
-                                radius_j,
-                                grains_.mass[i],
-                                grains_.mass[j],
-                                grains_.velocity[i] - grains_.velocity[j] +
-                                    box_.affine_velocity(d)};
+      const PairBatchInput pair{
+          k,
+          static_cast<std::uint32_t>(i),
+          j,
+          d,
+          radius_i,
+          radius_j,
+          grains_.mass[i],
+          grains_.mass[j],
+          grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d)};
       if constexpr (kHoldsApart<E>) {
         if (!touching) {
           batches.bridges.add(pair);
@@ -258,8 +258,7 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
         }
       }
       batches.contacts.add(
-          pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
-          h);
+          pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j], h);
       if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
     }
   }
@@ -295,8 +294,8 @@ inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tall
     const std::uint32_t k = contacts.pair[m], i = contacts.row[m], j = contacts.col[m];
     contacts.finish(m, constants_, grains_.angular_velocity[i], grains_.angular_velocity[j],
                     history_[k], out);
-    tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m],
-                      contacts.radius_i[m], contacts.radius_j[m]);
+    tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m], contacts.radius_i[m],
+                      contacts.radius_j[m]);
     apply(k, i, j, out);
   };
   if constexpr (kHoldsApart<E>) {

@@ -15,7 +15,7 @@ struct Tensor3 {
   std::array<double, 9> c{};  // row-major: c[3*a + b] = sum f_a r_b for a <= b
   double& operator()(int a, int b) { return c[3 * a + b]; }
   double operator()(int a, int b) const { return c[3 * a + b]; }
-  void add_outer(const Vec3& f, const Vec3& r) {
+  [[gnu::always_inline]] void add_outer(const Vec3& f, const Vec3& r) {
     c[0] += f[0] * r[0];
     c[1] += f[0] * r[1];
     c[2] += f[0] * r[2];
