@@ -18,3 +18,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 median() {
   printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.4g\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
+# lammps_version: the installed LAMMPS's release as its help text gives it ("29 Sep 2021 - Update 2").
+lammps_version() {
+  lmp -h 2>/dev/null | sed -n 's/.*Simulator - \(.*[0-9]\)[[:space:]]*$/\1/p' | head -1
+}

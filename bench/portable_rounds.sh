@@ -99,7 +99,7 @@ done
   echo "Rates in particle-steps/s. Targets (issue 18): wet / dry <= 1.3, capillary + viscous / dry <= 1.4,"
   echo "rolling / dry <= 1.3, full build / law alone >= 0.97, Meniscus / LAMMPS >= 2.5, on both builds."
   if $has_lammps; then
-    echo "LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), same scene, one thread, 5000 steps: median $(fmt "$(med "$native" '$10')") particle-steps/s."
+    echo "LAMMPS ($(lammps_version)), same scene, one thread, 5000 steps: median $(fmt "$(med "$native" '$10')") particle-steps/s."
   fi
   echo
   echo "Two threads at N = 4000 (bench/thread_pairs, 20 rounds of 0.2 s bursts per row; the ceiling is"

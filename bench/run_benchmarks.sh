@@ -58,7 +58,7 @@ if command -v lmp >/dev/null; then
   lammps_rate=$(median "${lammps_rates[@]}")
   meniscus_4000=$(median "${meniscus_rates[@]}")
   paired=$(for k in 0 1 2 3 4; do ratio "${meniscus_rates[$k]}" "${lammps_rates[$k]}"; echo; done | tr '\n' ' ')
-  lammps_line="LAMMPS ($(lmp -h 2>/dev/null | grep -m1 -o 'LAMMPS ([^)]*)' || echo lmp)), N = 4000, same constant-volume scene, one thread, 5000 steps, five runs alternating with five of Meniscus (bench_engine dry/N:4000/threads:1): LAMMPS ${lammps_rates[*]} particle-steps/s (median $lammps_rate; contacts x2 per particle ${lammps_contacts[*]}), Meniscus ${meniscus_rates[*]} (median $meniscus_4000; contacts x2 per particle $(table '^"?dry/N:4000/threads:1/' | awk -F'|' '{gsub(/ /, "", $7); print $7}')). Ratios of each pair: $paired. Both sheared to a strain of 1 before the timed steps. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (ratio of the medians; target 2)."
+  lammps_line="LAMMPS ($(lammps_version)), N = 4000, same constant-volume scene, one thread, 5000 steps, five runs alternating with five of Meniscus (bench_engine dry/N:4000/threads:1): LAMMPS ${lammps_rates[*]} particle-steps/s (median $lammps_rate; contacts x2 per particle ${lammps_contacts[*]}), Meniscus ${meniscus_rates[*]} (median $meniscus_4000; contacts x2 per particle $(table '^"?dry/N:4000/threads:1/' | awk -F'|' '{gsub(/ /, "", $7); print $7}')). Ratios of each pair: $paired. Both sheared to a strain of 1 before the timed steps. **Meniscus / LAMMPS = $(ratio "$meniscus_4000" "$lammps_rate")** (ratio of the medians; target 2)."
 fi
 
 speedups=""
