@@ -34,15 +34,16 @@ v1::CostAndErrorModel default_model() {
       "Meniscus defaults of 2026-12-13 (docs/accuracy.md): the accuracy study of that day on the "
       "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-8000, strain 3-10, "
       "f 0.02-0.2, kappa 1e3 to real) and the quick scenes; dry CPU cost rescaled for the "
-      "vectorised dry contact law of that evening");
-  // CPU per particle-step is the dry contact law's, which runs vectorised (contact_batch.hpp):
-  // 0.85e-7 s on dry-quick.json. The effects run the one-pair evaluator, 1.5e-7 s in the
-  // accuracy study's fits (1.49-1.62e-7 at N = 500-2000; ~1.9e-7 at N = 4000, where the cell no
-  // longer fits in cache), so their factors include the ratio 1.5 / 0.85 of the two evaluators:
-  // a wet run costs 0.85e-7 x 2.3 = 1.5e-7 x 1.3, the capillary law's own 1.3. The study's
-  // preparations took ~12 t_i.
+      "vectorised dry contact law of that evening; effect cost factors from the batched effect "
+      "laws of 2026-12-24 (docs/benchmarks.md)");
+  // CPU per particle-step is the dry contact law's (batched and vectorised, contact_batch.hpp):
+  // 0.85e-7 s on dry-quick.json. The effects run in the same batches; their factors are the
+  // benchmark's cost ratios at N = 4000 (docs/benchmarks.md, native and AVX2 builds): a wet state
+  // holds more interacting pairs per grain than a dry one (bridges apart until rupture), so
+  // capillary costs 1.55x dry, the viscous bridge 1.04x more, rolling resistance 1.5x dry. The
+  // study's preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(0.85e-7);
-  // Capillary 2.3 (above), viscous bridge 1.07, rolling resistance 2.5: each effect's kCostFactor.
+  // Each effect's kCostFactor (its header).
   dem::Effects::for_each([&]<class Fx>() {
     m.GetReflection()->SetDouble(&m, cost_factor_field<Fx>(), Fx::kCostFactor);
   });

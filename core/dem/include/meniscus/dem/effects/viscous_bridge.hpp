@@ -13,7 +13,7 @@ struct ViscousBridge {
   static constexpr std::string_view kName = "viscous_bridge";
   using Requires = EffectList<Capillary>;
   static constexpr bool kAuditable = true;
-  static constexpr double kCostFactor = 1.07;
+  static constexpr double kCostFactor = 1.04;  // x the capillary cost (docs/benchmarks.md)
 
   struct Params {
     double viscosity_pa_s = 0;
