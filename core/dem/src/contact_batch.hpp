@@ -72,6 +72,30 @@ struct PairColumns {
     return m;
   }
   Vec3 separation(std::size_t m) const { return load(dx, dy, dz, m); }
+
+  // Pair m's unit normal (from j to i), surface gap (negative in contact), effective radius
+  // R* = R_i R_j / (R_i + R_j) and mass m* = m_i m_j / (m_i + m_j) (one division for both), and
+  // normal relative velocity: what every kernel starts from.
+  struct Geometry {
+    double n_x, n_y, n_z, gap, radius, mass, v_n;
+  };
+  [[gnu::always_inline]] Geometry geometry(std::size_t m) const {
+    const double ddx = dx[m], ddy = dy[m], ddz = dz[m];
+    const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+    const double contact = radius_i[m] + radius_j[m];
+    const double dist = std::sqrt(r2);
+    const double inverse_dist = 1.0 / dist;
+    const double n_x = ddx * inverse_dist, n_y = ddy * inverse_dist, n_z = ddz * inverse_dist;
+    const double mass_sum = mass_i[m] + mass_j[m];
+    const double inverse = 1.0 / (contact * mass_sum);
+    return {n_x,
+            n_y,
+            n_z,
+            dist - contact,
+            radius_i[m] * radius_j[m] * mass_sum * inverse,
+            mass_i[m] * mass_j[m] * contact * inverse,
+            vx[m] * n_x + vy[m] * n_y + vz[m] * n_z};
+  }
 };
 
 // Touching pairs.
@@ -102,20 +126,8 @@ struct ContactBatch : PairColumns {
     const std::size_t count = size;
 #pragma omp simd
     for (std::size_t m = 0; m < count; ++m) {
-      const double ddx = dx[m], ddy = dy[m], ddz = dz[m];
-      const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
-      const double contact = radius_i[m] + radius_j[m];
-      const double dist = std::sqrt(r2);
-      const double inverse_dist = 1.0 / dist;
-      const double n_x = ddx * inverse_dist, n_y = ddy * inverse_dist, n_z = ddz * inverse_dist;
-      const double gap = dist - contact;
-      const double mass_sum = mass_i[m] + mass_j[m];
-      const double inverse = 1.0 / (contact * mass_sum);
-      const double radius = radius_i[m] * radius_j[m] * mass_sum * inverse;
-      const double m_star = mass_i[m] * mass_j[m] * contact * inverse;
+      const auto [n_x, n_y, n_z, gap, radius, m_star, v_n] = geometry(m);
       const double rvx = vx[m], rvy = vy[m], rvz = vz[m];
-      const double v_n = rvx * n_x + rvy * n_y + rvz * n_z;
-
       const double depth = -gap;
       const double k_n = two_e * std::sqrt(radius * depth);
       const double hertz = (2.0 / 3.0) * k_n * depth;
@@ -223,18 +235,7 @@ struct BridgeBatch : PairColumns {
     const std::size_t count = size;
 #pragma omp simd
     for (std::size_t m = 0; m < count; ++m) {
-      const double ddx = dx[m], ddy = dy[m], ddz = dz[m];
-      const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
-      const double contact = radius_i[m] + radius_j[m];
-      const double dist = std::sqrt(r2);
-      const double inverse_dist = 1.0 / dist;
-      const double n_x = ddx * inverse_dist, n_y = ddy * inverse_dist, n_z = ddz * inverse_dist;
-      const double gap = dist - contact;
-      const double mass_sum = mass_i[m] + mass_j[m];
-      const double inverse = 1.0 / (contact * mass_sum);
-      const double r_star = radius_i[m] * radius_j[m] * mass_sum * inverse;
-      const double m_star = mass_i[m] * mass_j[m] * contact * inverse;
-      const double v_n = vx[m] * n_x + vy[m] * n_y + vz[m] * n_z;
+      const auto [n_x, n_y, n_z, gap, r_star, m_star, v_n] = geometry(m);
       const ApartForce f = apart_force<E>(k, r_star, m_star, gap, v_n);
       fx[m] = f.normal * n_x;
       fy[m] = f.normal * n_y;
