@@ -39,8 +39,8 @@ struct ReportArgs {
 // As the report selects steady states (twin::select_for_report): a name that contains
 // --material, the liquid content of --liquid-content.
 bool tomography_selected(const v1::TomographyMorphology& t, const ReportArgs& args) {
-  const bool named = args.material.empty() || t.name().find(args.material) != std::string::npos ||
-                     t.material().find(args.material) != std::string::npos;
+  const bool named = twin::material_matches(t.name(), args.material) ||
+                     twin::material_matches(t.material(), args.material);
   return named && twin::liquid_content_matches(twin::liquid_content_of(t), args.liquid_content);
 }
 

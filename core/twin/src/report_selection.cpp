@@ -18,13 +18,16 @@ bool liquid_content_matches(double liquid_content, const std::optional<double>& 
   return std::abs(liquid_content - *wanted) <= 0.1 * *wanted;
 }
 
+bool material_matches(std::string_view name, std::string_view wanted) {
+  return name.find(wanted) != std::string_view::npos;
+}
+
 ReportSelection select_for_report(std::span<const SteadyPoint> points,
                                   std::span<const v1::Comparison> comparisons,
                                   const ReportFilter& filter) {
   ReportSelection selection;
   for (const auto& p : points) {
-    if (p.source == Source::kExperiment &&
-        p.material_name.find(filter.material) != std::string::npos &&
+    if (p.source == Source::kExperiment && material_matches(p.material_name, filter.material) &&
         liquid_content_selected(p, filter.liquid_content) &&
         (filter.run_id == 0 || p.owner_id == filter.run_id))
       selection.experiments.push_back(p);
@@ -34,7 +37,7 @@ ReportSelection select_for_report(std::span<const SteadyPoint> points,
     if (p.source != Source::kSimulation || !liquid_content_selected(p, filter.liquid_content))
       continue;
     bool selected = every_material || (!filter.material.empty() &&
-                                       p.material_name.find(filter.material) != std::string::npos);
+                                       material_matches(p.material_name, filter.material));
     for (const auto& e : selection.experiments)
       selected = selected || same_material(e.material, p.material, {});
     if (selected) selection.simulations.push_back(p);

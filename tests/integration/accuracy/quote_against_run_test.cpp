@@ -78,7 +78,9 @@ TEST(AccuracyTargetedRun, AnOptimisticModelMakesTheRunExtendItsStrain) {
   EXPECT_GT(s.strain(), 2.0 + 0.1) << "the run did not extend its strain";
   EXPECT_LE(s.strain(), 2.0 * model.max_strain_extension() + 0.05);
   // Either the target was reached or the cap was: never a silent miss.
-  if (!s.accuracy_met()) EXPECT_NEAR(s.strain(), 2.0 * model.max_strain_extension(), 0.05);
+  if (!s.accuracy_met()) {
+    EXPECT_NEAR(s.strain(), 2.0 * model.max_strain_extension(), 0.05);
+  }
   std::cout << "extended from 2 to " << s.strain() << ": mu_eff_err " << s.mu_eff_err() << ", met "
             << s.accuracy_met() << "\n";
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meniscus/twin/comparator.hpp"
@@ -29,6 +30,8 @@ struct ReportSelection {
 
 // The filter's liquid content rule: within 10 % of `wanted`, exactly 0 for 0, any without one.
 bool liquid_content_matches(double liquid_content, const std::optional<double>& wanted);
+// A name is selected by --material when it contains it (every name when it is empty).
+bool material_matches(std::string_view name, std::string_view wanted);
 
 ReportSelection select_for_report(std::span<const SteadyPoint> points,
                                   std::span<const v1::Comparison> comparisons,
