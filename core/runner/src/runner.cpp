@@ -123,7 +123,7 @@ class Run {
   // like 1/sqrt(window), so ask for the window the target needs (10 % more), within the cap.
   bool extend_towards_target() {
     if (!quote_) return false;
-    const v1::Summary s = finish("ok").summary;
+    const v1::Summary s = summary("ok");
     if (s.accuracy_met()) return false;
     double ratio = 1;
     if (quote_->has_target_mu_eff_abs() && s.mu_eff_err() > 0)
@@ -323,6 +323,7 @@ class Run {
   // The summary: the run's description, then the averages over the steady window and the
   // state they belong to.
   RunResult finish(const std::string& status);
+  v1::Summary summary(const std::string& status) const;
   void describe(v1::Summary& s) const;
   double summarize_steady_flow(v1::Summary& s) const;  // returns the mean sigma_yy
   void summarize_state(double measured_normal_stress_pa, v1::Summary& s) const;
@@ -349,18 +350,23 @@ RunResult Run::finish(const std::string& status) {
         {state_.series[k].strain, summarize_morphology(std::span(state_.morphology).subspan(k, 1),
                                                        plan_.engine.grains.count)});
   }
-  v1::Summary& s = result.summary;
+  result.summary = summary(status);
+  return result;
+}
+
+v1::Summary Run::summary(const std::string& status) const {
+  v1::Summary s;
   s.set_status(status);
   describe(s);
   if (state_.series.empty()) {
     s.set_normal_stress_pa(plan_.normal_stress_pa);
     s.set_inertial_number(plan_.inertial_number);
     if (plan_.reduced_pressure) s.set_reduced_pressure(*plan_.reduced_pressure);
-    return result;
+    return s;
   }
   summarize_state(summarize_steady_flow(s), s);
   if (quote_) summarize_accuracy(s);
-  return result;
+  return s;
 }
 
 void Run::describe(v1::Summary& s) const {
