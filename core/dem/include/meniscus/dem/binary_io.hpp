@@ -27,7 +27,8 @@ class BinaryWriter {
   void put_vector(const std::vector<T>& v) {
     static_assert(kPlainValue<T>);
     put<std::uint64_t>(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    // An empty vector's data() may be null, which neither append nor memcpy may be given.
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   // One field of a checkpoint: a plain value or a vector of them.
   template <typename T>
@@ -68,7 +69,7 @@ class BinaryReader {
       throw std::runtime_error("checkpoint is truncated or corrupt (vector size)");
     v.resize(n);
     need(n * sizeof(T));
-    std::memcpy(static_cast<void*>(v.data()), bytes_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
   // One field of a checkpoint, as put_field wrote it.
