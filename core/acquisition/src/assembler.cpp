@@ -131,7 +131,9 @@ std::size_t ExportAssembler::open_block(const BlockSpec& spec) {
   }
   layout.text_warned.assign(block.columns.size(), false);
   if (retain_points_ && spec.declared_points) {
-    constexpr std::size_t max_reserved = 1'000'000;  // the count comes from the file: bound it
+    // The count comes from the file: only a hint. A Point is ~120 bytes, so a bound of 1e6 let a
+    // few header lines reserve gigabytes; beyond this the vector grows as the rows come.
+    constexpr std::size_t max_reserved = 4096;
     block.points.reserve(std::min(*spec.declared_points, max_reserved));
   }
   infer_channels_from_units(block, spec);

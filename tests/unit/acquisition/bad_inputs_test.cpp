@@ -96,6 +96,22 @@ TEST(BadInputs, TruncatedFileCanBeSalvaged) {
   EXPECT_LT(parsed.point_count(), 1003u);
 }
 
+// Found by the long fuzz run (rheoplus): a header's point count is a hint, and a huge one must
+// not make the reader reserve memory for it (1e6 points, ~120 MB, per block, before).
+TEST(BadInputs, AHugeDeclaredPointCountReservesNoMemoryForIt) {
+  const std::string text = annular_text();
+  ASSERT_EQ(line_of(text, 7), "Interval and data points:\t1\t283");
+  acquisition::ParseOptions options;
+  options.accept_truncated = true;
+  const auto parsed = acquisition::parse_export(
+      utf8_to_utf16le(with_line(text, 7, "Interval and data points:\t1\t999999999")), "huge.csv",
+      options);
+  ASSERT_FALSE(parsed.blocks.empty());
+  EXPECT_EQ(parsed.blocks[0].declared_points, std::size_t{999999999});
+  EXPECT_LE(parsed.blocks[0].points.capacity(), std::size_t{4096});
+  EXPECT_GT(parsed.blocks[0].points.size(), 0u);
+}
+
 TEST(BadInputs, BinaryGarbageNeverCrashes) {
   std::mt19937 random(20260312);
   std::uniform_int_distribution<int> byte(0, 255);
