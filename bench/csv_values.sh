@@ -13,7 +13,8 @@ value() {
 # rate NAME-REGEX [CSV] [ROW-REGEX]: the particle-steps/s of the benchmark whose name matches,
 # from the row matching ROW-REGEX (default: the median of the repetitions) of CSV (default: $csv).
 rate() { value "${2:-$csv}" particle_steps_per_s "$1" "${3:-_median\"?$}"; }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+# ratio A B [DIGITS=2]: A / B with DIGITS decimals.
+ratio() { awk -v a="$1" -v b="$2" -v d="${3:-2}" 'BEGIN { printf "%." d "f", a / b }'; }
 # median X...: the median of numbers (the mean of the middle two for an even count).
 median() {
   printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.4g\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'

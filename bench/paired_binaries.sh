@@ -23,7 +23,7 @@ echo "round,a_particle_steps_per_s,b_particle_steps_per_s,a_over_b"
 ratios=() rates_a=() rates_b=()
 for ((r = 1; r <= rounds; ++r)); do
   if ((r % 2)); then ra=$(rate_of "$a"); rb=$(rate_of "$b"); else rb=$(rate_of "$b"); ra=$(rate_of "$a"); fi
-  rates_a+=("$ra") rates_b+=("$rb") ratios+=("$(awk -v x="$ra" -v y="$rb" 'BEGIN { printf "%.4f", x / y }')")
+  rates_a+=("$ra") rates_b+=("$rb") ratios+=("$(ratio "$ra" "$rb" 4)")
   echo "$r,$ra,$rb,${ratios[-1]}"
 done
 echo "median,$(median "${rates_a[@]}"),$(median "${rates_b[@]}"),$(median "${ratios[@]}")"
