@@ -133,7 +133,8 @@ struct ContactBatch : PairColumns {
       const double hertz = (2.0 / 3.0) * k_n * depth;
       const double damping = k.two_zeta * std::sqrt(m_star * k_n);
       double f_normal = hertz - damping * v_n;
-      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+      // An init-capture: clang before 16 cannot capture a structured binding.
+      for_each_effect_of<E>([&, radius = radius]<class Fx>() MENISCUS_INLINE {
         if constexpr (HasContactNormal<Fx>) Fx::contact_normal(k, radius, f_normal);
       });
 
