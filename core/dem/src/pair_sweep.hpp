@@ -15,6 +15,7 @@
 #include "foreign_pairs.hpp"
 #include "list_upkeep.hpp"
 #include "pair_force.hpp"
+#include "pair_screen.hpp"
 
 namespace meniscus::dem {
 
@@ -213,53 +214,82 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
 
 // The pairs of one chunk: the ones apart settled at once, the touching ones and the bridges
 // gathered into batches whose results are applied in pair order (the order of the one-pair loop:
-// the same sums).
+// the same sums). Without bridges about 2 in 5 listed pairs touch, in no pattern a branch
+// predictor learns: the pairs are screened in blocks and split without a branch per pair
+// (pair_screen.hpp). With bridges most listed pairs interact and the branch is well predicted;
+// there the screen cost more than it saved (docs/benchmarks.md), and each row is walked directly.
 template <EffectSet E>
 template <bool kDirect>
 inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                                         std::uint32_t own_end) {
   PairTally tally;
   PairBatches<E> batches;
-  const std::size_t end = chunk_end(c, grains_.size());
-  for (std::size_t i = c * kChunk; i < end; ++i) {
-    const Vec3 r_i = grains_.position[i];
-    const double radius_i = grains_.radius[i];
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      const std::uint32_t j = list_.neighbor[k];
-      const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
-      const double radius_j = grains_.radius[j];
-      const double contact = radius_i + radius_j;
-      const bool touching = d.squaredNorm() < contact * contact;
-      PairHistory<E>& h = history_[k];
-      bool held = false;  // a bridge keeps a pair apart interacting
-      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-        if constexpr (HoldsApart<Fx>) held = held || Fx::holds_apart(h.template of<Fx>());
-      });
-      if (!touching && !held) {
-        if (h.tangential_stiffness != 0) h = PairHistory<E>{};
-        if constexpr (!kDirect) output_[k] = PairOutput<E>{};
-        continue;
+  const auto take = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j, const Vec3& d,
+                        bool touching) MENISCUS_INLINE {
+    const double radius_i = grains_.radius[i], radius_j = grains_.radius[j];
+    const PairBatchInput pair{k,
+                              i,
+                              j,
+                              d,
+                              radius_i,
+                              radius_j,
+                              grains_.mass[i],
+                              grains_.mass[j],
+                              grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d)};
+    if constexpr (kHoldsApart<E>) {
+      if (!touching) {
+        batches.bridges.add(pair);
+        if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+        return;
       }
-      const PairBatchInput pair{
-          k,
-          static_cast<std::uint32_t>(i),
-          j,
-          d,
-          radius_i,
-          radius_j,
-          grains_.mass[i],
-          grains_.mass[j],
-          grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d)};
-      if constexpr (kHoldsApart<E>) {
-        if (!touching) {
-          batches.bridges.add(pair);
-          if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
-          continue;
+    }
+    batches.contacts.add(
+        pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
+        history_[k]);
+    if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+  };
+  const auto settle_idle = [&](std::uint32_t k) MENISCUS_INLINE {
+    if (history_[k].tangential_stiffness != 0) history_[k] = PairHistory<E>{};
+    if constexpr (!kDirect) output_[k] = PairOutput<E>{};
+  };
+  const std::size_t end = chunk_end(c, grains_.size());
+
+  if constexpr (kHoldsApart<E>) {
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      const Vec3 r_i = grains_.position[i];
+      const double radius_i = grains_.radius[i];
+      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+        const std::uint32_t j = list_.neighbor[k];
+        const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
+        const double contact = radius_i + grains_.radius[j];
+        const bool touching = d.squaredNorm() < contact * contact;
+        bool held = false;  // a bridge keeps a pair apart interacting
+        for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+          if constexpr (HoldsApart<Fx>)
+            held = held || Fx::holds_apart(history_[k].template of<Fx>());
+        });
+        if (touching || held) {
+          take(k, static_cast<std::uint32_t>(i), j, d, touching);
+        } else {
+          settle_idle(k);
         }
       }
-      batches.contacts.add(
-          pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j], h);
-      if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+    }
+  } else {
+    PairScreen screen;
+    auto row = static_cast<std::uint32_t>(c * kChunk);
+    const std::uint32_t last = list_.row_start[end];
+    for (std::uint32_t first = list_.row_start[row]; first < last; first += PairScreen::kCapacity) {
+      while (list_.row_start[row + 1] <= first) ++row;  // the row of pair `first`
+      screen.measure(list_, grains_, box_, first,
+                     std::min<std::uint32_t>(first + PairScreen::kCapacity, last), row);
+      screen.split([](std::uint32_t) { return false; });
+      for (std::size_t n = 0; n < screen.idle_count; ++n) settle_idle(first + screen.idle[n]);
+      for (std::size_t n = 0; n < screen.interacting_count; ++n) {
+        const std::size_t q = screen.interacting[n];
+        take(first + static_cast<std::uint32_t>(q), screen.row[q], list_.neighbor[first + q],
+             screen.separation(q), true);
+      }
     }
   }
   flush_batches<kDirect>(batches, tally, own_begin, own_end);

@@ -13,6 +13,7 @@ meniscus_add_test(NAME dem_tests LABEL unit
     measurement_test.cpp
     work_split_test.cpp
     contact_batch_test.cpp
+    pair_screen_test.cpp
     series_record_test.cpp
   LIBS meniscus::dem meniscus::scene meniscus::runner
   TIMEOUT 300
