@@ -113,22 +113,21 @@ TEST(PairScreen, SplitKeepsPairOrderAndEveryPairOnce) {
     screen.split(held);
     ASSERT_EQ(screen.interacting_count + screen.idle_count, screen.size);
     std::vector<int> seen(screen.size, 0);
-    for (std::size_t n = 0; n < screen.interacting_count; ++n) {
-      const std::size_t q = screen.interacting[n];
-      if (n > 0) {
-        EXPECT_LT(screen.interacting[n - 1], q);
+    // One side of the split: ascending positions, each with the verdict `interacts`.
+    const auto check_side = [&](const auto& positions, std::size_t count, bool interacts) {
+      for (std::size_t n = 0; n < count; ++n) {
+        const std::size_t q = positions[n];
+        if (n > 0) {
+          EXPECT_LT(positions[n - 1], q);
+        }
+        const bool verdict =
+            screen.touching[q] || held(screen.first_pair + static_cast<std::uint32_t>(q));
+        EXPECT_EQ(verdict, interacts) << "position " << q;
+        ++seen[q];
       }
-      EXPECT_TRUE(screen.touching[q] || held(screen.first_pair + static_cast<std::uint32_t>(q)));
-      ++seen[q];
-    }
-    for (std::size_t n = 0; n < screen.idle_count; ++n) {
-      const std::size_t q = screen.idle[n];
-      if (n > 0) {
-        EXPECT_LT(screen.idle[n - 1], q);
-      }
-      EXPECT_FALSE(screen.touching[q] || held(screen.first_pair + static_cast<std::uint32_t>(q)));
-      ++seen[q];
-    }
+    };
+    check_side(screen.interacting, screen.interacting_count, true);
+    check_side(screen.idle, screen.idle_count, false);
     for (std::size_t q = 0; q < screen.size; ++q) EXPECT_EQ(seen[q], 1) << "position " << q;
   });
 }
