@@ -245,10 +245,10 @@ struct BridgeBatch : PairColumns {
     }
   }
 
-  // After evaluate(): pair m's history and output as evaluate_pair leaves them; false when the
-  // bridge ruptured (the pair no longer interacts).
-  [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h, PairOutput<E>& out) const {
-    out = PairOutput<E>{};
+  // After evaluate(): pair m's history as evaluate_pair leaves it; false when the bridge
+  // ruptured (the pair no longer interacts). Its output is force(m) alone (no tangential force,
+  // no couple).
+  [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h) const {
     if (!intact[m]) {
       h = PairHistory<E>{};
       return false;
@@ -258,9 +258,9 @@ struct BridgeBatch : PairColumns {
     for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
       if constexpr (LosesContact<Fx>) Fx::lose_contact(h.template of<Fx>());
     });
-    out.force = load(fx, fy, fz, m);
     return true;
   }
+  Vec3 force(std::size_t m) const { return load(fx, fy, fz, m); }
 };
 
 // A law without bridges has no BridgeBatch.

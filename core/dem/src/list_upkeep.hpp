@@ -1,7 +1,8 @@
 #pragma once
 // Upkeep of the Verlet list: whether the drift since the last build may have brought a pair
 // within range unseen (rebuild_due), and the rebuild: grains reordered by cell for memory
-// locality, the new list, and each pair's history carried over by pair identity.
+// locality, the new list, and each pair's history carried over by pair identity. With bridges,
+// a pair farther apart than the skin is kept only while its bridge holds (keep_reachable).
 #include <omp.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "meniscus/dem/neighbor_list.hpp"
 #include "meniscus/dem/params.hpp"
 #include "meniscus/dem/particles.hpp"
+#include "pair_force.hpp"
 #include "pair_state.hpp"
 
 namespace meniscus::dem {
@@ -94,6 +96,7 @@ class ListUpkeep {
         }
       }
     }
+    if constexpr (kHoldsApart<E>) keep_reachable(grains, box, next, carried);
     list_ = std::move(next);
     history_ = std::move(carried);
     std::fill(drift_.displacement.begin(), drift_.displacement.end(), Vec3::Zero());
@@ -115,6 +118,29 @@ class ListUpkeep {
   }
 
  private:
+  // A bridge forms only at contact, so an unbonded pair whose gap exceeds the skin cannot
+  // interact before the next build (the dry list's argument): only the bonded pairs need the
+  // effects' longer range. Dropping the others leaves every interacting pair in its order, so
+  // the forces are summed as before, bit for bit, and fewer idle pairs are walked.
+  void keep_reachable(const Particles& grains, const ShearBox& box, PairList& list,
+                      std::vector<PairHistory<E>>& history) const {
+    std::vector<std::uint8_t> keep(list.pairs(), 1);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < grains.size(); ++i) {
+      for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+        const std::uint32_t j = list.neighbor[k];
+        const double reach = grains.radius[i] + grains.radius[j] + skin_;
+        const bool near =
+            box.minimum_image(grains.position[i] - grains.position[j]).squaredNorm() <
+            reach * reach;
+        keep[k] = near || held_apart<E>(history[k]);
+        if (keep[k]) history[kept++] = history[k];
+      }
+    }
+    history.resize(kept);
+    list = retain_pairs(list, keep);
+  }
+
   double skin_;
   double gap_range_;
   int threads_;

@@ -213,6 +213,20 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<d
       threads);
 }
 
+PairList retain_pairs(const PairList& list, const std::vector<std::uint8_t>& keep) {
+  const std::size_t n = list.grains();
+  PairList kept;
+  kept.row_start.assign(n + 1, 0);
+  kept.neighbor.reserve(list.pairs());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k)
+      if (keep[k]) kept.neighbor.push_back(list.neighbor[k]);
+    kept.row_start[i + 1] = static_cast<std::uint32_t>(kept.neighbor.size());
+  }
+  finish_transpose(kept, n);
+  return kept;
+}
+
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
                                      double range) {
   const double range2 = range * range;

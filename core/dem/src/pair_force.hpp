@@ -87,6 +87,16 @@ inline constexpr bool kHoldsApart = [] {
   return any;
 }();
 
+// Whether an effect of E keeps the pair interacting while its grains are apart (a bridge holds).
+template <EffectSet E>
+[[gnu::always_inline]] inline bool held_apart(const PairHistory<E>& history) {
+  bool held = false;
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+    if constexpr (HoldsApart<Fx>) held = held || Fx::holds_apart(history.template of<Fx>());
+  });
+  return held;
+}
+
 // The force between two bonded grains apart (0 < gap), from the effects' apart terms in order.
 template <EffectSet E>
 [[gnu::always_inline]] inline ApartForce apart_force(const PairConstants& k, double r_star,
@@ -109,11 +119,7 @@ template <EffectSet E, typename V>
   const double r2 = d.squaredNorm();
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
-  bool apart = !touching;
-  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-    if constexpr (HoldsApart<Fx>) apart = apart && !Fx::holds_apart(history.template of<Fx>());
-  });
-  if (apart) {
+  if (!touching && !held_apart<E>(history)) {
     // Most listed pairs are apart: reset only what an earlier contact left behind.
     if (history.tangential_stiffness != 0) {
       if constexpr (E.energy_audit)

@@ -263,12 +263,7 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
         const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
         const double contact = radius_i + grains_.radius[j];
         const bool touching = d.squaredNorm() < contact * contact;
-        bool held = false;  // a bridge keeps a pair apart interacting
-        for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-          if constexpr (HoldsApart<Fx>)
-            held = held || Fx::holds_apart(history_[k].template of<Fx>());
-        });
-        if (touching || held) {
+        if (touching || held_apart<E>(history_[k])) {
           take(k, static_cast<std::uint32_t>(i), j, d, touching);
         } else {
           settle_idle(k);
@@ -335,11 +330,21 @@ inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tall
     for (std::size_t b = 0; b < bridges.size; ++b) {
       const std::uint32_t k = bridges.pair[b];
       for (; m < contacts.size && contacts.pair[m] < k; ++m) apply_contact(m);
-      if (bridges.finish(b, history_[k], out)) {
-        tally.contact_stress.add_outer(out.force, bridges.separation(b));
-        apply(k, bridges.row[b], bridges.col[b], out);
-      } else if constexpr (!kDirect) {
-        output_[k] = out;
+      if (!bridges.finish(b, history_[k])) {
+        if constexpr (!kDirect) output_[k] = PairOutput<E>{};
+        continue;
+      }
+      const Vec3 force = bridges.force(b);
+      tally.contact_stress.add_outer(force, bridges.separation(b));
+      // A bridge apart has no tangential force and no couple: only its force is summed. Adding
+      // their zeros would change no bit (a sum begun at +0 never holds -0).
+      if constexpr (kDirect) {
+        const std::uint32_t i = bridges.row[b], j = bridges.col[b];
+        grains_.force[i] += force;
+        if (j >= own_begin && j < own_end) grains_.force[j] -= force;
+      } else {
+        output_[k] = PairOutput<E>{};
+        output_[k].force = force;
       }
     }
     for (; m < contacts.size; ++m) apply_contact(m);

@@ -173,7 +173,8 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
         if (history[m].tangential_force.norm() > 0.999 * cap) ++cases.sliding;
       } else if constexpr (kHoldsApart<E>) {
         if (bridge < batches.bridges.size && batches.bridges.pair[bridge] == m) {
-          EXPECT_EQ(interacting, batches.bridges.finish(bridge, history[m], got));
+          EXPECT_EQ(interacting, batches.bridges.finish(bridge, history[m]));
+          got.force = batches.bridges.force(bridge);  // a bridge's whole output
           ++bridge;
           ++(interacting ? cases.bridges : cases.ruptured);
         } else {

@@ -51,6 +51,9 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<d
                          const ShearBox& box, const CellGrid& grid, double gap_range,
                          int threads = 1);
 
+// The pairs k of `list` with keep[k] != 0, in the same order, with the transposed index rebuilt.
+PairList retain_pairs(const PairList& list, const std::vector<std::uint8_t>& keep);
+
 // References for tests: the same lists by testing every pair.
 PairList build_pair_list_brute_force(const std::vector<Vec3>& positions, const ShearBox& box,
                                      double range);
