@@ -1,9 +1,10 @@
 #pragma once
 // The pair loop's first look at a block of listed pairs: their nearest-image separations and
-// whether they touch, in one loop the compiler vectorises, then the block split into the pairs
-// that interact and the rest without a branch per pair. Which of the two a listed pair is follows
-// no pattern a branch predictor can learn (dry, about 2 in 5 listed pairs touch), so deciding it
-// pair by pair costs a mispredicted branch about every other pair.
+// whether they touch, in one loop the compiler vectorises, then the block split without a branch
+// per pair into the pairs that touch, those apart that a bridge holds, and the rest. Which of
+// these a listed pair is follows no pattern a branch predictor can learn (dry, about 2 in 5
+// listed pairs touch; wet, about 3 in 5 touch and most others are bridges), so deciding it pair
+// by pair costs a mispredicted branch about every other pair.
 // The separations are those of ShearBox::minimum_image, bit for bit: the same operations as
 // selects, and the rare pair that needs more than two periods in x (not met with wrapped
 // positions) through minimum_image itself.
@@ -11,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "meniscus/dem/neighbor_list.hpp"
 #include "meniscus/dem/particles.hpp"
@@ -27,10 +29,10 @@ struct PairScreen {
   std::array<std::uint32_t, kCapacity> row;
   Column dx, dy, dz;  // d = r_i - r_j, nearest image
   std::array<bool, kCapacity> touching;
-  // Positions in the block of the pairs that touch or are held apart (a bridge), in pair order;
-  // then those of the rest.
-  std::array<std::uint8_t, kCapacity> interacting, idle;
-  std::size_t interacting_count = 0, idle_count = 0;
+  // Positions in the block of the pairs that touch, of those apart held by a bridge, and of the
+  // rest, each in pair order.
+  std::array<std::uint8_t, kCapacity> touching_at, held_at, idle_at;
+  std::size_t touching_count = 0, held_count = 0, idle_count = 0;
 
   Vec3 separation(std::size_t q) const { return {dx[q], dy[q], dz[q]}; }
 
@@ -82,19 +84,27 @@ struct PairScreen {
     if (out_of_range) remeasure_exactly(list, grains, box);
   }
 
-  // Splits the block by `touching[q] || held(k)`, branch-free.
-  template <class Held>
-  [[gnu::always_inline]] void split(Held&& held) {
-    std::size_t in = 0, out = 0;
+  // Splits the block, branch-free, by touching[q] and, for the pairs apart, held(k): whether a
+  // bridge holds pair k (a law without bridges passes none and holds no pair).
+  template <class Held = std::nullptr_t>
+  [[gnu::always_inline]] void split(Held&& held = nullptr) {
+    std::size_t touch = 0, bridge = 0, rest = 0;
     for (std::size_t q = 0; q < size; ++q) {
-      const bool interacts = touching[q] || held(first_pair + q);
-      interacting[in] = static_cast<std::uint8_t>(q);
-      idle[out] = static_cast<std::uint8_t>(q);
-      in += interacts;
-      out += !interacts;
+      const bool touches = touching[q];
+      bool holds = false;
+      if constexpr (!std::is_null_pointer_v<std::remove_cvref_t<Held>>)
+        holds = !touches && held(first_pair + static_cast<std::uint32_t>(q));
+      const auto at = static_cast<std::uint8_t>(q);
+      touching_at[touch] = at;
+      held_at[bridge] = at;
+      idle_at[rest] = at;
+      touch += touches;
+      bridge += holds;
+      rest += !touches && !holds;
     }
-    interacting_count = in;
-    idle_count = out;
+    touching_count = touch;
+    held_count = bridge;
+    idle_count = rest;
   }
 
  private:

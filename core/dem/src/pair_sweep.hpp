@@ -214,78 +214,76 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
 
 // The pairs of one chunk: the ones apart settled at once, the touching ones and the bridges
 // gathered into batches whose results are applied in pair order (the order of the one-pair loop:
-// the same sums). Without bridges about 2 in 5 listed pairs touch, in no pattern a branch
-// predictor learns: the pairs are screened in blocks and split without a branch per pair
-// (pair_screen.hpp). With bridges most listed pairs interact and the branch is well predicted;
-// there the screen cost more than it saved (docs/benchmarks.md), and each row is walked directly.
+// the same sums). The listed pairs are screened in blocks and split into touching, bridged and
+// idle ones without a branch per pair (pair_screen.hpp). With bridges a block's pairs go to the
+// two batches whole (each batch then holds whole blocks, so merging them by pair index keeps the
+// list's order); without, a batch is flushed as soon as it is full.
 template <EffectSet E>
 template <bool kDirect>
 inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                                         std::uint32_t own_end) {
+  static_assert(PairScreen::kCapacity <= kBatchCapacity, "a block's pairs fit one batch");
   PairTally tally;
   PairBatches<E> batches;
-  const auto take = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j, const Vec3& d,
-                        bool touching) MENISCUS_INLINE {
-    const double radius_i = grains_.radius[i], radius_j = grains_.radius[j];
-    const PairBatchInput pair{k,
-                              i,
-                              j,
-                              d,
-                              radius_i,
-                              radius_j,
-                              grains_.mass[i],
-                              grains_.mass[j],
-                              grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d)};
-    if constexpr (kHoldsApart<E>) {
-      if (!touching) {
-        batches.bridges.add(pair);
-        if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
-        return;
-      }
-    }
-    batches.contacts.add(
-        pair, radius_i * grains_.angular_velocity[i] + radius_j * grains_.angular_velocity[j],
-        history_[k]);
-    if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+  PairScreen screen;
+  // The block's pair at position q: its index, grains, separation and motion, for a batch.
+  const auto input = [&](std::size_t q, const Vec3& d, const Vec3& v) MENISCUS_INLINE {
+    const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
+    return PairBatchInput{screen.first_pair + static_cast<std::uint32_t>(q),
+                          i,
+                          j,
+                          d,
+                          grains_.radius[i],
+                          grains_.radius[j],
+                          grains_.mass[i],
+                          grains_.mass[j],
+                          v};
+  };
+  const auto motion = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE -> Vec3 {
+    const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
+    return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+  };
+  const auto add_contact = [&](std::size_t q) MENISCUS_INLINE {
+    const Vec3 d = screen.separation(q);
+    const Vec3 v = motion(q, d);
+    const PairBatchInput pair = input(q, d, v);
+    batches.contacts.add(pair,
+                         pair.radius_i * grains_.angular_velocity[pair.row] +
+                             pair.radius_j * grains_.angular_velocity[pair.col],
+                         history_[pair.pair]);
   };
   const auto settle_idle = [&](std::uint32_t k) MENISCUS_INLINE {
     if (history_[k].tangential_stiffness != 0) history_[k] = PairHistory<E>{};
     if constexpr (!kDirect) output_[k] = PairOutput<E>{};
   };
-  const std::size_t end = chunk_end(c, grains_.size());
 
-  if constexpr (kHoldsApart<E>) {
-    for (std::size_t i = c * kChunk; i < end; ++i) {
-      const Vec3 r_i = grains_.position[i];
-      const double radius_i = grains_.radius[i];
-      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        const std::uint32_t j = list_.neighbor[k];
-        const Vec3 d = box_.minimum_image(r_i - grains_.position[j]);
-        const double contact = radius_i + grains_.radius[j];
-        const bool touching = d.squaredNorm() < contact * contact;
-        if (touching || held_apart<E>(history_[k])) {
-          take(k, static_cast<std::uint32_t>(i), j, d, touching);
-        } else {
-          settle_idle(k);
-        }
+  const std::size_t end = chunk_end(c, grains_.size());
+  auto row = static_cast<std::uint32_t>(c * kChunk);
+  const std::uint32_t last = list_.row_start[end];
+  for (std::uint32_t first = list_.row_start[row]; first < last; first += PairScreen::kCapacity) {
+    while (list_.row_start[row + 1] <= first) ++row;  // the row of pair `first`
+    screen.measure(list_, grains_, box_, first,
+                   std::min<std::uint32_t>(first + PairScreen::kCapacity, last), row);
+    if constexpr (kHoldsApart<E>) {
+      screen.split([&](std::uint32_t k) MENISCUS_INLINE { return held_apart<E>(history_[k]); });
+      if (batches.contacts.size + screen.touching_count > kBatchCapacity ||
+          batches.bridges.size + screen.held_count > kBatchCapacity)
+        flush_batches<kDirect>(batches, tally, own_begin, own_end);
+      for (std::size_t n = 0; n < screen.touching_count; ++n) add_contact(screen.touching_at[n]);
+      for (std::size_t n = 0; n < screen.held_count; ++n) {
+        const std::size_t q = screen.held_at[n];
+        const Vec3 d = screen.separation(q);
+        const Vec3 v = motion(q, d);
+        batches.bridges.add(input(q, d, v));
+      }
+    } else {
+      screen.split();
+      for (std::size_t n = 0; n < screen.touching_count; ++n) {
+        add_contact(screen.touching_at[n]);
+        if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
       }
     }
-  } else {
-    PairScreen screen;
-    auto row = static_cast<std::uint32_t>(c * kChunk);
-    const std::uint32_t last = list_.row_start[end];
-    for (std::uint32_t first = list_.row_start[row]; first < last; first += PairScreen::kCapacity) {
-      while (list_.row_start[row + 1] <= first) ++row;  // the row of pair `first`
-      screen.measure(list_, grains_, box_, first,
-                     std::min<std::uint32_t>(first + PairScreen::kCapacity, last), row);
-      screen.split([](std::uint32_t) { return false; });
-      for (std::size_t n = 0; n < screen.idle_count; ++n) settle_idle(first + screen.idle[n]);
-      for (std::size_t n = 0; n < screen.interacting_count; ++n) {
-        const std::size_t q = screen.interacting[n];
-        take(first + static_cast<std::uint32_t>(q), screen.row[q], list_.neighbor[first + q],
-             screen.separation(q), true);
-      }
-    }
+    for (std::size_t n = 0; n < screen.idle_count; ++n) settle_idle(first + screen.idle_at[n]);
   }
   flush_batches<kDirect>(batches, tally, own_begin, own_end);
   tallies_[c] = tally;

@@ -106,30 +106,45 @@ TEST(PairScreen, GrainsFarOutsideTheCellTakeTheExactPath) {
 
 TEST(PairScreen, SplitKeepsPairOrderAndEveryPairOnce) {
   const Scene s = random_scene(300, 1.5, 0, 3);
-  // A pair apart "held" when its index is a multiple of 5 (as a bridge would hold it).
+  // A pair "held" when its index is a multiple of 5 (as a bridge would hold it, touching or not).
   const auto held = [](std::uint32_t k) { return k % 5 == 0; };
+  enum Side { kTouching, kHeld, kIdle };
+  std::size_t counts[3] = {0, 0, 0};
   screen_all(s, [&](const PairScreen& screen_in) {
     PairScreen screen = screen_in;
     screen.split(held);
-    ASSERT_EQ(screen.interacting_count + screen.idle_count, screen.size);
+    ASSERT_EQ(screen.touching_count + screen.held_count + screen.idle_count, screen.size);
     std::vector<int> seen(screen.size, 0);
-    // One side of the split: ascending positions, each with the verdict `interacts`.
-    const auto check_side = [&](const auto& positions, std::size_t count, bool interacts) {
+    // One side of the split: ascending positions, each with the verdict `side`.
+    const auto check_side = [&](const auto& positions, std::size_t count, Side side) {
       for (std::size_t n = 0; n < count; ++n) {
         const std::size_t q = positions[n];
         if (n > 0) {
           EXPECT_LT(positions[n - 1], q);
         }
-        const bool verdict =
-            screen.touching[q] || held(screen.first_pair + static_cast<std::uint32_t>(q));
-        EXPECT_EQ(verdict, interacts) << "position " << q;
+        const Side verdict =
+            screen.touching[q]
+                ? kTouching
+                : (held(screen.first_pair + static_cast<std::uint32_t>(q)) ? kHeld : kIdle);
+        EXPECT_EQ(verdict, side) << "position " << q;
         ++seen[q];
+        ++counts[side];
       }
     };
-    check_side(screen.interacting, screen.interacting_count, true);
-    check_side(screen.idle, screen.idle_count, false);
+    check_side(screen.touching_at, screen.touching_count, kTouching);
+    check_side(screen.held_at, screen.held_count, kHeld);
+    check_side(screen.idle_at, screen.idle_count, kIdle);
     for (std::size_t q = 0; q < screen.size; ++q) EXPECT_EQ(seen[q], 1) << "position " << q;
+
+    // Without a held test (a law without bridges), no pair is held.
+    PairScreen dry = screen_in;
+    dry.split();
+    EXPECT_EQ(dry.held_count, 0u);
+    EXPECT_EQ(dry.touching_count, screen.touching_count);
+    EXPECT_EQ(dry.idle_count, screen.held_count + screen.idle_count);
   });
+  // Each side was met.
+  for (const std::size_t count : counts) EXPECT_GT(count, 0u);
 }
 
 }  // namespace
