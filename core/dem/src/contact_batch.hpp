@@ -5,8 +5,7 @@
 // are apart (the effects' apart terms: the capillary bridge and its rupture, the viscous bridge).
 // Branches become selects; every operation is the one evaluate_pair does, in the same order and
 // without contraction, so both give the same bits (tests/unit/dem/contact_batch_test.cpp). What
-// is not arithmetic on a lane (a bridge formed or lost, a couple's spring) follows in finish(),
-// pair by pair.
+// is not arithmetic on a lane (a bridge formed or lost) follows in finish(), pair by pair.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -98,27 +97,53 @@ struct PairColumns {
   }
 };
 
+// The couples' lanes of a law with couples (an empty member otherwise): each lane's history and
+// output of the effects, by effect slot.
+template <EffectSet E>
+struct CoupleLanes {
+  BatchColumn w_x, w_y, w_z;  // w_i - w_j
+  std::array<EffectSlots<HistorySlot, E>, kBatchCapacity> history;
+  std::array<EffectSlots<OutputSlot, E>, kBatchCapacity> output;
+
+  template <class Fx>
+  [[gnu::always_inline]] auto& history_of(std::size_t m) {
+    return slot<Effects::index_of<Fx>()>(history[m]);
+  }
+  template <class Fx>
+  [[gnu::always_inline]] auto& output_of(std::size_t m) {
+    return slot<Effects::index_of<Fx>()>(output[m]);
+  }
+};
+struct NoCouples {};
+
 // Touching pairs.
 template <EffectSet E>
 struct ContactBatch : PairColumns {
   static constexpr std::size_t kCapacity = kBatchCapacity;
-  // R* for the effects' contact terms; n and F_H for their couples.
+  // R* for the effects' contact terms.
   static constexpr bool kKeepsRadius = !(E == EffectSet{});
-  static constexpr bool kKeepsNormal = kHasCouple<E>;
 
   BatchColumn wx, wy, wz;  // r_i w_i + r_j w_j
   // The Mindlin spring: read from the history, updated in place.
   BatchColumn ftx, fty, ftz, stiffness;
   // Results: the force on i, n x F_t, and the overlap; what finish() needs.
   BatchColumn fx, fy, fz, lx, ly, lz, overlap;
-  BatchColumn r_star, nx, ny, nz, f_hertz;
+  BatchColumn r_star;
+  [[no_unique_address]] std::conditional_t<kHasCouple<E>, CoupleLanes<E>, NoCouples> couples;
 
-  // Appends a touching pair, w = r_i w_i + r_j w_j, and its Mindlin spring.
-  [[gnu::always_inline]] void add(const PairBatchInput& p, const Vec3& w, const PairHistory<E>& h) {
+  // Appends a touching pair, its angular velocities w_i and w_j, and its history.
+  [[gnu::always_inline]] void add(const PairBatchInput& p, const Vec3& w_i, const Vec3& w_j,
+                                  const PairHistory<E>& h) {
     const std::size_t m = PairColumns::add(p);
-    store(wx, wy, wz, m, w);
+    store(wx, wy, wz, m, p.radius_i * w_i + p.radius_j * w_j);
     store(ftx, fty, ftz, m, h.tangential_force);
     stiffness[m] = h.tangential_stiffness;
+    if constexpr (kHasCouple<E>) {
+      store(couples.w_x, couples.w_y, couples.w_z, m, w_i - w_j);
+      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+        if constexpr (HasContactCouple<Fx>) couples.template history_of<Fx>(m) = h.template of<Fx>();
+      });
+    }
   }
 
   MENISCUS_BATCH_KERNEL void evaluate(const PairConstants& k) {
@@ -146,22 +171,8 @@ struct ContactBatch : PairColumns {
       const double c_n = cx * n_x + cy * n_y + cz * n_z;
       const double tx = cx - n_x * c_n, ty = cy - n_y * c_n, tz = cz - n_z * c_n;
 
-      // carry_onto_plane, its three cases as selects.
       double fx_t = ftx[m], fy_t = fty[m], fz_t = ftz[m];
-      const double before2 = fx_t * fx_t + fy_t * fy_t + fz_t * fz_t;
-      const double along = n_x * fx_t + n_y * fy_t + n_z * fz_t;
-      fx_t -= n_x * along;
-      fy_t -= n_y * along;
-      fz_t -= n_z * along;
-      const double removed2 = along * along;
-      const double x = removed2 / before2;
-      const double after2 = fx_t * fx_t + fy_t * fy_t + fz_t * fz_t;
-      const double series = 1.0 + x * (0.5 + 0.375 * x);
-      const double exact = after2 > 0 ? std::sqrt(before2 / after2) : 1.0;
-      const double carry = before2 == 0 ? 1.0 : (removed2 < 1e-6 * before2 ? series : exact);
-      fx_t *= carry;
-      fy_t *= carry;
-      fz_t *= carry;
+      carry_onto_plane(fx_t, fy_t, fz_t, n_x, n_y, n_z);
 
       const double k_t = k.tangential_ratio * k_n;
       const double previous = stiffness[m];
@@ -192,21 +203,22 @@ struct ContactBatch : PairColumns {
       lz[m] = n_x * fy_t - n_y * fx_t;
       overlap[m] = depth;
       if constexpr (kKeepsRadius) r_star[m] = radius;
-      if constexpr (kKeepsNormal) {
-        nx[m] = n_x;
-        ny[m] = n_y;
-        nz[m] = n_z;
-        f_hertz[m] = hertz;
+      if constexpr (kHasCouple<E>) {
+        const ContactCoupleInput in{n_x, n_y, n_z, couples.w_x[m], couples.w_y[m], couples.w_z[m],
+                                    k_t, radius, hertz};
+        for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+          if constexpr (HasContactCouple<Fx>)
+            Fx::contact_couple(k, in, couples.template history_of<Fx>(m),
+                               couples.template output_of<Fx>(m));
+        });
       }
     }
   }
 
   // After evaluate(): contact m's history and output, with the effects' per-pair terms (a
-  // bridge formed, the couples), as evaluate_pair leaves them. w_i, w_j: the angular velocities.
-  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k,
-                                     [[maybe_unused]] const Vec3& w_i,
-                                     [[maybe_unused]] const Vec3& w_j, PairHistory<E>& h,
-                                     PairOutput<E>& out) const {
+  // bridge formed, the couples), as evaluate_pair leaves them.
+  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k, PairHistory<E>& h,
+                                     PairOutput<E>& out) {
     h.tangential_force = load(ftx, fty, ftz, m);
     h.tangential_stiffness = stiffness[m];
     [[maybe_unused]] double not_audited = 0;
@@ -217,9 +229,10 @@ struct ContactBatch : PairColumns {
     out.force = load(fx, fy, fz, m);
     out.normal_cross_tangential = load(lx, ly, lz, m);
     for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-      if constexpr (HasContactCouple<Fx>)
-        Fx::contact_couple(k, load(nx, ny, nz, m), w_i, w_j, stiffness[m], r_star[m], f_hertz[m],
-                           h.template of<Fx>(), out.template of<Fx>());
+      if constexpr (HasContactCouple<Fx>) {
+        h.template of<Fx>() = couples.template history_of<Fx>(m);
+        out.template of<Fx>() = couples.template output_of<Fx>(m);
+      }
     });
   }
 };

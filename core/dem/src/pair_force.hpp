@@ -87,6 +87,12 @@ inline constexpr bool kHoldsApart = [] {
   return any;
 }();
 
+[[gnu::always_inline]] inline ContactCoupleInput couple_input(const Vec3& n, const Vec3& w_rel,
+                                                              double k_t, double r_star,
+                                                              double f_hertz) {
+  return {n.x(), n.y(), n.z(), w_rel.x(), w_rel.y(), w_rel.z(), k_t, r_star, f_hertz};
+}
+
 // Whether an effect of E keeps the pair interacting while its grains are apart (a bridge holds).
 template <EffectSet E>
 [[gnu::always_inline]] inline bool held_apart(const PairHistory<E>& history) {
@@ -214,8 +220,8 @@ template <EffectSet E, typename V>
 
   for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
     if constexpr (HasContactCouple<Fx>)
-      Fx::contact_couple(k, n, w_i, w_j, k_t, r_star, f_hertz, history.template of<Fx>(),
-                         out.template of<Fx>());
+      Fx::contact_couple(k, couple_input(n, w_i - w_j, k_t, r_star, f_hertz),
+                         history.template of<Fx>(), out.template of<Fx>());
   });
 
   tally.add_contact(out.force, d, overlap, g.radius_i, g.radius_j);

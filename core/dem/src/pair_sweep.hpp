@@ -247,10 +247,8 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
     const Vec3 d = screen.separation(q);
     const Vec3 v = motion(q, d);
     const PairBatchInput pair = input(q, d, v);
-    batches.contacts.add(pair,
-                         pair.radius_i * grains_.angular_velocity[pair.row] +
-                             pair.radius_j * grains_.angular_velocity[pair.col],
-                         history_[pair.pair]);
+    batches.contacts.add(pair, grains_.angular_velocity[pair.row],
+                         grains_.angular_velocity[pair.col], history_[pair.pair]);
   };
   const auto settle_idle = [&](std::uint32_t k) MENISCUS_INLINE {
     if (history_[k].tangential_stiffness != 0) history_[k] = PairHistory<E>{};
@@ -315,8 +313,7 @@ inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tall
   PairOutput<E> out;
   const auto apply_contact = [&](std::size_t m) MENISCUS_INLINE {
     const std::uint32_t k = contacts.pair[m], i = contacts.row[m], j = contacts.col[m];
-    contacts.finish(m, constants_, grains_.angular_velocity[i], grains_.angular_velocity[j],
-                    history_[k], out);
+    contacts.finish(m, constants_, history_[k], out);
     tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m], contacts.radius_i[m],
                       contacts.radius_j[m]);
     apply(k, i, j, out);

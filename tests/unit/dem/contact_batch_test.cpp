@@ -43,8 +43,8 @@ void expect_same(const PairHistory<E>& expected, const PairHistory<E>& got) {
     EXPECT_EQ(expected.template of<Capillary>().bonded, got.template of<Capillary>().bonded);
   }
   if constexpr (E.has<RollingResistance>()) {
-    expect_same(expected.template of<RollingResistance>().rolling_torque,
-                got.template of<RollingResistance>().rolling_torque, "rolling spring");
+    expect_same(expected.template of<RollingResistance>().rolling_torque(),
+                got.template of<RollingResistance>().rolling_torque(), "rolling spring");
   }
 }
 template <EffectSet E>
@@ -52,8 +52,8 @@ void expect_same(const PairOutput<E>& expected, const PairOutput<E>& got) {
   expect_same(expected.force, got.force, "force");
   expect_same(expected.normal_cross_tangential, got.normal_cross_tangential, "n x F_t");
   if constexpr (E.has<RollingResistance>()) {
-    expect_same(expected.template of<RollingResistance>().rolling_torque,
-                got.template of<RollingResistance>().rolling_torque, "couple");
+    expect_same(expected.template of<RollingResistance>().rolling_torque(),
+                got.template of<RollingResistance>().rolling_torque(), "couple");
   }
 }
 
@@ -92,6 +92,7 @@ struct RandomPair {
 
 struct Cases {
   std::size_t contacts = 0, sliding = 0, carried = 0, bridges = 0, ruptured = 0, formed = 0;
+  std::size_t rolling_capped = 0;  // rolling springs at their cap mu_r R* F_H
 };
 
 // Steps of random pairs through both evaluators. `apart` is the chance that a pair is apart in a
@@ -138,8 +139,7 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
                                  p.grains.mass_j,
                                  p.v_rel};
       if (gap < 0) {
-        batches.contacts.add(input, p.grains.radius_i * p.w_i + p.grains.radius_j * p.w_j,
-                             history[m]);
+        batches.contacts.add(input, p.w_i, p.w_j, history[m]);
         if (history[m].tangential_stiffness > 0) ++cases.carried;
       } else if (bonded(history[m])) {
         if constexpr (kHoldsApart<E>) batches.bridges.add(input);
@@ -161,7 +161,7 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
                                                 expected_history[m], expected, tally);
       if (contact < batches.contacts.size && batches.contacts.pair[contact] == m) {
         EXPECT_TRUE(interacting);
-        batches.contacts.finish(contact, k, p.w_i, p.w_j, history[m], got);
+        batches.contacts.finish(contact, k, history[m], got);
         EXPECT_TRUE(same_bits(tally.max_overlap, batches.contacts.overlap[contact]));
         ++contact;
         ++cases.contacts;
@@ -171,6 +171,15 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
                                      (p.grains.radius_i + p.grains.radius_j)) *
                            std::pow(tally.max_overlap, 1.5);
         if (history[m].tangential_force.norm() > 0.999 * cap) ++cases.sliding;
+        if constexpr (E.template has<RollingResistance>()) {
+          const double r_star =
+              p.grains.radius_i * p.grains.radius_j / (p.grains.radius_i + p.grains.radius_j);
+          const double rolling_cap =
+              k.of<RollingResistance>().coefficient * r_star * cap / k.friction;
+          if (history[m].template of<RollingResistance>().rolling_torque().norm() >
+              0.999 * rolling_cap)
+            ++cases.rolling_capped;
+        }
       } else if constexpr (kHoldsApart<E>) {
         if (bridge < batches.bridges.size && batches.bridges.pair[bridge] == m) {
           EXPECT_EQ(interacting, batches.bridges.finish(bridge, history[m]));
@@ -210,7 +219,20 @@ TEST(ContactBatch, WetLawsHaveTheBitsOfTheOnePairEvaluator) {
     EXPECT_GT(cases.formed, 0u);
     EXPECT_GT(cases.bridges, 0u);
     EXPECT_GT(cases.ruptured, 0u);
+    EXPECT_GT(cases.rolling_capped, 0u);
   }
+}
+
+// Rolling resistance alone (its benchmark row): the couple's spring on the batch's lanes.
+TEST(ContactBatch, RollingAloneHasTheBitsOfTheOnePairEvaluator) {
+  constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
+  PairConstants k = dry_constants();
+  k.of<RollingResistance>() = RollingResistance::constants({0.05});
+  const Cases cases = compare_over_steps<kRolling>(k, 0.2, 1e-5, 14);
+  EXPECT_GT(cases.sliding, 0u);
+  EXPECT_GT(cases.carried, 0u);
+  EXPECT_GT(cases.rolling_capped, 0u);
+  EXPECT_LT(cases.rolling_capped, cases.contacts);  // and springs below the cap
 }
 
 // Capillary alone (the wet-quick scene's law): no couple, no viscous term.

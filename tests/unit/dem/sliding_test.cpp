@@ -206,8 +206,8 @@ TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz
   for (int s = 1; s <= 400; ++s) {
     evaluate_pair<kRolling>(k, c.g, d, Vec3::Zero(), w_i, Vec3::Zero(), history, out, tally);
     const double elastic = k_r * w_i.norm() * c.dt * s;
-    const double m = out.of<RollingResistance>().rolling_torque.norm();
-    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque.normalized().dot(w_i.normalized()), -1.0,
+    const double m = out.of<RollingResistance>().rolling_torque().norm();
+    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque().normalized().dot(w_i.normalized()), -1.0,
                 1e-12);
     if (elastic < cap) {
       ASSERT_NEAR(m, elastic, 1e-10 * elastic) << "step " << s;

@@ -12,7 +12,8 @@
 // and optionally, per pair: History (with flip()), Output (with couple()), and the terms the pair
 // evaluator calls (pair_force.hpp): holds_apart, apart_force, lose_contact, touch,
 // contact_normal, contact_couple, add_stored_energy. holds_apart, apart_force and contact_normal
-// run inside the batch loops (contact_batch.hpp), which the compiler vectorises only when they
+// run inside the batch loops (contact_batch.hpp), as does contact_couple (on a
+// ContactCoupleInput and its History and Output), which the compiler vectorises only when they
 // have no branch: an apart_force computes its term for every bonded pair apart, whether the bridge
 // is intact or not (a ruptured pair's force is discarded), and chooses by select (?:), not by an
 // early return.
@@ -58,6 +59,15 @@ struct ApartForce {
   bool intact = false;
   double normal = 0;               // along n (from j to i); negative = attraction
   double viscous_coefficient = 0;  // c in F_v = -c v_n
+};
+
+// What an effect's contact couple reads of a touching pair, on one lane of the batch loop (or in
+// the one-pair evaluator): the normal n (from j to i), the relative angular velocity w_i - w_j,
+// the tangential stiffness k_t, R* and the Hertz force.
+struct ContactCoupleInput {
+  double n_x, n_y, n_z;
+  double w_x, w_y, w_z;
+  double tangential_stiffness, r_star, hertz;
 };
 
 }  // namespace meniscus::dem

@@ -28,32 +28,48 @@ struct RollingResistance {
   };
   static Constants constants(const Params& p) { return {p.coefficient}; }
 
+  // The spring's couple on the row grain [N m], as three doubles, not a Vec3: the batch loop
+  // keeps it by lane, and an Eigen member there keeps the loop from being vectorised.
   struct History {
-    Vec3 rolling_torque{0, 0, 0};  // the spring's couple on the row grain [N m]
-    void flip() { rolling_torque = -rolling_torque; }
+    double torque_x = 0, torque_y = 0, torque_z = 0;
+    Vec3 rolling_torque() const { return {torque_x, torque_y, torque_z}; }
+    void flip() {
+      torque_x = -torque_x;
+      torque_y = -torque_y;
+      torque_z = -torque_z;
+    }
   };
   struct Output {
-    Vec3 rolling_torque{0, 0, 0};
-    const Vec3& couple() const { return rolling_torque; }
+    double torque_x = 0, torque_y = 0, torque_z = 0;
+    Vec3 rolling_torque() const { return {torque_x, torque_y, torque_z}; }
+    Vec3 couple() const { return rolling_torque(); }
   };
 
   // A bonded pair apart (capillary) has no rolling contact.
-  [[gnu::always_inline]] static void lose_contact(History& h) { h.rolling_torque.setZero(); }
+  [[gnu::always_inline]] static void lose_contact(History& h) { h = History{}; }
 
-  // w_i, w_j the angular velocities, n from j to i, k_t the contact's tangential stiffness.
+  // The spring carried onto the contact plane, loaded by the rolling part of w_i - w_j, capped;
+  // branch-free (it runs on the lanes of the batch loop).
   template <class K>
-  [[gnu::always_inline]] static void contact_couple(const K& k, const Vec3& n, const Vec3& w_i,
-                                                    const Vec3& w_j, double k_t, double r_star,
-                                                    double f_hertz, History& h, Output& out) {
-    Vec3& m_r = h.rolling_torque;
-    carry_onto_plane(m_r, n);
-    const Vec3 w_rel = w_i - w_j;
-    const Vec3 w_roll = w_rel - n * w_rel.dot(n);
-    m_r -= (k_t * r_star * r_star * k.dt) * w_roll;
-    const double m_cap = k.template of<RollingResistance>().coefficient * r_star * f_hertz;
-    const double m2 = m_r.squaredNorm();
-    if (m2 > m_cap * m_cap) m_r *= m_cap / std::sqrt(m2);
-    out.rolling_torque = m_r;
+  [[gnu::always_inline]] static void contact_couple(const K& k, const ContactCoupleInput& c,
+                                                    History& h, Output& out) {
+    double m_x = h.torque_x, m_y = h.torque_y, m_z = h.torque_z;
+    carry_onto_plane(m_x, m_y, m_z, c.n_x, c.n_y, c.n_z);
+    const double w_n = c.w_x * c.n_x + c.w_y * c.n_y + c.w_z * c.n_z;
+    const double roll_x = c.w_x - c.n_x * w_n, roll_y = c.w_y - c.n_y * w_n,
+                 roll_z = c.w_z - c.n_z * w_n;
+    const double spring = c.tangential_stiffness * c.r_star * c.r_star * k.dt;
+    m_x -= spring * roll_x;
+    m_y -= spring * roll_y;
+    m_z -= spring * roll_z;
+    const double m_cap = k.template of<RollingResistance>().coefficient * c.r_star * c.hertz;
+    const double m2 = m_x * m_x + m_y * m_y + m_z * m_z;
+    const double cap = m2 > m_cap * m_cap ? m_cap / std::sqrt(m2) : 1.0;
+    m_x *= cap;
+    m_y *= cap;
+    m_z *= cap;
+    h = {m_x, m_y, m_z};
+    out = {m_x, m_y, m_z};
   }
 };
 
