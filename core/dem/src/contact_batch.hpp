@@ -50,11 +50,13 @@ struct PairBatchInput {
   const Vec3& v;
 };
 
-// What both batches store of a pair.
+// What both batches store of a pair, and their results: the force on i, n x F_t (zero for a
+// bridge) and the overlap (zero for a bridge).
 struct PairColumns {
   std::size_t size = 0;
   BatchIndex pair, row, col;
   BatchColumn dx, dy, dz, radius_i, radius_j, mass_i, mass_j, vx, vy, vz;
+  BatchColumn fx, fy, fz, lx, ly, lz, overlap;
 
   bool full() const { return size == kBatchCapacity; }
   [[gnu::always_inline]] std::size_t add(const PairBatchInput& p) {
@@ -71,6 +73,7 @@ struct PairColumns {
     return m;
   }
   Vec3 separation(std::size_t m) const { return load(dx, dy, dz, m); }
+  Vec3 force(std::size_t m) const { return load(fx, fy, fz, m); }
 
   // Pair m's unit normal (from j to i), surface gap (negative in contact), effective radius
   // R* = R_i R_j / (R_i + R_j) and mass m* = m_i m_j / (m_i + m_j) (one division for both), and
@@ -103,7 +106,9 @@ template <EffectSet E>
 struct CoupleLanes {
   BatchColumn w_x, w_y, w_z;  // w_i - w_j
   std::array<EffectSlots<HistorySlot, E>, kBatchCapacity> history;
-  std::array<EffectSlots<OutputSlot, E>, kBatchCapacity> output;
+  // One more output, never written: the zero couples of a pair without (a bridge).
+  std::array<EffectSlots<OutputSlot, E>, kBatchCapacity + 1> output{};
+  static constexpr std::size_t kNone = kBatchCapacity;
 
   template <class Fx>
   [[gnu::always_inline]] auto& history_of(std::size_t m) {
@@ -126,8 +131,6 @@ struct ContactBatch : PairColumns {
   BatchColumn wx, wy, wz;  // r_i w_i + r_j w_j
   // The Mindlin spring: read from the history, updated in place.
   BatchColumn ftx, fty, ftz, stiffness;
-  // Results: the force on i, n x F_t, and the overlap; what finish() needs.
-  BatchColumn fx, fy, fz, lx, ly, lz, overlap;
   BatchColumn r_star;
   [[no_unique_address]] std::conditional_t<kHasCouple<E>, CoupleLanes<E>, NoCouples> couples;
 
@@ -215,32 +218,38 @@ struct ContactBatch : PairColumns {
     }
   }
 
-  // After evaluate(): contact m's history and output, with the effects' per-pair terms (a
-  // bridge formed, the couples), as evaluate_pair leaves them.
-  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k, PairHistory<E>& h,
-                                     PairOutput<E>& out) {
+  // After evaluate(): contact m's history as evaluate_pair leaves it, with the effects' per-pair
+  // terms (a bridge formed, the couples' springs).
+  [[gnu::always_inline]] void keep(std::size_t m, const PairConstants& k, PairHistory<E>& h) {
     h.tangential_force = load(ftx, fty, ftz, m);
     h.tangential_stiffness = stiffness[m];
     [[maybe_unused]] double not_audited = 0;
     for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
       if constexpr (Touches<Fx>)
         Fx::template touch<false>(k, r_star[m], -overlap[m], h.template of<Fx>(), not_audited);
-    });
-    out.force = load(fx, fy, fz, m);
-    out.normal_cross_tangential = load(lx, ly, lz, m);
-    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-      if constexpr (HasContactCouple<Fx>) {
+      if constexpr (HasContactCouple<Fx>)
         h.template of<Fx>() = couples.template history_of<Fx>(m);
-        out.template of<Fx>() = couples.template output_of<Fx>(m);
-      }
     });
+  }
+  // Lane m's couples into `out`; lane kNone's are zeros (a law with couples only).
+  [[gnu::always_inline]] void couples_into(std::size_t m, PairOutput<E>& out) {
+    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+      if constexpr (HasContactCouple<Fx>) out.template of<Fx>() = couples.template output_of<Fx>(m);
+    });
+  }
+  // keep(), and contact m's output as evaluate_pair leaves it.
+  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k, PairHistory<E>& h,
+                                     PairOutput<E>& out) {
+    keep(m, k, h);
+    out.force = force(m);
+    out.normal_cross_tangential = load(lx, ly, lz, m);
+    if constexpr (kHasCouple<E>) couples_into(m, out);
   }
 };
 
 // Bonded pairs apart (0 < gap): the bridge's force, or its rupture beyond its reach.
 template <EffectSet E>
 struct BridgeBatch : PairColumns {
-  BatchColumn fx, fy, fz;  // the force on i
   std::array<bool, kBatchCapacity> intact;
 
   [[gnu::always_inline]] void add(const PairBatchInput& p) { PairColumns::add(p); }
@@ -254,16 +263,23 @@ struct BridgeBatch : PairColumns {
       fx[m] = f.normal * n_x;
       fy[m] = f.normal * n_y;
       fz[m] = f.normal * n_z;
+      lx[m] = 0;
+      ly[m] = 0;
+      lz[m] = 0;
+      overlap[m] = 0;
       intact[m] = f.intact;
     }
   }
 
   // After evaluate(): pair m's history as evaluate_pair leaves it; false when the bridge
-  // ruptured (the pair no longer interacts). Its output is force(m) alone (no tangential force,
-  // no couple).
-  [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h) const {
+  // ruptured (the pair no longer interacts, and its force is set to zero). Its output is
+  // force(m) alone (no tangential force, no couple).
+  [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h) {
     if (!intact[m]) {
       h = PairHistory<E>{};
+      fx[m] = 0;
+      fy[m] = 0;
+      fz[m] = 0;
       return false;
     }
     h.tangential_force.setZero();
@@ -273,17 +289,26 @@ struct BridgeBatch : PairColumns {
     });
     return true;
   }
-  Vec3 force(std::size_t m) const { return load(fx, fy, fz, m); }
 };
 
 // A law without bridges has no BridgeBatch.
 struct NoBridges {};
+
+// Which batch holds each pair, in the list's order: slot m of the contacts, or kBatchCapacity +
+// m for bridge m.
+struct BatchOrder {
+  std::size_t size = 0;
+  std::array<std::uint8_t, 2 * kBatchCapacity + 1> slot;  // one spare for a branch-free append
+};
+static_assert(2 * kBatchCapacity <= 256, "a slot fits a byte");
+struct NoOrder {};
 
 // The two batches of a chunk of the pair loop; their results are applied in pair order.
 template <EffectSet E>
 struct PairBatches {
   ContactBatch<E> contacts;
   [[no_unique_address]] std::conditional_t<kHoldsApart<E>, BridgeBatch<E>, NoBridges> bridges;
+  [[no_unique_address]] std::conditional_t<kHoldsApart<E>, BatchOrder, NoOrder> order;
 
   bool full() const {
     if constexpr (kHoldsApart<E>) return contacts.full() || bridges.full();

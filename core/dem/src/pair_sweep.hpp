@@ -267,6 +267,17 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
       if (batches.contacts.size + screen.touching_count > kBatchCapacity ||
           batches.bridges.size + screen.held_count > kBatchCapacity)
         flush_batches<kDirect>(batches, tally, own_begin, own_end);
+      // The block's interacting pairs in the list's order, as slots of the two batches.
+      std::size_t contact_slot = batches.contacts.size;
+      std::size_t bridge_slot = kBatchCapacity + batches.bridges.size;
+      for (std::size_t q = 0; q < screen.size; ++q) {
+        const bool touches = screen.touching[q], holds = screen.bridged[q];
+        batches.order.slot[batches.order.size] =
+            static_cast<std::uint8_t>(touches ? contact_slot : bridge_slot);
+        batches.order.size += touches || holds;
+        contact_slot += touches;
+        bridge_slot += holds;
+      }
       for (std::size_t n = 0; n < screen.touching_count; ++n) add_contact(screen.touching_at[n]);
       for (std::size_t n = 0; n < screen.held_count; ++n) {
         const std::size_t q = screen.held_at[n];
@@ -320,29 +331,27 @@ inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tall
   };
   if constexpr (kHoldsApart<E>) {
     BridgeBatch<E>& bridges = batches.bridges;
-    // Both batches are in pair order: merged, their results are applied in the list's order.
-    std::size_t m = 0;
-    for (std::size_t b = 0; b < bridges.size; ++b) {
-      const std::uint32_t k = bridges.pair[b];
-      for (; m < contacts.size && contacts.pair[m] < k; ++m) apply_contact(m);
-      if (!bridges.finish(b, history_[k])) {
-        if constexpr (!kDirect) output_[k] = PairOutput<E>{};
-        continue;
-      }
-      const Vec3 force = bridges.force(b);
-      tally.contact_stress.add_outer(force, bridges.separation(b));
-      // A bridge apart has no tangential force and no couple: only its force is summed. Adding
-      // their zeros would change no bit (a sum begun at +0 never holds -0).
-      if constexpr (kDirect) {
-        const std::uint32_t i = bridges.row[b], j = bridges.col[b];
-        grains_.force[i] += force;
-        if (j >= own_begin && j < own_end) grains_.force[j] -= force;
-      } else {
-        output_[k] = PairOutput<E>{};
-        output_[k].force = force;
-      }
+    // The histories first, each pair's own (a ruptured bridge's force becomes zero). Then the
+    // sums in the list's order, each pair from the batch that holds it (batches.order), without
+    // a branch per pair: which batch holds the next pair follows no pattern. A bridge's n x F_t,
+    // overlap and couples are zeros, as is a ruptured bridge's force: adding them changes no bit
+    // (a sum begun at +0 never holds -0).
+    for (std::size_t m = 0; m < contacts.size; ++m)
+      contacts.keep(m, constants_, history_[contacts.pair[m]]);
+    for (std::size_t b = 0; b < bridges.size; ++b) bridges.finish(b, history_[bridges.pair[b]]);
+    const PairColumns* const source[2] = {&contacts, &bridges};
+    for (std::size_t n = 0; n < batches.order.size; ++n) {
+      const std::size_t slot = batches.order.slot[n];
+      const std::size_t from = slot / kBatchCapacity, m = slot % kBatchCapacity;
+      const PairColumns& pair = *source[from];
+      out.force = pair.force(m);
+      out.normal_cross_tangential = load(pair.lx, pair.ly, pair.lz, m);
+      if constexpr (kHasCouple<E>) contacts.couples_into(from ? CoupleLanes<E>::kNone : m, out);
+      tally.add_contact(out.force, pair.separation(m), pair.overlap[m], pair.radius_i[m],
+                        pair.radius_j[m]);
+      apply(pair.pair[m], pair.row[m], pair.col[m], out);
     }
-    for (; m < contacts.size; ++m) apply_contact(m);
+    batches.order.size = 0;
     bridges.size = 0;
   } else {
     for (std::size_t m = 0; m < contacts.size; ++m) apply_contact(m);
