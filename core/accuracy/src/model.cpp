@@ -34,14 +34,14 @@ v1::CostAndErrorModel default_model() {
       "Meniscus defaults of 2026-12-13 (docs/accuracy.md): the accuracy study of that day on the "
       "project's 2-core machine (dry and wet polystyrene at I = 0.01, N 500-8000, strain 3-10, "
       "f 0.02-0.2, kappa 1e3 to real) and the quick scenes; dry CPU cost rescaled for the "
-      "vectorised dry contact law of that evening; effect cost factors from the batched effect "
-      "laws of 2026-12-24 (docs/benchmarks.md)");
+      "vectorised dry contact law of that evening; effect cost factors from the effects rows of "
+      "2026-12-25 (docs/benchmarks.md)");
   // CPU per particle-step is the dry contact law's (batched and vectorised, contact_batch.hpp):
   // 0.85e-7 s on dry-quick.json. The effects run in the same batches; their factors are the
   // benchmark's cost ratios at N = 4000 (docs/benchmarks.md, native and AVX2 builds): a wet state
   // holds more interacting pairs per grain than a dry one (bridges apart until rupture), so
-  // capillary costs 1.55x dry, the viscous bridge 1.04x more, rolling resistance 1.5x dry. The
-  // study's preparations took ~12 t_i.
+  // capillary costs 1.5x dry, the viscous bridge 1.04x more, rolling resistance 1.35x dry (1.30
+  // native, 1.39 AVX2). The study's preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(0.85e-7);
   // Each effect's kCostFactor (its header).
   dem::Effects::for_each([&]<class Fx>() {

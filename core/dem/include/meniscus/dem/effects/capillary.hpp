@@ -16,7 +16,7 @@ struct Capillary {
   static constexpr std::string_view kName = "capillary";
   using Requires = EffectList<>;
   static constexpr bool kAuditable = true;
-  static constexpr double kCostFactor = 1.55;  // docs/benchmarks.md, effects rows
+  static constexpr double kCostFactor = 1.5;  // docs/benchmarks.md, effects rows
 
   struct Params {
     double surface_tension_n_m = 0;

@@ -15,7 +15,7 @@ struct RollingResistance {
   static constexpr std::string_view kName = "rolling_resistance";
   using Requires = EffectList<>;
   static constexpr bool kAuditable = false;   // its spring's losses are not booked
-  static constexpr double kCostFactor = 1.5;  // docs/benchmarks.md, effects rows
+  static constexpr double kCostFactor = 1.35;  // docs/benchmarks.md, effects rows
 
   struct Params {
     double coefficient = 0;  // mu_r
