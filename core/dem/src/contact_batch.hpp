@@ -227,9 +227,14 @@ struct ContactBatch : PairColumns {
     for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
       if constexpr (Touches<Fx>)
         Fx::template touch<false>(k, r_star[m], -overlap[m], h.template of<Fx>(), not_audited);
-      if constexpr (HasContactCouple<Fx>)
-        h.template of<Fx>() = couples.template history_of<Fx>(m);
     });
+    // Behind kHasCouple: clang before 16 looks `couples` up even in a discarded branch.
+    if constexpr (kHasCouple<E>) {
+      for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
+        if constexpr (HasContactCouple<Fx>)
+          h.template of<Fx>() = couples.template history_of<Fx>(m);
+      });
+    }
   }
   // Lane m's couples into `out`; lane kNone's are zeros (a law with couples only).
   [[gnu::always_inline]] void couples_into(std::size_t m, PairOutput<E>& out) {
