@@ -144,7 +144,8 @@ struct ContactBatch : PairColumns {
     if constexpr (kHasCouple<E>) {
       store(couples.w_x, couples.w_y, couples.w_z, m, w_i - w_j);
       for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-        if constexpr (HasContactCouple<Fx>) couples.template history_of<Fx>(m) = h.template of<Fx>();
+        if constexpr (HasContactCouple<Fx>)
+          couples.template history_of<Fx>(m) = h.template of<Fx>();
       });
     }
   }
@@ -207,8 +208,8 @@ struct ContactBatch : PairColumns {
       overlap[m] = depth;
       if constexpr (kKeepsRadius) r_star[m] = radius;
       if constexpr (kHasCouple<E>) {
-        const ContactCoupleInput in{n_x, n_y, n_z, couples.w_x[m], couples.w_y[m], couples.w_z[m],
-                                    k_t, radius, hertz};
+        const ContactCoupleInput in{
+            n_x, n_y, n_z, couples.w_x[m], couples.w_y[m], couples.w_z[m], k_t, radius, hertz};
         for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
           if constexpr (HasContactCouple<Fx>)
             Fx::contact_couple(k, in, couples.template history_of<Fx>(m),

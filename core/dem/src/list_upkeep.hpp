@@ -130,9 +130,8 @@ class ListUpkeep {
       for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
         const std::uint32_t j = list.neighbor[k];
         const double reach = grains.radius[i] + grains.radius[j] + skin_;
-        const bool near =
-            box.minimum_image(grains.position[i] - grains.position[j]).squaredNorm() <
-            reach * reach;
+        const bool near = box.minimum_image(grains.position[i] - grains.position[j]).squaredNorm() <
+                          reach * reach;
         keep[k] = near || held_apart<E>(history[k]);
         if (keep[k]) history[kept++] = history[k];
       }

@@ -14,7 +14,7 @@ namespace meniscus::dem {
 struct RollingResistance {
   static constexpr std::string_view kName = "rolling_resistance";
   using Requires = EffectList<>;
-  static constexpr bool kAuditable = false;   // its spring's losses are not booked
+  static constexpr bool kAuditable = false;    // its spring's losses are not booked
   static constexpr double kCostFactor = 1.35;  // docs/benchmarks.md, effects rows
 
   struct Params {
