@@ -129,9 +129,8 @@ class ListUpkeep {
     for (std::size_t i = 0; i < grains.size(); ++i) {
       for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
         const std::uint32_t j = list.neighbor[k];
-        const double reach = grains.radius[i] + grains.radius[j] + skin_;
         const bool near = box.minimum_image(grains.position[i] - grains.position[j]).squaredNorm() <
-                          reach * reach;
+                          listing_cutoff2(grains.radius[i], grains.radius[j], skin_);
         keep[k] = near || held_apart<E>(history[k]);
         if (keep[k]) history[kept++] = history[k];
       }

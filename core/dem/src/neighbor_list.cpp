@@ -207,8 +207,7 @@ PairList build_pair_list(const std::vector<Vec3>& positions, const std::vector<d
   return build_with_cells(
       positions, box, grid,
       [&](std::size_t i, std::size_t j) {
-        const double c = radius[i] + radius[j] + gap_range;
-        return c * c;
+        return listing_cutoff2(radius[i], radius[j], gap_range);
       },
       threads);
 }
@@ -237,8 +236,7 @@ PairList build_pair_list_brute_force(const std::vector<Vec3>& positions,
                                      const std::vector<double>& radius, const ShearBox& box,
                                      double gap_range) {
   return build_by_all_pairs(positions, box, [&](std::size_t i, std::size_t j) {
-    const double c = radius[i] + radius[j] + gap_range;
-    return c * c;
+    return listing_cutoff2(radius[i], radius[j], gap_range);
   });
 }
 

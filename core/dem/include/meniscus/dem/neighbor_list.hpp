@@ -44,6 +44,13 @@ std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const 
 PairList build_pair_list(const std::vector<Vec3>& positions, const ShearBox& box,
                          const CellGrid& grid, double range, int threads = 1);
 
+// The squared centre distance below which grains of radii r_i and r_j are within `gap_range` of
+// touching: the engine's listing test.
+inline double listing_cutoff2(double r_i, double r_j, double gap_range) {
+  const double c = r_i + r_j + gap_range;
+  return c * c;
+}
+
 // Pairs whose surfaces are closer than `gap_range`: centre distance < r_i + r_j + gap_range, as
 // the engine lists them (a pair of small grains is not kept at the range of two large ones).
 // The grid's cells must be no smaller than 2 max(r) + gap_range.
