@@ -40,8 +40,8 @@ v1::CostAndErrorModel default_model() {
   // 0.85e-7 s on dry-quick.json. The effects run in the same batches; their factors are the
   // benchmark's cost ratios at N = 4000 (docs/benchmarks.md, native and AVX2 builds): a wet state
   // holds more interacting pairs per grain than a dry one (bridges apart until rupture), so
-  // capillary costs 1.5x dry, the viscous bridge 1.04x more, rolling resistance 1.35x dry (1.30
-  // native, 1.39 AVX2). The study's preparations took ~12 t_i.
+  // capillary costs 1.3x dry (1.29 native, 1.27 AVX2), the viscous bridge 1.04x more, rolling
+  // resistance 1.35x dry (1.31 native, 1.37 AVX2). The study's preparations took ~12 t_i.
   m.set_cpu_s_per_particle_step(0.85e-7);
   // Each effect's kCostFactor (its header).
   dem::Effects::for_each([&]<class Fx>() {

@@ -41,22 +41,33 @@ inline Vec3 load(const BatchColumn& x, const BatchColumn& y, const BatchColumn& 
   return {x[m], y[m], z[m]};
 }
 
-// The grains of a pair and their motion, as the pair loop hands them over: d = r_i - r_j
-// (nearest image), v = u_i - u_j + G d.
+// The grains of a pair as the pair loop hands them over: d = r_i - r_j (nearest image). Their
+// motion, v = u_i - u_j + G d, is handed over apart: a bridge of a law without a viscous term
+// does not need it.
 struct PairBatchInput {
   std::uint32_t pair, row, col;  // pair index k, grains i and j
   const Vec3& d;
   double radius_i, radius_j, mass_i, mass_j;
-  const Vec3& v;
 };
 
-// What both batches store of a pair, and their results: the force on i, n x F_t (zero for a
-// bridge) and the overlap (zero for a bridge).
+// The relative velocities of the centres of a batch's pairs.
+struct MotionColumns {
+  BatchColumn vx, vy, vz;
+
+  // Pair m's normal relative velocity, along (n_x, n_y, n_z).
+  [[gnu::always_inline]] double normal_velocity(std::size_t m, double n_x, double n_y,
+                                                double n_z) const {
+    return vx[m] * n_x + vy[m] * n_y + vz[m] * n_z;
+  }
+};
+struct NoMotion {};
+
+// What both batches store of a pair, and their result: the force on i.
 struct PairColumns {
   std::size_t size = 0;
   BatchIndex pair, row, col;
-  BatchColumn dx, dy, dz, radius_i, radius_j, mass_i, mass_j, vx, vy, vz;
-  BatchColumn fx, fy, fz, lx, ly, lz, overlap;
+  BatchColumn dx, dy, dz, radius_i, radius_j, mass_i, mass_j;
+  BatchColumn fx, fy, fz;
 
   bool full() const { return size == kBatchCapacity; }
   [[gnu::always_inline]] std::size_t add(const PairBatchInput& p) {
@@ -69,17 +80,16 @@ struct PairColumns {
     radius_j[m] = p.radius_j;
     mass_i[m] = p.mass_i;
     mass_j[m] = p.mass_j;
-    store(vx, vy, vz, m, p.v);
     return m;
   }
   Vec3 separation(std::size_t m) const { return load(dx, dy, dz, m); }
   Vec3 force(std::size_t m) const { return load(fx, fy, fz, m); }
 
   // Pair m's unit normal (from j to i), surface gap (negative in contact), effective radius
-  // R* = R_i R_j / (R_i + R_j) and mass m* = m_i m_j / (m_i + m_j) (one division for both), and
-  // normal relative velocity: what every kernel starts from.
+  // R* = R_i R_j / (R_i + R_j) and mass m* = m_i m_j / (m_i + m_j) (one division for both):
+  // what every kernel starts from.
   struct Geometry {
-    double n_x, n_y, n_z, gap, radius, mass, v_n;
+    double n_x, n_y, n_z, gap, radius, mass;
   };
   [[gnu::always_inline]] Geometry geometry(std::size_t m) const {
     const double ddx = dx[m], ddy = dy[m], ddz = dz[m];
@@ -95,8 +105,7 @@ struct PairColumns {
             n_z,
             dist - contact,
             radius_i[m] * radius_j[m] * mass_sum * inverse,
-            mass_i[m] * mass_j[m] * contact * inverse,
-            vx[m] * n_x + vy[m] * n_y + vz[m] * n_z};
+            mass_i[m] * mass_j[m] * contact * inverse};
   }
 };
 
@@ -106,9 +115,7 @@ template <EffectSet E>
 struct CoupleLanes {
   BatchColumn w_x, w_y, w_z;  // w_i - w_j
   std::array<EffectSlots<HistorySlot, E>, kBatchCapacity> history;
-  // One more output, never written: the zero couples of a pair without (a bridge).
-  std::array<EffectSlots<OutputSlot, E>, kBatchCapacity + 1> output{};
-  static constexpr std::size_t kNone = kBatchCapacity;
+  std::array<EffectSlots<OutputSlot, E>, kBatchCapacity> output;
 
   template <class Fx>
   [[gnu::always_inline]] auto& history_of(std::size_t m) {
@@ -123,7 +130,7 @@ struct NoCouples {};
 
 // Touching pairs.
 template <EffectSet E>
-struct ContactBatch : PairColumns {
+struct ContactBatch : PairColumns, MotionColumns {
   static constexpr std::size_t kCapacity = kBatchCapacity;
   // R* for the effects' contact terms.
   static constexpr bool kKeepsRadius = !(E == EffectSet{});
@@ -131,13 +138,15 @@ struct ContactBatch : PairColumns {
   BatchColumn wx, wy, wz;  // r_i w_i + r_j w_j
   // The Mindlin spring: read from the history, updated in place.
   BatchColumn ftx, fty, ftz, stiffness;
+  BatchColumn lx, ly, lz, overlap;  // results: n x F_t, the overlap
   BatchColumn r_star;
   [[no_unique_address]] std::conditional_t<kHasCouple<E>, CoupleLanes<E>, NoCouples> couples;
 
-  // Appends a touching pair, its angular velocities w_i and w_j, and its history.
-  [[gnu::always_inline]] void add(const PairBatchInput& p, const Vec3& w_i, const Vec3& w_j,
-                                  const PairHistory<E>& h) {
+  // Appends a touching pair, its motion v, its angular velocities w_i and w_j, and its history.
+  [[gnu::always_inline]] void add(const PairBatchInput& p, const Vec3& v, const Vec3& w_i,
+                                  const Vec3& w_j, const PairHistory<E>& h) {
     const std::size_t m = PairColumns::add(p);
+    store(vx, vy, vz, m, v);
     store(wx, wy, wz, m, p.radius_i * w_i + p.radius_j * w_j);
     store(ftx, fty, ftz, m, h.tangential_force);
     stiffness[m] = h.tangential_stiffness;
@@ -155,7 +164,8 @@ struct ContactBatch : PairColumns {
     const std::size_t count = size;
 #pragma omp simd
     for (std::size_t m = 0; m < count; ++m) {
-      const auto [n_x, n_y, n_z, gap, radius, m_star, v_n] = geometry(m);
+      const auto [n_x, n_y, n_z, gap, radius, m_star] = geometry(m);
+      const double v_n = normal_velocity(m, n_x, n_y, n_z);
       const double rvx = vx[m], rvy = vy[m], rvz = vz[m];
       const double depth = -gap;
       const double k_n = two_e * std::sqrt(radius * depth);
@@ -237,7 +247,7 @@ struct ContactBatch : PairColumns {
       });
     }
   }
-  // Lane m's couples into `out`; lane kNone's are zeros (a law with couples only).
+  // Lane m's couples into `out` (a law with couples only).
   [[gnu::always_inline]] void couples_into(std::size_t m, PairOutput<E>& out) {
     for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
       if constexpr (HasContactCouple<Fx>) out.template of<Fx>() = couples.template output_of<Fx>(m);
@@ -256,36 +266,38 @@ struct ContactBatch : PairColumns {
 // Bonded pairs apart (0 < gap): the bridge's force, or its rupture beyond its reach.
 template <EffectSet E>
 struct BridgeBatch : PairColumns {
+  static constexpr bool kMotion = kApartNeedsMotion<E>;
+  [[no_unique_address]] std::conditional_t<kMotion, MotionColumns, NoMotion> motion;
   std::array<bool, kBatchCapacity> intact;
 
-  [[gnu::always_inline]] void add(const PairBatchInput& p) { PairColumns::add(p); }
+  // Appends a bridge apart; v, its motion, is read only when an apart term needs it.
+  template <class Motion>
+  [[gnu::always_inline]] void add(const PairBatchInput& p, Motion&& v) {
+    const std::size_t m = PairColumns::add(p);
+    if constexpr (kMotion) store(motion.vx, motion.vy, motion.vz, m, v());
+  }
 
   MENISCUS_BATCH_KERNEL void evaluate(const PairConstants& k) {
     const std::size_t count = size;
 #pragma omp simd
     for (std::size_t m = 0; m < count; ++m) {
-      const auto [n_x, n_y, n_z, gap, r_star, m_star, v_n] = geometry(m);
+      const auto [n_x, n_y, n_z, gap, r_star, m_star] = geometry(m);
+      double v_n = 0;
+      if constexpr (kMotion) v_n = motion.normal_velocity(m, n_x, n_y, n_z);
       const ApartForce f = apart_force<E>(k, r_star, m_star, gap, v_n);
       fx[m] = f.normal * n_x;
       fy[m] = f.normal * n_y;
       fz[m] = f.normal * n_z;
-      lx[m] = 0;
-      ly[m] = 0;
-      lz[m] = 0;
-      overlap[m] = 0;
       intact[m] = f.intact;
     }
   }
 
   // After evaluate(): pair m's history as evaluate_pair leaves it; false when the bridge
-  // ruptured (the pair no longer interacts, and its force is set to zero). Its output is
-  // force(m) alone (no tangential force, no couple).
+  // ruptured (the pair no longer interacts). Its output is force(m) alone (no tangential force,
+  // no couple).
   [[gnu::always_inline]] bool finish(std::size_t m, PairHistory<E>& h) {
     if (!intact[m]) {
       h = PairHistory<E>{};
-      fx[m] = 0;
-      fy[m] = 0;
-      fz[m] = 0;
       return false;
     }
     h.tangential_force.setZero();
@@ -300,26 +312,11 @@ struct BridgeBatch : PairColumns {
 // A law without bridges has no BridgeBatch.
 struct NoBridges {};
 
-// Which batch holds each pair, in the list's order: slot m of the contacts, or kBatchCapacity +
-// m for bridge m.
-struct BatchOrder {
-  std::size_t size = 0;
-  std::array<std::uint8_t, 2 * kBatchCapacity + 1> slot;  // one spare for a branch-free append
-};
-static_assert(2 * kBatchCapacity <= 256, "a slot fits a byte");
-struct NoOrder {};
-
-// The two batches of a chunk of the pair loop; their results are applied in pair order.
+// The two batches of a chunk of the pair loop.
 template <EffectSet E>
 struct PairBatches {
   ContactBatch<E> contacts;
   [[no_unique_address]] std::conditional_t<kHoldsApart<E>, BridgeBatch<E>, NoBridges> bridges;
-  [[no_unique_address]] std::conditional_t<kHoldsApart<E>, BatchOrder, NoOrder> order;
-
-  bool full() const {
-    if constexpr (kHoldsApart<E>) return contacts.full() || bridges.full();
-    return contacts.full();
-  }
 };
 
 }  // namespace meniscus::dem

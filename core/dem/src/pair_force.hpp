@@ -3,6 +3,7 @@
 // (Hertz + damping + Mindlin with Coulomb sliding); the effects compile in only when enabled, each
 // through the terms its type defines (effect_list.hpp), called in the order of the list.
 #include <cmath>
+#include <cstdint>
 #include <tuple>
 #include <type_traits>
 
@@ -58,9 +59,15 @@ template <class Fx>
 concept HoldsApart = requires(const typename Fx::History& h) {
   Fx::holds_apart(h);
 };
+// An apart term reads the bridge's geometry alone, or its motion too (the reduced mass and the
+// normal velocity): only a law with a term of the second kind gathers the velocities of bridges.
 template <class Fx>
-concept HasApartForce = requires {
-  &Fx::template apart_force<PairConstants>;
+concept HasApartForce = requires(const PairConstants& k, double x, ApartForce& f) {
+  Fx::apart_force(k, x, x, f);
+};
+template <class Fx>
+concept HasApartMotionForce = requires(const PairConstants& k, double x, ApartForce& f) {
+  Fx::apart_force(k, x, x, x, x, f);
 };
 template <class Fx>
 concept LosesContact = requires(typename Fx::History& h) {
@@ -103,25 +110,40 @@ template <EffectSet E>
   return held;
 }
 
-// The force between two bonded grains apart (0 < gap), from the effects' apart terms in order.
+// Whether an apart term of E reads the motion of the bridge (m*, v_n).
+template <EffectSet E>
+inline constexpr bool kApartNeedsMotion = [] {
+  bool any = false;
+  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE { any = any || HasApartMotionForce<Fx>; });
+  return any;
+}();
+
+// The force between two bonded grains apart (0 < gap), from the effects' apart terms in order
+// (m* and v_n are read only when kApartNeedsMotion<E>).
 template <EffectSet E>
 [[gnu::always_inline]] inline ApartForce apart_force(const PairConstants& k, double r_star,
                                                      double m_star, double gap, double v_n) {
   ApartForce f;
   for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-    if constexpr (HasApartForce<Fx>) Fx::apart_force(k, r_star, m_star, gap, v_n, f);
+    if constexpr (HasApartForce<Fx>) Fx::apart_force(k, r_star, gap, f);
+    if constexpr (HasApartMotionForce<Fx>) Fx::apart_force(k, r_star, m_star, gap, v_n, f);
   });
   return f;
 }
 
+// What a listed pair is in a step: free (no force), touching, or apart and held by a bridge. The
+// pair loop sums the forces of touching pairs and of bridges apart (pair_sweep.hpp).
+enum class Interaction : std::uint8_t { kNone, kContact, kBridge };
+
 // d = r_i - r_j (nearest image), v_rel = u_i - u_j + G d (the relative velocity of the centres),
 // w_i, w_j angular velocities. A pair that does not interact gets a zero output and history, and
-// the result false.
+// the result kNone.
 template <EffectSet E, typename V>
-[[gnu::always_inline]] inline bool evaluate_pair(const PairConstants& k, const PairGrains& g,
-                                                 const Vec3& d, const V& v_rel_of, const Vec3& w_i,
-                                                 const Vec3& w_j, PairHistory<E>& history,
-                                                 PairOutput<E>& out, PairTally& tally) {
+[[gnu::always_inline]] inline Interaction evaluate_pair(const PairConstants& k, const PairGrains& g,
+                                                        const Vec3& d, const V& v_rel_of,
+                                                        const Vec3& w_i, const Vec3& w_j,
+                                                        PairHistory<E>& history, PairOutput<E>& out,
+                                                        PairTally& tally) {
   const double r2 = d.squaredNorm();
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
@@ -134,7 +156,7 @@ template <EffectSet E, typename V>
       history = PairHistory<E>{};
     }
     out = PairOutput<E>{};
-    return false;
+    return Interaction::kNone;
   }
 
   const double dist = std::sqrt(r2);
@@ -155,7 +177,7 @@ template <EffectSet E, typename V>
       if (!f.intact) {
         history = PairHistory<E>{};
         out = PairOutput<E>{};
-        return false;
+        return Interaction::kNone;
       }
       if constexpr (E.energy_audit) {
         if (history.tangential_stiffness > 0)  // the spring of the lost contact
@@ -169,9 +191,9 @@ template <EffectSet E, typename V>
       });
       out = PairOutput<E>{};
       out.force = f.normal * n;
-      tally.contact_stress.add_outer(out.force, d);
+      tally.add_bridge(out.force, d);
       if constexpr (E.energy_audit) tally.dissipated_j += f.viscous_coefficient * v_n * v_n * k.dt;
-      return true;
+      return Interaction::kBridge;
     }
   }
   for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
@@ -225,7 +247,7 @@ template <EffectSet E, typename V>
   });
 
   tally.add_contact(out.force, d, overlap, g.radius_i, g.radius_j);
-  return true;
+  return Interaction::kContact;
 }
 
 }  // namespace meniscus::dem

@@ -29,7 +29,6 @@ struct PairScreen {
   std::array<std::uint32_t, kCapacity> row;
   Column dx, dy, dz;  // d = r_i - r_j, nearest image
   std::array<bool, kCapacity> touching;
-  std::array<bool, kCapacity> bridged;  // apart and held by a bridge (after a split with a test)
   // Positions in the block of the pairs that touch, of those apart held by a bridge, and of the
   // rest, each in pair order.
   std::array<std::uint8_t, kCapacity> touching_at, held_at, idle_at;
@@ -93,10 +92,9 @@ struct PairScreen {
     for (std::size_t q = 0; q < size; ++q) {
       const bool touches = touching[q];
       bool holds = false;
-      if constexpr (!std::is_null_pointer_v<std::remove_cvref_t<Held>>) {
-        holds = !touches && held(first_pair + static_cast<std::uint32_t>(q));
-        bridged[q] = holds;
-      }
+      // `&`, not `&&`: the history is read for every pair (no branch on touches).
+      if constexpr (!std::is_null_pointer_v<std::remove_cvref_t<Held>>)
+        holds = held(first_pair + static_cast<std::uint32_t>(q)) & !touches;
       const auto at = static_cast<std::uint8_t>(q);
       touching_at[touch] = at;
       held_at[bridge] = at;

@@ -143,7 +143,9 @@ static_assert(std::is_standard_layout_v<PairHistory<EffectSet{0xff}>>,
 // Sums a chunk of the pair loop hands back; reduced in chunk order so that the result does not
 // depend on the number of threads.
 struct PairTally {
-  Tensor3 contact_stress;  // sum f_ij (x) r_ij [N m]
+  // sum f_ij (x) r_ij [N m], of the touching pairs and of the bridges apart, each sum in pair
+  // order (the pair loop sums the two kinds apart, pair_sweep.hpp).
+  Tensor3 contact_stress, bridge_stress;
   double max_overlap = 0;  // [m]
   bool overlap_too_large = false;
   double dissipated_j = 0;  // this step's dissipation (energy audit only) [J]
@@ -155,6 +157,10 @@ struct PairTally {
     contact_stress.add_outer(force, d);
     if (overlap > max_overlap) max_overlap = overlap;
     if (overlap > radius_i || overlap > radius_j) overlap_too_large = true;
+  }
+  // A bridge's share: its force on the row grain at separation d.
+  [[gnu::always_inline]] void add_bridge(const Vec3& force, const Vec3& d) {
+    bridge_stress.add_outer(force, d);
   }
 };
 

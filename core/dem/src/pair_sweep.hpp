@@ -2,8 +2,10 @@
 // Force assembly: the pair loop over the half Verlet list, chunk by chunk. On one thread
 // (kDirect) Newton's third law is applied as each pair is met. On several threads each thread
 // sums its own grains directly (team_schedule.hpp); the energy audit's laws write one output
-// slot per pair instead, which a gather then sums per grain in list order. Either way every
-// grain's force is summed in pair order: the same bits for any thread count.
+// slot per pair instead, which a gather then sums per grain in list order. Either way a grain's
+// force is the sum of its touching pairs' forces in pair order plus that of its bridges apart in
+// pair order, and the stress likewise: the same bits for any thread count. (Summing the bridges
+// apart lets their batch apply its results on its own, without a merge into the contacts' order.)
 // The pairs are evaluated in batches (contact_batch.hpp), dry or wet; the energy audit, a
 // diagnostic that books each pair's losses, keeps the one-pair evaluator (pair_force.hpp).
 #include <cstddef>
@@ -50,11 +52,15 @@ class PairSweep {
   // Per chunk: the sums of its pairs in the last sweep.
   const std::vector<PairTally>& tallies() const { return tallies_; }
   // The per-pair outputs follow the list (several threads, the effects).
-  void size_outputs() { output_.assign(list_.pairs(), PairOutput<E>{}); }
+  void size_outputs() {
+    output_.assign(list_.pairs(), PairOutput<E>{});
+    if constexpr (kHoldsApart<E>) bridged_output_.assign(list_.pairs(), 0);
+  }
   // The per-grain lever and couple sums (for the current grain count).
   void size_sums() {
     lever_.assign(grains_.size(), Vec3::Zero());
     if constexpr (kHasCouple<E>) couple_.assign(grains_.size(), Vec3::Zero());
+    if constexpr (kHoldsApart<E>) bridge_force_.assign(grains_.size(), Vec3::Zero());
   }
 
   // One thread: the pair loop with Newton's third law at once, then the torques; with `closing`,
@@ -74,9 +80,12 @@ class PairSweep {
     std::fill(lever_.begin() + first, lever_.begin() + last, Vec3::Zero());
     if constexpr (kHasCouple<E>)
       std::fill(couple_.begin() + first, couple_.begin() + last, Vec3::Zero());
+    if constexpr (kHoldsApart<E>)
+      std::fill(bridge_force_.begin() + first, bridge_force_.begin() + last, Vec3::Zero());
   }
 
-  // The torques of chunks [first_chunk, last_chunk) from their sums, then (closing) their kicks.
+  // The forces (the contacts' and the bridges' sums) and torques of chunks [first_chunk,
+  // last_chunk) from their sums, then (closing) their kicks.
   template <class Close>
   void torques_and_close(std::size_t first_chunk, std::size_t last_chunk, bool closing,
                          Close&& close) {
@@ -86,6 +95,7 @@ class PairSweep {
         Vec3 roll = Vec3::Zero();
         if constexpr (kHasCouple<E>) roll = couple_[i];
         grains_.torque[i] = -grains_.radius[i] * lever_[i] + roll;
+        if constexpr (kHoldsApart<E>) grains_.force[i] += bridge_force_[i];
       }
       if (closing) close(c);
     }
@@ -99,9 +109,14 @@ class PairSweep {
     // rows (pairs across the sliding boundary): the direct loop's order.
     const std::size_t end = chunk_end(c, grains_.size());
     for (std::size_t i = c * kChunk; i < end; ++i) {
-      Vec3 f = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+      Vec3 f = Vec3::Zero(), bridges = Vec3::Zero(), arm = Vec3::Zero(), roll = Vec3::Zero();
+      // The contacts' and the bridges' sums apart, as the direct loop makes them.
+      const auto sum_of = [&](std::uint32_t k) MENISCUS_INLINE -> Vec3& {
+        if constexpr (kHoldsApart<E>) return bridged_output_[k] ? bridges : f;
+        return f;
+      };
       auto incoming = [&](std::uint32_t k) {
-        f -= output_[k].force;
+        sum_of(k) -= output_[k].force;
         arm += output_[k].normal_cross_tangential;
         for_each_couple(output_[k], [&](const Vec3& m) { roll -= m; });
       };
@@ -110,12 +125,13 @@ class PairSweep {
       for (; q < q_end && list_.incoming_pair[q] < list_.row_start[i]; ++q)
         incoming(list_.incoming_pair[q]);
       for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        f += output_[k].force;
+        sum_of(k) += output_[k].force;
         arm += output_[k].normal_cross_tangential;
         for_each_couple(output_[k], [&](const Vec3& m) { roll += m; });
       }
       for (; q < q_end; ++q) incoming(list_.incoming_pair[q]);
       grains_.force[i] = f;
+      if constexpr (kHoldsApart<E>) grains_.force[i] += bridges;
       grains_.torque[i] = -grains_.radius[i] * arm + roll;
     }
     if (closing) close(c);
@@ -126,14 +142,14 @@ class PairSweep {
   template <bool kDirect>
   void evaluate_chunk(std::size_t c) {
     if constexpr (kBatched) {
-      batched_chunk<kDirect>(c);
+      static_assert(kDirect, "a batched law's team sums its own grains (own_forces)");
+      batched_chunk(c);
     } else {
       scalar_chunk<kDirect>(c);
     }
   }
 
-  // kDirect: Newton's third law at once, to second grains in [own_begin, own_end) only.
-  template <bool kDirect>
+  // Newton's third law at once, to second grains in [own_begin, own_end) only.
   [[gnu::always_inline]] void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
                                             std::uint32_t own_end = UINT32_MAX);
 
@@ -145,8 +161,9 @@ class PairSweep {
  private:
   template <bool kDirect>
   [[gnu::always_inline]] void scalar_chunk(std::size_t c);
-  template <bool kDirect>
-  [[gnu::always_inline]] void flush_batches(PairBatches<E>& batches, PairTally& tally,
+  [[gnu::always_inline]] void flush_contacts(ContactBatch<E>& contacts, PairTally& tally,
+                                             std::uint32_t own_begin, std::uint32_t own_end);
+  [[gnu::always_inline]] void flush_bridges(BridgeBatch<E>& bridges, PairTally& tally,
                                             std::uint32_t own_begin, std::uint32_t own_end);
 
   PairConstants constants_;
@@ -154,10 +171,12 @@ class PairSweep {
   const ShearBox& box_;
   const PairList& list_;
   std::vector<PairHistory<E>>& history_;
-  std::vector<PairOutput<E>> output_;  // threads > 1, the audited laws
-  std::vector<PairTally> tallies_;     // per chunk
-  std::vector<Vec3> lever_;            // sum of n x F_t per grain (direct loop)
-  std::vector<Vec3> couple_;           // the effects' couples per grain (direct loop)
+  std::vector<PairOutput<E>> output_;         // threads > 1, the audited laws
+  std::vector<std::uint8_t> bridged_output_;  // whether output k is a bridge's (with output_)
+  std::vector<PairTally> tallies_;            // per chunk
+  std::vector<Vec3> lever_;                   // sum of n x F_t per grain (direct loop)
+  std::vector<Vec3> couple_;                  // the effects' couples per grain (direct loop)
+  std::vector<Vec3> bridge_force_;            // the bridges' forces per grain (direct loop)
 };
 
 // The pairs of one chunk through the one-pair evaluator (the audited laws).
@@ -173,11 +192,12 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
     const Vec3 w_i = grains_.angular_velocity[i];
     const double radius_i = grains_.radius[i], mass_i = grains_.mass[i];
     // Grain i's sums so far (the pairs of earlier rows), carried in registers along its row.
-    [[maybe_unused]] Vec3 force_i, lever_i, couple_i;
+    [[maybe_unused]] Vec3 force_i, bridges_i, lever_i, couple_i;
     if constexpr (kDirect) {
       force_i = grains_.force[i];
       lever_i = lever_[i];
       if constexpr (kHasCouple<E>) couple_i = couple_[i];
+      if constexpr (kHoldsApart<E>) bridges_i = bridge_force_[i];
     }
     for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
       const std::uint32_t j = list_.neighbor[k];
@@ -188,10 +208,19 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
         return u_i - grains_.velocity[j] + box_.affine_velocity(d);
       };
       PairOutput<E>& out = kDirect ? local : output_[k];
-      const bool interacting =
+      const Interaction interaction =
           evaluate_pair<E>(constants_, {radius_i, grains_.radius[j], mass_i, grains_.mass[j]}, d,
                            v_rel, w_i, grains_.angular_velocity[j], history_[k], out, tally);
-      if (kDirect && interacting) {
+      if constexpr (!kDirect && kHoldsApart<E>)
+        bridged_output_[k] = interaction == Interaction::kBridge;
+      if constexpr (kDirect && kHoldsApart<E>) {
+        if (interaction == Interaction::kBridge) {
+          bridges_i += out.force;  // a bridge apart has no n x F_t and no couple
+          bridge_force_[j] -= out.force;
+          continue;
+        }
+      }
+      if (kDirect && interaction == Interaction::kContact) {
         // One thread: Newton's third law applied at once, in the same order as the gather.
         force_i += out.force;
         grains_.force[j] -= out.force;
@@ -207,27 +236,24 @@ inline void PairSweep<E>::scalar_chunk(std::size_t c) {
       grains_.force[i] = force_i;
       lever_[i] = lever_i;
       if constexpr (kHasCouple<E>) couple_[i] = couple_i;
+      if constexpr (kHoldsApart<E>) bridge_force_[i] = bridges_i;
     }
   }
   tallies_[c] = tally;
 }
 
 // The pairs of one chunk: the ones apart settled at once, the touching ones and the bridges
-// gathered into batches whose results are applied in pair order (the order of the one-pair loop:
-// the same sums). The listed pairs are screened in blocks and split into touching, bridged and
-// idle ones without a branch per pair (pair_screen.hpp). With bridges a block's pairs go to the
-// two batches whole (each batch then holds whole blocks, so merging them by pair index keeps the
-// list's order); without, a batch is flushed as soon as it is full.
+// apart gathered into a batch of each kind, whose results are applied in pair order. The listed
+// pairs are screened in blocks and split into touching, bridged and idle ones without a branch
+// per pair (pair_screen.hpp).
 template <EffectSet E>
-template <bool kDirect>
 inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                                         std::uint32_t own_end) {
-  static_assert(PairScreen::kCapacity <= kBatchCapacity, "a block's pairs fit one batch");
   PairTally tally;
   PairBatches<E> batches;
   PairScreen screen;
-  // The block's pair at position q: its index, grains, separation and motion, for a batch.
-  const auto input = [&](std::size_t q, const Vec3& d, const Vec3& v) MENISCUS_INLINE {
+  // The block's pair at position q: its index, grains and separation, for a batch.
+  const auto input = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE {
     const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
     return PairBatchInput{screen.first_pair + static_cast<std::uint32_t>(q),
                           i,
@@ -236,23 +262,11 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                           grains_.radius[i],
                           grains_.radius[j],
                           grains_.mass[i],
-                          grains_.mass[j],
-                          v};
+                          grains_.mass[j]};
   };
   const auto motion = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE -> Vec3 {
     const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
     return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
-  };
-  const auto add_contact = [&](std::size_t q) MENISCUS_INLINE {
-    const Vec3 d = screen.separation(q);
-    const Vec3 v = motion(q, d);
-    const PairBatchInput pair = input(q, d, v);
-    batches.contacts.add(pair, grains_.angular_velocity[pair.row],
-                         grains_.angular_velocity[pair.col], history_[pair.pair]);
-  };
-  const auto settle_idle = [&](std::uint32_t k) MENISCUS_INLINE {
-    if (history_[k].tangential_stiffness != 0) history_[k] = PairHistory<E>{};
-    if constexpr (!kDirect) output_[k] = PairOutput<E>{};
   };
 
   const std::size_t end = chunk_end(c, grains_.size());
@@ -264,99 +278,74 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
                    std::min<std::uint32_t>(first + PairScreen::kCapacity, last), row);
     if constexpr (kHoldsApart<E>) {
       screen.split([&](std::uint32_t k) MENISCUS_INLINE { return held_apart<E>(history_[k]); });
-      if (batches.contacts.size + screen.touching_count > kBatchCapacity ||
-          batches.bridges.size + screen.held_count > kBatchCapacity)
-        flush_batches<kDirect>(batches, tally, own_begin, own_end);
-      // The block's interacting pairs in the list's order, as slots of the two batches.
-      std::size_t contact_slot = batches.contacts.size;
-      std::size_t bridge_slot = kBatchCapacity + batches.bridges.size;
-      for (std::size_t q = 0; q < screen.size; ++q) {
-        const bool touches = screen.touching[q], holds = screen.bridged[q];
-        batches.order.slot[batches.order.size] =
-            static_cast<std::uint8_t>(touches ? contact_slot : bridge_slot);
-        batches.order.size += touches || holds;
-        contact_slot += touches;
-        bridge_slot += holds;
-      }
-      for (std::size_t n = 0; n < screen.touching_count; ++n) add_contact(screen.touching_at[n]);
+    } else {
+      screen.split();
+    }
+    for (std::size_t n = 0; n < screen.touching_count; ++n) {
+      const std::size_t q = screen.touching_at[n];
+      const Vec3 d = screen.separation(q);
+      const PairBatchInput pair = input(q, d);
+      batches.contacts.add(pair, motion(q, d), grains_.angular_velocity[pair.row],
+                           grains_.angular_velocity[pair.col], history_[pair.pair]);
+      if (batches.contacts.full()) flush_contacts(batches.contacts, tally, own_begin, own_end);
+    }
+    if constexpr (kHoldsApart<E>) {
       for (std::size_t n = 0; n < screen.held_count; ++n) {
         const std::size_t q = screen.held_at[n];
         const Vec3 d = screen.separation(q);
-        const Vec3 v = motion(q, d);
-        batches.bridges.add(input(q, d, v));
-      }
-    } else {
-      screen.split();
-      for (std::size_t n = 0; n < screen.touching_count; ++n) {
-        add_contact(screen.touching_at[n]);
-        if (batches.full()) flush_batches<kDirect>(batches, tally, own_begin, own_end);
+        batches.bridges.add(input(q, d), [&]() MENISCUS_INLINE { return motion(q, d); });
+        if (batches.bridges.full()) flush_bridges(batches.bridges, tally, own_begin, own_end);
       }
     }
-    for (std::size_t n = 0; n < screen.idle_count; ++n) settle_idle(first + screen.idle_at[n]);
+    for (std::size_t n = 0; n < screen.idle_count; ++n) {
+      PairHistory<E>& h = history_[first + screen.idle_at[n]];
+      if (h.tangential_stiffness != 0) h = PairHistory<E>{};
+    }
   }
-  flush_batches<kDirect>(batches, tally, own_begin, own_end);
+  flush_contacts(batches.contacts, tally, own_begin, own_end);
+  if constexpr (kHoldsApart<E>) flush_bridges(batches.bridges, tally, own_begin, own_end);
   tallies_[c] = tally;
 }
 
+// A batch of touching pairs: evaluated, then each pair's history kept and its force, n x F_t and
+// couples summed, in pair order.
 template <EffectSet E>
-template <bool kDirect>
-inline void PairSweep<E>::flush_batches(PairBatches<E>& batches, PairTally& tally,
-                                        std::uint32_t own_begin, std::uint32_t own_end) {
-  ContactBatch<E>& contacts = batches.contacts;
+inline void PairSweep<E>::flush_contacts(ContactBatch<E>& contacts, PairTally& tally,
+                                         std::uint32_t own_begin, std::uint32_t own_end) {
   contacts.evaluate(constants_);
-  if constexpr (kHoldsApart<E>) batches.bridges.evaluate(constants_);
-  // Newton's third law at once (to second grains in [own_begin, own_end)), or one output per pair.
-  const auto apply = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j,
-                         const PairOutput<E>& out) MENISCUS_INLINE {
-    if constexpr (kDirect) {
-      grains_.force[i] += out.force;
-      lever_[i] += out.normal_cross_tangential;
-      for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[i] += couple; });
-      if (j >= own_begin && j < own_end) {
-        grains_.force[j] -= out.force;
-        lever_[j] += out.normal_cross_tangential;
-        for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[j] -= couple; });
-      }
-    } else {
-      output_[k] = out;
-    }
-  };
   PairOutput<E> out;
-  const auto apply_contact = [&](std::size_t m) MENISCUS_INLINE {
-    const std::uint32_t k = contacts.pair[m], i = contacts.row[m], j = contacts.col[m];
-    contacts.finish(m, constants_, history_[k], out);
+  for (std::size_t m = 0; m < contacts.size; ++m) {
+    const std::uint32_t i = contacts.row[m], j = contacts.col[m];
+    contacts.finish(m, constants_, history_[contacts.pair[m]], out);
     tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m], contacts.radius_i[m],
                       contacts.radius_j[m]);
-    apply(k, i, j, out);
-  };
-  if constexpr (kHoldsApart<E>) {
-    BridgeBatch<E>& bridges = batches.bridges;
-    // The histories first, each pair's own (a ruptured bridge's force becomes zero). Then the
-    // sums in the list's order, each pair from the batch that holds it (batches.order), without
-    // a branch per pair: which batch holds the next pair follows no pattern. A bridge's n x F_t,
-    // overlap and couples are zeros, as is a ruptured bridge's force: adding them changes no bit
-    // (a sum begun at +0 never holds -0).
-    for (std::size_t m = 0; m < contacts.size; ++m)
-      contacts.keep(m, constants_, history_[contacts.pair[m]]);
-    for (std::size_t b = 0; b < bridges.size; ++b) bridges.finish(b, history_[bridges.pair[b]]);
-    const PairColumns* const source[2] = {&contacts, &bridges};
-    for (std::size_t n = 0; n < batches.order.size; ++n) {
-      const std::size_t slot = batches.order.slot[n];
-      const std::size_t from = slot / kBatchCapacity, m = slot % kBatchCapacity;
-      const PairColumns& pair = *source[from];
-      out.force = pair.force(m);
-      out.normal_cross_tangential = load(pair.lx, pair.ly, pair.lz, m);
-      if constexpr (kHasCouple<E>) contacts.couples_into(from ? CoupleLanes<E>::kNone : m, out);
-      tally.add_contact(out.force, pair.separation(m), pair.overlap[m], pair.radius_i[m],
-                        pair.radius_j[m]);
-      apply(pair.pair[m], pair.row[m], pair.col[m], out);
+    grains_.force[i] += out.force;
+    lever_[i] += out.normal_cross_tangential;
+    for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[i] += couple; });
+    if (j >= own_begin && j < own_end) {
+      grains_.force[j] -= out.force;
+      lever_[j] += out.normal_cross_tangential;
+      for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[j] -= couple; });
     }
-    batches.order.size = 0;
-    bridges.size = 0;
-  } else {
-    for (std::size_t m = 0; m < contacts.size; ++m) apply_contact(m);
   }
   contacts.size = 0;
+}
+
+// A batch of bridges apart: evaluated, then each pair's history kept and its force (central: no
+// n x F_t, no couple) summed apart from the contacts', in pair order.
+template <EffectSet E>
+inline void PairSweep<E>::flush_bridges(BridgeBatch<E>& bridges, PairTally& tally,
+                                        std::uint32_t own_begin, std::uint32_t own_end) {
+  bridges.evaluate(constants_);
+  for (std::size_t b = 0; b < bridges.size; ++b) {
+    const std::uint32_t i = bridges.row[b], j = bridges.col[b];
+    if (!bridges.finish(b, history_[bridges.pair[b]])) continue;  // ruptured
+    const Vec3 f = bridges.force(b);
+    tally.add_bridge(f, bridges.separation(b));
+    bridge_force_[i] += f;
+    if (j >= own_begin && j < own_end) bridge_force_[j] -= f;
+  }
+  bridges.size = 0;
 }
 
 template <EffectSet E>
@@ -370,10 +359,16 @@ void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
     const auto v_rel = [&]() -> Vec3 {
       return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
     };
-    if (evaluate_pair<E>(constants_,
-                         {grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]},
-                         d, v_rel, grains_.angular_velocity[i], grains_.angular_velocity[j],
-                         springs[m], out, ignored)) {
+    const Interaction interaction = evaluate_pair<E>(
+        constants_, {grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]}, d,
+        v_rel, grains_.angular_velocity[i], grains_.angular_velocity[j], springs[m], out, ignored);
+    if constexpr (kHoldsApart<E>) {
+      if (interaction == Interaction::kBridge) {
+        bridge_force_[j] -= out.force;
+        continue;
+      }
+    }
+    if (interaction == Interaction::kContact) {
       grains_.force[j] -= out.force;
       lever_[j] += out.normal_cross_tangential;
       for_each_couple(out, [&](const Vec3& couple) { couple_[j] -= couple; });

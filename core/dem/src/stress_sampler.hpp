@@ -30,6 +30,7 @@ class StressSampler {
     for (const PairTally& t : tallies) {
       step_dissipated_j_ += t.dissipated_j;
       contact += t.contact_stress;
+      contact += t.bridge_stress;
       max_overlap_ = std::max(max_overlap_, t.max_overlap);
       overlap_too_large_ = overlap_too_large_ || t.overlap_too_large;
     }

@@ -100,8 +100,7 @@ class TeamSchedule {
     sweep_.clear_sums(first, last);
     ForeignPairs<E>& foreign = foreign_[me];
     sweep_.second_grain_forces(foreign.below, foreign.below_history);
-    for (std::size_t c = first_chunk; c < last_chunk; ++c)
-      sweep_.template batched_chunk<true>(c, first, last);
+    for (std::size_t c = first_chunk; c < last_chunk; ++c) sweep_.batched_chunk(c, first, last);
     sweep_.second_grain_forces(foreign.above, foreign.above_history);
     split_.record(me,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -129,20 +129,14 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
       const double gap = chance(rng) < apart ? 1.3 * reach * chance(rng) + 1e-12 : -depth(rng);
       p.d = n * (contact + gap);
       const auto index = static_cast<std::uint32_t>(m);
-      const PairBatchInput input{index,
-                                 index,
-                                 index,
-                                 p.d,
-                                 p.grains.radius_i,
-                                 p.grains.radius_j,
-                                 p.grains.mass_i,
-                                 p.grains.mass_j,
-                                 p.v_rel};
+      const PairBatchInput input{
+          index,           index,          index, p.d, p.grains.radius_i, p.grains.radius_j,
+          p.grains.mass_i, p.grains.mass_j};
       if (gap < 0) {
-        batches.contacts.add(input, p.w_i, p.w_j, history[m]);
+        batches.contacts.add(input, p.v_rel, p.w_i, p.w_j, history[m]);
         if (history[m].tangential_stiffness > 0) ++cases.carried;
       } else if (bonded(history[m])) {
-        if constexpr (kHoldsApart<E>) batches.bridges.add(input);
+        if constexpr (kHoldsApart<E>) batches.bridges.add(input, [&] { return p.v_rel; });
       } else if (history[m].tangential_stiffness != 0) {
         history[m] = PairHistory<E>{};  // as the pair loop does
       }
@@ -157,8 +151,9 @@ Cases compare_over_steps(const PairConstants& k, double apart, double reach, uns
       PairOutput<E> expected, got;
       PairTally tally;
       const bool was_bonded = bonded(expected_history[m]);
-      const bool interacting = evaluate_pair<E>(k, p.grains, p.d, p.v_rel, p.w_i, p.w_j,
-                                                expected_history[m], expected, tally);
+      const bool interacting =
+          evaluate_pair<E>(k, p.grains, p.d, p.v_rel, p.w_i, p.w_j, expected_history[m], expected,
+                           tally) != Interaction::kNone;
       if (contact < batches.contacts.size && batches.contacts.pair[contact] == m) {
         EXPECT_TRUE(interacting);
         batches.contacts.finish(contact, k, history[m], got);
@@ -212,14 +207,29 @@ TEST(ContactBatch, WetLawsHaveTheBitsOfTheOnePairEvaluator) {
   for (const CapillaryLaw law : {CapillaryLaw::kMaugis, CapillaryLaw::kWillett}) {
     SCOPED_TRACE(law == CapillaryLaw::kMaugis ? "Maugis" : "Willett");
     const PairConstants k = wet_constants(law);
-    const Cases cases =
-        compare_over_steps<kWet>(k, 0.45, k.of<Capillary>().rupture_distance, 12);
+    const Cases cases = compare_over_steps<kWet>(k, 0.45, k.of<Capillary>().rupture_distance, 12);
     EXPECT_GT(cases.sliding, 0u);
     EXPECT_GT(cases.carried, 0u);
     EXPECT_GT(cases.formed, 0u);
     EXPECT_GT(cases.bridges, 0u);
     EXPECT_GT(cases.ruptured, 0u);
     EXPECT_GT(cases.rolling_capped, 0u);
+  }
+}
+
+// The capillary bridge alone (wet-quick's law): its bridges carry no motion (no viscous term).
+TEST(ContactBatch, CapillaryAloneHasTheBitsOfTheOnePairEvaluator) {
+  constexpr EffectSet kCapillary = EffectSet::of<Capillary>();
+  static_assert(!BridgeBatch<kCapillary>::kMotion && BridgeBatch<kWet>::kMotion);
+  for (const CapillaryLaw law : {CapillaryLaw::kMaugis, CapillaryLaw::kWillett}) {
+    SCOPED_TRACE(law == CapillaryLaw::kMaugis ? "Maugis" : "Willett");
+    const PairConstants k = wet_constants(law);
+    const Cases cases =
+        compare_over_steps<kCapillary>(k, 0.45, k.of<Capillary>().rupture_distance, 13);
+    EXPECT_GT(cases.sliding, 0u);
+    EXPECT_GT(cases.formed, 0u);
+    EXPECT_GT(cases.bridges, 0u);
+    EXPECT_GT(cases.ruptured, 0u);
   }
 }
 
@@ -233,16 +243,6 @@ TEST(ContactBatch, RollingAloneHasTheBitsOfTheOnePairEvaluator) {
   EXPECT_GT(cases.carried, 0u);
   EXPECT_GT(cases.rolling_capped, 0u);
   EXPECT_LT(cases.rolling_capped, cases.contacts);  // and springs below the cap
-}
-
-// Capillary alone (the wet-quick scene's law): no couple, no viscous term.
-TEST(ContactBatch, CapillaryAloneHasTheBitsOfTheOnePairEvaluator) {
-  constexpr EffectSet kCapillary = EffectSet::of<Capillary>();
-  const PairConstants k = wet_constants(CapillaryLaw::kMaugis);
-  const Cases cases =
-      compare_over_steps<kCapillary>(k, 0.45, k.of<Capillary>().rupture_distance, 13);
-  EXPECT_GT(cases.bridges, 0u);
-  EXPECT_GT(cases.ruptured, 0u);
 }
 
 }  // namespace

@@ -129,6 +129,24 @@ TEST(RunReproducibility, OneAndTwoThreadsGiveBitwiseIdenticalSeries) {
   expect_same_physics(one.summary, two.summary, /*same_threads=*/false);
 }
 
+// The energy audit books a run, it does not change it: its one-pair evaluator (and, on two
+// threads, its gather) sums the contacts and the bridges in the batches' order. A wet scene, so
+// that bridges apart form and break.
+TEST(RunReproducibility, TheEnergyAuditLeavesAWetRunBitwiseUnchanged) {
+  v1::Scene scene = scene::load_scene_file(DEM_TEST_SCENES_DIR "/small-wet.json");
+  scene.mutable_preparation()->set_max_time_over_inertial(1.5);
+  scene.mutable_run()->set_strain(0.05);
+  const RunResult plain = run(scene, 1);
+  RunOptions audited;
+  audited.threads = 2;
+  audited.energy_audit = true;
+  const RunResult booked = runner::run_scene(scene, audited);
+  ASSERT_EQ(plain.summary.status(), "ok");
+  ASSERT_EQ(booked.summary.status(), "ok");
+  ASSERT_GE(plain.series.size(), 5u);
+  expect_same_series(plain.series, booked.series);
+}
+
 void expect_resumed_equals_whole(const v1::Scene& scene, const RunResult& whole) {
   ASSERT_EQ(whole.summary.status(), "ok");
   const std::uint64_t total = static_cast<std::uint64_t>(whole.summary.steps());

@@ -16,7 +16,9 @@
 // ContactCoupleInput and its History and Output), which the compiler vectorises only when they
 // have no branch: an apart_force computes its term for every bonded pair apart, whether the bridge
 // is intact or not (a ruptured pair's force is discarded), and chooses by select (?:), not by an
-// early return.
+// early return. apart_force(k, r_star, gap, f) reads a bridge's geometry alone;
+// apart_force(k, r_star, m_star, gap, v_n, f) its motion too (only then are the bridges'
+// velocities gathered).
 #include <cstddef>
 #include <tuple>
 #include <type_traits>

@@ -16,7 +16,7 @@ struct Capillary {
   static constexpr std::string_view kName = "capillary";
   using Requires = EffectList<>;
   static constexpr bool kAuditable = true;
-  static constexpr double kCostFactor = 1.5;  // docs/benchmarks.md, effects rows
+  static constexpr double kCostFactor = 1.3;  // docs/benchmarks.md, effects rows
 
   struct Params {
     double surface_tension_n_m = 0;
@@ -57,8 +57,8 @@ struct Capillary {
 
   // The bridge of a bonded pair apart (gap > 0): gone beyond D0.
   template <class K>
-  [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double, double gap,
-                                                 double, ApartForce& f) {
+  [[gnu::always_inline]] static void apart_force(const K& k, double r_star, double gap,
+                                                 ApartForce& f) {
     const Constants& c = k.template of<Capillary>();
     f.intact = gap <= c.rupture_distance;
     const double f0 = formulas::pair_capillary_force_max(c.surface_tension_cos, r_star);
