@@ -229,9 +229,10 @@ struct ContactBatch : PairColumns, MotionColumns {
     }
   }
 
-  // After evaluate(): contact m's history as evaluate_pair leaves it, with the effects' per-pair
-  // terms (a bridge formed, the couples' springs).
-  [[gnu::always_inline]] void keep(std::size_t m, const PairConstants& k, PairHistory<E>& h) {
+  // After evaluate(): contact m's history and output as evaluate_pair leaves them, with the
+  // effects' per-pair terms (a bridge formed, the couples' springs).
+  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k, PairHistory<E>& h,
+                                     PairOutput<E>& out) {
     h.tangential_force = load(ftx, fty, ftz, m);
     h.tangential_stiffness = stiffness[m];
     [[maybe_unused]] double not_audited = 0;
@@ -239,27 +240,17 @@ struct ContactBatch : PairColumns, MotionColumns {
       if constexpr (Touches<Fx>)
         Fx::template touch<false>(k, r_star[m], -overlap[m], h.template of<Fx>(), not_audited);
     });
+    out.force = force(m);
+    out.normal_cross_tangential = load(lx, ly, lz, m);
     // Behind kHasCouple: clang before 16 looks `couples` up even in a discarded branch.
     if constexpr (kHasCouple<E>) {
       for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-        if constexpr (HasContactCouple<Fx>)
+        if constexpr (HasContactCouple<Fx>) {
           h.template of<Fx>() = couples.template history_of<Fx>(m);
+          out.template of<Fx>() = couples.template output_of<Fx>(m);
+        }
       });
     }
-  }
-  // Lane m's couples into `out` (a law with couples only).
-  [[gnu::always_inline]] void couples_into(std::size_t m, PairOutput<E>& out) {
-    for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
-      if constexpr (HasContactCouple<Fx>) out.template of<Fx>() = couples.template output_of<Fx>(m);
-    });
-  }
-  // keep(), and contact m's output as evaluate_pair leaves it.
-  [[gnu::always_inline]] void finish(std::size_t m, const PairConstants& k, PairHistory<E>& h,
-                                     PairOutput<E>& out) {
-    keep(m, k, h);
-    out.force = force(m);
-    out.normal_cross_tangential = load(lx, ly, lz, m);
-    if constexpr (kHasCouple<E>) couples_into(m, out);
   }
 };
 

@@ -88,11 +88,7 @@ concept HasContactCouple = requires {
 
 // Whether an effect of E keeps a pair interacting while its grains are apart (a bridge).
 template <EffectSet E>
-inline constexpr bool kHoldsApart = [] {
-  bool any = false;
-  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE { any = any || HoldsApart<Fx>; });
-  return any;
-}();
+inline constexpr bool kHoldsApart = any_effect_of<E>([]<class Fx>() { return HoldsApart<Fx>; });
 
 [[gnu::always_inline]] inline ContactCoupleInput couple_input(const Vec3& n, const Vec3& w_rel,
                                                               double k_t, double r_star,
@@ -112,11 +108,9 @@ template <EffectSet E>
 
 // Whether an apart term of E reads the motion of the bridge (m*, v_n).
 template <EffectSet E>
-inline constexpr bool kApartNeedsMotion = [] {
-  bool any = false;
-  for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE { any = any || HasApartMotionForce<Fx>; });
-  return any;
-}();
+inline constexpr bool kApartNeedsMotion = any_effect_of<E>([]<class Fx>() {
+  return HasApartMotionForce<Fx>;
+});
 
 // The force between two bonded grains apart (0 < gap), from the effects' apart terms in order
 // (m* and v_n are read only when kApartNeedsMotion<E>).

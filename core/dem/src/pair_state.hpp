@@ -20,6 +20,14 @@ template <EffectSet E, class F>
   });
 }
 
+// Whether an effect of E satisfies test<Fx>() (a compile-time property of its type).
+template <EffectSet E, class Test>
+constexpr bool any_effect_of(Test&& test) {
+  bool any = false;
+  for_each_effect_of<E>([&]<class Fx>() { any = any || test.template operator()<Fx>(); });
+  return any;
+}
+
 template <class Fx>
 concept HasHistory = requires {
   typename Fx::History;
@@ -120,11 +128,7 @@ struct PairOutput : EffectAccess<PairOutput<E>> {
 
 // Whether an effect of E leaves a couple (a torque on the row grain, minus it on the second).
 template <EffectSet E>
-inline constexpr bool kHasCouple = [] {
-  bool any = false;
-  for_each_effect_of<E>([&]<class Fx>() { any = any || HasOutput<Fx>; });
-  return any;
-}();
+inline constexpr bool kHasCouple = any_effect_of<E>([]<class Fx>() { return HasOutput<Fx>; });
 
 // visit(couple) for each couple of an output, in effect order.
 template <EffectSet E, class Visit>
