@@ -3,6 +3,7 @@
 // contact turns, and its scaling by k_t(new) / k_t(old) on unloading.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "meniscus/dem/effect_set.hpp"
@@ -207,8 +208,8 @@ TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz
     evaluate_pair<kRolling>(k, c.g, d, Vec3::Zero(), w_i, Vec3::Zero(), history, out, tally);
     const double elastic = k_r * w_i.norm() * c.dt * s;
     const double m = out.of<RollingResistance>().rolling_torque().norm();
-    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque().normalized().dot(w_i.normalized()), -1.0,
-                1e-12);
+    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque().normalized().dot(w_i.normalized()),
+                -1.0, 1e-12);
     if (elastic < cap) {
       ASSERT_NEAR(m, elastic, 1e-10 * elastic) << "step " << s;
     } else {
@@ -217,6 +218,35 @@ TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz
     }
   }
   EXPECT_TRUE(capped);
+}
+
+// The rolling spring turns with the contact: loaded below its cap, then held (no rolling) while
+// the normal turns by 1 rad in 1000 steps, it stays in the tangent plane with its magnitude
+// (the carry conserves |M|; tolerance: rounding over 1000 rescales).
+TEST(RollingResistance, TheSpringTurnsWithTheContactAndKeepsItsMagnitude) {
+  constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
+  SlidingContact c;
+  PairConstants k = c.k;
+  k.of<RollingResistance>().coefficient = 0.05;
+  PairHistory<kRolling> history;
+  PairOutput<kRolling> out;
+  PairTally tally;
+  const double overlap = 1e-6, gap = 2 * c.radius - overlap;
+  const Vec3 w_i(0, 0, 2.0);
+  for (int s = 0; s < 20; ++s)
+    evaluate_pair<kRolling>(k, c.g, kNormal * gap, Vec3::Zero(), w_i, Vec3::Zero(), history, out,
+                            tally);
+  const double loaded = out.of<RollingResistance>().rolling_torque().norm();
+  ASSERT_LT(loaded, k.of<RollingResistance>().coefficient * c.r_star() * c.hertz(overlap));
+  const Vec3 axis = Vec3(1, 0, 1).normalized();  // not normal to the spring: it must turn
+  for (int s = 1; s <= 1000; ++s) {
+    const Vec3 n = Eigen::AngleAxisd(1e-3 * s, axis) * kNormal;
+    evaluate_pair<kRolling>(k, c.g, n * gap, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), history, out,
+                            tally);
+    const Vec3 m = out.of<RollingResistance>().rolling_torque();
+    ASSERT_NEAR(m.norm(), loaded, 1e-12 * loaded) << "step " << s;
+    ASSERT_NEAR(m.dot(n), 0.0, 1e-12 * loaded) << "step " << s;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // Rotates a stored tangential vector onto the plane normal to n, keeping its magnitude (the
-// Mindlin spring, the rolling spring).
+// Mindlin spring).
 // The rescale is 1/sqrt(1 - x), x = (n.t)^2 / |t|^2 the fraction of |t|^2 that the projection
 // removes. A contact turns by a tiny angle per step (x ~ 1e-10), where the series
 // 1 + x/2 + 3x^2/8 is exact to below rounding (next term 5x^3/16 < 4e-19 for x < 1e-6).

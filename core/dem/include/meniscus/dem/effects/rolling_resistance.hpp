@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string_view>
 
-#include "meniscus/dem/carry_onto_plane.hpp"
 #include "meniscus/dem/effect_list.hpp"
 #include "meniscus/dem/types.hpp"
 
@@ -48,26 +47,34 @@ struct RollingResistance {
   // A bonded pair apart (capillary) has no rolling contact.
   [[gnu::always_inline]] static void lose_contact(History& h) { h = History{}; }
 
-  // The spring carried onto the contact plane, loaded by the rolling part of w_i - w_j, capped;
-  // branch-free (it runs on the lanes of the batch loop).
+  // The spring loaded by the rolling part of w_i - w_j, then carried onto the contact plane and
+  // capped in one rescale: the carry keeps |M| and the cap sets it to min(|M|, M_cap), so the
+  // factor is sqrt(min(|M|^2, M_cap^2) / |M projected|^2), one division and one root per lane
+  // (the batch loop computes it on every lane; a carry before the load, as the Mindlin spring
+  // does, and a cap after it cost two of each more). The two orders differ by the turn of the
+  // normal in one step times the load of that step. Branch-free.
   template <class K>
   [[gnu::always_inline]] static void contact_couple(const K& k, const ContactCoupleInput& c,
                                                     History& h, Output& out) {
-    double m_x = h.torque_x, m_y = h.torque_y, m_z = h.torque_z;
-    carry_onto_plane(m_x, m_y, m_z, c.n_x, c.n_y, c.n_z);
     const double w_n = c.w_x * c.n_x + c.w_y * c.n_y + c.w_z * c.n_z;
     const double roll_x = c.w_x - c.n_x * w_n, roll_y = c.w_y - c.n_y * w_n,
                  roll_z = c.w_z - c.n_z * w_n;
     const double spring = c.tangential_stiffness * c.r_star * c.r_star * k.dt;
-    m_x -= spring * roll_x;
-    m_y -= spring * roll_y;
-    m_z -= spring * roll_z;
+    double m_x = h.torque_x - spring * roll_x;
+    double m_y = h.torque_y - spring * roll_y;
+    double m_z = h.torque_z - spring * roll_z;
+    const double loaded2 = m_x * m_x + m_y * m_y + m_z * m_z;
+    const double along = c.n_x * m_x + c.n_y * m_y + c.n_z * m_z;
+    m_x -= c.n_x * along;
+    m_y -= c.n_y * along;
+    m_z -= c.n_z * along;
+    const double projected2 = m_x * m_x + m_y * m_y + m_z * m_z;
     const double m_cap = k.template of<RollingResistance>().coefficient * c.r_star * c.hertz;
-    const double m2 = m_x * m_x + m_y * m_y + m_z * m_z;
-    const double cap = m2 > m_cap * m_cap ? m_cap / std::sqrt(m2) : 1.0;
-    m_x *= cap;
-    m_y *= cap;
-    m_z *= cap;
+    const double kept2 = loaded2 < m_cap * m_cap ? loaded2 : m_cap * m_cap;
+    const double rescale = projected2 > 0 ? std::sqrt(kept2 / projected2) : 1.0;
+    m_x *= rescale;
+    m_y *= rescale;
+    m_z *= rescale;
     h = {m_x, m_y, m_z};
     out = {m_x, m_y, m_z};
   }
