@@ -47,28 +47,25 @@ struct RollingResistance {
   // A bonded pair apart (capillary) has no rolling contact.
   [[gnu::always_inline]] static void lose_contact(History& h) { h = History{}; }
 
-  // The spring loaded by the rolling part of w_i - w_j, then carried onto the contact plane and
-  // capped in one rescale: the carry keeps |M| and the cap sets it to min(|M|, M_cap), so the
-  // factor is sqrt(min(|M|^2, M_cap^2) / |M projected|^2), one division and one root per lane
-  // (the batch loop computes it on every lane; a carry before the load, as the Mindlin spring
-  // does, and a cap after it cost two of each more). The two orders differ by the turn of the
-  // normal in one step times the load of that step. Branch-free.
+  // The spring loaded by the rolling part of w_i - w_j, carried onto the contact plane and capped,
+  // in one rescale: M = M_stored - spring (w_i - w_j), projected onto the plane (which also drops
+  // the twist, w along n), is scaled by sqrt(min(|M_loaded|^2, M_cap^2) / |M|^2), where
+  // |M_loaded|^2 = |M|^2 + (n . M_stored)^2 is the magnitude the carry keeps. One division and
+  // one root per lane (the batch loop computes every lane); carrying before the load, as the
+  // Mindlin spring does, then capping costs two of each more. The two orders differ by the
+  // normal's turn in one step times that step's load. Branch-free.
   template <class K>
   [[gnu::always_inline]] static void contact_couple(const K& k, const ContactCoupleInput& c,
                                                     History& h, Output& out) {
-    const double w_n = c.w_x * c.n_x + c.w_y * c.n_y + c.w_z * c.n_z;
-    const double roll_x = c.w_x - c.n_x * w_n, roll_y = c.w_y - c.n_y * w_n,
-                 roll_z = c.w_z - c.n_z * w_n;
     const double spring = c.tangential_stiffness * c.r_star * c.r_star * k.dt;
-    double m_x = h.torque_x - spring * roll_x;
-    double m_y = h.torque_y - spring * roll_y;
-    double m_z = h.torque_z - spring * roll_z;
-    const double loaded2 = m_x * m_x + m_y * m_y + m_z * m_z;
-    const double along = c.n_x * m_x + c.n_y * m_y + c.n_z * m_z;
-    m_x -= c.n_x * along;
-    m_y -= c.n_y * along;
-    m_z -= c.n_z * along;
+    const double stored_n = c.n_x * h.torque_x + c.n_y * h.torque_y + c.n_z * h.torque_z;
+    const double w_n = c.w_x * c.n_x + c.w_y * c.n_y + c.w_z * c.n_z;
+    const double along = stored_n - spring * w_n;
+    double m_x = h.torque_x - spring * c.w_x - c.n_x * along;
+    double m_y = h.torque_y - spring * c.w_y - c.n_y * along;
+    double m_z = h.torque_z - spring * c.w_z - c.n_z * along;
     const double projected2 = m_x * m_x + m_y * m_y + m_z * m_z;
+    const double loaded2 = projected2 + stored_n * stored_n;
     const double m_cap = k.template of<RollingResistance>().coefficient * c.r_star * c.hertz;
     const double kept2 = loaded2 < m_cap * m_cap ? loaded2 : m_cap * m_cap;
     const double rescale = projected2 > 0 ? std::sqrt(kept2 / projected2) : 1.0;
