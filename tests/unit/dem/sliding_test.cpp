@@ -186,30 +186,43 @@ TEST(SlidingThreshold, SeparatedDryGrainsFeelNothingAndForget) {
   EXPECT_EQ(c.history.tangential_stiffness, 0.0);
 }
 
+// A contact of SlidingContact's grains with rolling resistance (mu_r = 0.05).
+struct RollingContact {
+  static constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
+  SlidingContact c;
+  PairConstants k = c.k;
+  PairHistory<kRolling> history;
+  PairOutput<kRolling> out;
+  PairTally tally;
+
+  RollingContact() { k.of<RollingResistance>().coefficient = 0.05; }
+  // physics.md section 4: |M_r| <= mu_r R* F_H.
+  double cap(double overlap) const {
+    return k.of<RollingResistance>().coefficient * c.r_star() * c.hertz(overlap);
+  }
+  // One step at separation d (from j to i), grain i turning at w_i, j at rest; the couple on i.
+  Vec3 step(const Vec3& d, const Vec3& w_i) {
+    evaluate_pair<kRolling>(k, c.g, d, Vec3::Zero(), w_i, Vec3::Zero(), history, out, tally);
+    return out.of<RollingResistance>().rolling_torque();
+  }
+};
+
 // Rolling resistance (physics.md section 4): a torque opposing relative rolling, capped at
 // mu_r R* F_H; below the cap the engine's elastic-plastic spring (Ai et al. 2011, type C) has
 // stiffness k_r = k_t R*^2, so |M_r| grows by k_r * omega_roll * dt per step.
 TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz) {
-  constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
-  SlidingContact c;
-  PairConstants k = c.k;
-  k.of<RollingResistance>().coefficient = 0.05;
-  PairHistory<kRolling> history;
-  PairOutput<kRolling> out;
-  PairTally tally;
-  const double overlap = 1e-6;
-  const double f_h = c.hertz(overlap), r_star = c.r_star();
-  const double k_r = c.k_t(overlap) * r_star * r_star;
-  const double cap = k.of<RollingResistance>().coefficient * r_star * f_h;
+  RollingContact r;
+  const double overlap = 1e-6, r_star = r.c.r_star();
+  const double k_r = r.c.k_t(overlap) * r_star * r_star;
+  const double cap = r.cap(overlap);
   const Vec3 w_i(0, 0, 2.0);  // rolling about z, normal along y
-  const Vec3 d = kNormal * (2 * c.radius - overlap);
+  const Vec3 d = kNormal * (2 * r.c.radius - overlap);
   bool capped = false;
   for (int s = 1; s <= 400; ++s) {
-    evaluate_pair<kRolling>(k, c.g, d, Vec3::Zero(), w_i, Vec3::Zero(), history, out, tally);
-    const double elastic = k_r * w_i.norm() * c.dt * s;
-    const double m = out.of<RollingResistance>().rolling_torque().norm();
-    ASSERT_NEAR(out.of<RollingResistance>().rolling_torque().normalized().dot(w_i.normalized()),
-                -1.0, 1e-12);
+    const Vec3 torque = r.step(d, w_i);
+    const double elastic = k_r * w_i.norm() * r.c.dt * s;
+    const double m = torque.norm();
+    ASSERT_NEAR(torque.normalized().dot(w_i.normalized()), -1.0, 1e-12);
     if (elastic < cap) {
       ASSERT_NEAR(m, elastic, 1e-10 * elastic) << "step " << s;
     } else {
@@ -224,28 +237,18 @@ TEST(RollingResistance, TorqueOpposesRollingAndIsCappedAtMuRTimesRStarTimesHertz
 // the normal turns by 1 rad in 1000 steps, it stays in the tangent plane with its magnitude
 // (the carry conserves |M|; tolerance: rounding over 1000 rescales).
 TEST(RollingResistance, TheSpringTurnsWithTheContactAndKeepsItsMagnitude) {
-  constexpr EffectSet kRolling = EffectSet::of<RollingResistance>();
-  SlidingContact c;
-  PairConstants k = c.k;
-  k.of<RollingResistance>().coefficient = 0.05;
-  PairHistory<kRolling> history;
-  PairOutput<kRolling> out;
-  PairTally tally;
-  const double overlap = 1e-6, gap = 2 * c.radius - overlap;
-  const Vec3 w_i(0, 0, 2.0);
-  for (int s = 0; s < 20; ++s)
-    evaluate_pair<kRolling>(k, c.g, kNormal * gap, Vec3::Zero(), w_i, Vec3::Zero(), history, out,
-                            tally);
-  const double loaded = out.of<RollingResistance>().rolling_torque().norm();
-  ASSERT_LT(loaded, k.of<RollingResistance>().coefficient * c.r_star() * c.hertz(overlap));
+  RollingContact r;
+  const double overlap = 1e-6, distance = 2 * r.c.radius - overlap;
+  Vec3 torque;
+  for (int s = 0; s < 20; ++s) torque = r.step(kNormal * distance, Vec3(0, 0, 2.0));
+  const double loaded = torque.norm();
+  ASSERT_LT(loaded, r.cap(overlap));
   const Vec3 axis = Vec3(1, 0, 1).normalized();  // not normal to the spring: it must turn
   for (int s = 1; s <= 1000; ++s) {
     const Vec3 n = Eigen::AngleAxisd(1e-3 * s, axis) * kNormal;
-    evaluate_pair<kRolling>(k, c.g, n * gap, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), history, out,
-                            tally);
-    const Vec3 m = out.of<RollingResistance>().rolling_torque();
-    ASSERT_NEAR(m.norm(), loaded, 1e-12 * loaded) << "step " << s;
-    ASSERT_NEAR(m.dot(n), 0.0, 1e-12 * loaded) << "step " << s;
+    torque = r.step(n * distance, Vec3::Zero());
+    ASSERT_NEAR(torque.norm(), loaded, 1e-12 * loaded) << "step " << s;
+    ASSERT_NEAR(torque.dot(n), 0.0, 1e-12 * loaded) << "step " << s;
   }
 }
 
