@@ -113,7 +113,8 @@ struct PairColumns {
 // output of the effects, by effect slot.
 template <EffectSet E>
 struct CoupleLanes {
-  BatchColumn w_x, w_y, w_z;  // w_i - w_j
+  BatchColumn w_x, w_y, w_z;              // w_i - w_j
+  BatchColumn n_x, n_y, n_z, k_t, hertz;  // from the contact law's loop
   std::array<EffectSlots<HistorySlot, E>, kBatchCapacity> history;
   std::array<EffectSlots<OutputSlot, E>, kBatchCapacity> output;
 
@@ -218,8 +219,23 @@ struct ContactBatch : PairColumns, MotionColumns {
       overlap[m] = depth;
       if constexpr (kKeepsRadius) r_star[m] = radius;
       if constexpr (kHasCouple<E>) {
-        const ContactCoupleInput in{
-            n_x, n_y, n_z, couples.w_x[m], couples.w_y[m], couples.w_z[m], k_t, radius, hertz};
+        couples.n_x[m] = n_x;
+        couples.n_y[m] = n_y;
+        couples.n_z[m] = n_z;
+        couples.k_t[m] = k_t;
+        couples.hertz[m] = hertz;
+      }
+    }
+    // The couples in a loop of their own: in the contact law's loop their terms would keep more
+    // values live than AVX2's sixteen vector registers hold (rolling +2-3 % on an x86-64-v3
+    // build, the same natively). Plain stores above: a Vec3 built on a lane stops the
+    // vectorisation.
+    if constexpr (kHasCouple<E>) {
+#pragma omp simd
+      for (std::size_t m = 0; m < count; ++m) {
+        const ContactCoupleInput in{couples.n_x[m], couples.n_y[m], couples.n_z[m],
+                                    couples.w_x[m], couples.w_y[m], couples.w_z[m],
+                                    couples.k_t[m], r_star[m],      couples.hertz[m]};
         for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
           if constexpr (HasContactCouple<Fx>)
             Fx::contact_couple(k, in, couples.template history_of<Fx>(m),
