@@ -109,12 +109,13 @@ struct PairColumns {
   }
 };
 
-// The couples' lanes of a law with couples (an empty member otherwise): each lane's history and
-// output of the effects, by effect slot.
+// The couples' lanes of a law with couples (an empty member otherwise): what the couples' loop
+// reads beyond the contact's columns (k_t is `stiffness`, R* `r_star`), and each lane's history
+// and output of the effects, by effect slot.
 template <EffectSet E>
 struct CoupleLanes {
-  BatchColumn w_x, w_y, w_z;              // w_i - w_j
-  BatchColumn n_x, n_y, n_z, k_t, hertz;  // from the contact law's loop
+  BatchColumn w_x, w_y, w_z;         // w_i - w_j
+  BatchColumn n_x, n_y, n_z, hertz;  // from the contact law's loop
   std::array<EffectSlots<HistorySlot, E>, kBatchCapacity> history;
   std::array<EffectSlots<OutputSlot, E>, kBatchCapacity> output;
 
@@ -222,7 +223,6 @@ struct ContactBatch : PairColumns, MotionColumns {
         couples.n_x[m] = n_x;
         couples.n_y[m] = n_y;
         couples.n_z[m] = n_z;
-        couples.k_t[m] = k_t;
         couples.hertz[m] = hertz;
       }
     }
@@ -235,7 +235,7 @@ struct ContactBatch : PairColumns, MotionColumns {
       for (std::size_t m = 0; m < count; ++m) {
         const ContactCoupleInput in{couples.n_x[m], couples.n_y[m], couples.n_z[m],
                                     couples.w_x[m], couples.w_y[m], couples.w_z[m],
-                                    couples.k_t[m], r_star[m],      couples.hertz[m]};
+                                    stiffness[m],   r_star[m],      couples.hertz[m]};
         for_each_effect_of<E>([&]<class Fx>() MENISCUS_INLINE {
           if constexpr (HasContactCouple<Fx>)
             Fx::contact_couple(k, in, couples.template history_of<Fx>(m),
