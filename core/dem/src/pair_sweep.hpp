@@ -153,17 +153,25 @@ class PairSweep {
   [[gnu::always_inline]] void batched_chunk(std::size_t c, std::uint32_t own_begin = 0,
                                             std::uint32_t own_end = UINT32_MAX);
 
-  // The forces of foreign pairs on their second grains (a thread's own), through the one-pair
-  // evaluator, which gives the batch's bits; their stress is the row owner's to count.
+  // The forces of foreign pairs on their second grains (a thread's own), through the batches
+  // with the thread's copy of their springs; their stress is the row owner's to count.
   void second_grain_forces(const std::vector<ForeignPair>& pairs,
                            std::vector<PairHistory<E>>& springs);
 
  private:
   template <bool kDirect>
   [[gnu::always_inline]] void scalar_chunk(std::size_t c);
-  [[gnu::always_inline]] void flush_contacts(ContactBatch<E>& contacts, PairTally& tally,
+  // A batch's results summed in pair order, its springs in `springs` at each pair's index. A
+  // thread's own rows (kForeign false): the row's grain and a second grain in [own_begin,
+  // own_end), the stress in `tally`. Foreign pairs: the second grain alone, whose owner the
+  // thread is (their stress is the row owner's to count).
+  template <bool kForeign>
+  [[gnu::always_inline]] void flush_contacts(ContactBatch<E>& contacts,
+                                             std::vector<PairHistory<E>>& springs, PairTally& tally,
                                              std::uint32_t own_begin, std::uint32_t own_end);
-  [[gnu::always_inline]] void flush_bridges(BridgeBatch<E>& bridges, PairTally& tally,
+  template <bool kForeign>
+  [[gnu::always_inline]] void flush_bridges(BridgeBatch<E>& bridges,
+                                            std::vector<PairHistory<E>>& springs, PairTally& tally,
                                             std::uint32_t own_begin, std::uint32_t own_end);
 
   PairConstants constants_;
@@ -287,14 +295,16 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
       const PairBatchInput pair = input(q, d);
       batches.contacts.add(pair, motion(q, d), grains_.angular_velocity[pair.row],
                            grains_.angular_velocity[pair.col], history_[pair.pair]);
-      if (batches.contacts.full()) flush_contacts(batches.contacts, tally, own_begin, own_end);
+      if (batches.contacts.full())
+        flush_contacts<false>(batches.contacts, history_, tally, own_begin, own_end);
     }
     if constexpr (kHoldsApart<E>) {
       for (std::size_t n = 0; n < screen.held_count; ++n) {
         const std::size_t q = screen.held_at[n];
         const Vec3 d = screen.separation(q);
         batches.bridges.add(input(q, d), [&]() MENISCUS_INLINE { return motion(q, d); });
-        if (batches.bridges.full()) flush_bridges(batches.bridges, tally, own_begin, own_end);
+        if (batches.bridges.full())
+          flush_bridges<false>(batches.bridges, history_, tally, own_begin, own_end);
       }
     }
     for (std::size_t n = 0; n < screen.idle_count; ++n) {
@@ -302,27 +312,32 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
       if (h.tangential_stiffness != 0) h = PairHistory<E>{};
     }
   }
-  flush_contacts(batches.contacts, tally, own_begin, own_end);
-  if constexpr (kHoldsApart<E>) flush_bridges(batches.bridges, tally, own_begin, own_end);
+  flush_contacts<false>(batches.contacts, history_, tally, own_begin, own_end);
+  if constexpr (kHoldsApart<E>)
+    flush_bridges<false>(batches.bridges, history_, tally, own_begin, own_end);
   tallies_[c] = tally;
 }
 
 // A batch of touching pairs: evaluated, then each pair's history kept and its force, n x F_t and
 // couples summed, in pair order.
 template <EffectSet E>
-inline void PairSweep<E>::flush_contacts(ContactBatch<E>& contacts, PairTally& tally,
+template <bool kForeign>
+inline void PairSweep<E>::flush_contacts(ContactBatch<E>& contacts,
+                                         std::vector<PairHistory<E>>& springs, PairTally& tally,
                                          std::uint32_t own_begin, std::uint32_t own_end) {
   contacts.evaluate(constants_);
   PairOutput<E> out;
   for (std::size_t m = 0; m < contacts.size; ++m) {
     const std::uint32_t i = contacts.row[m], j = contacts.col[m];
-    contacts.finish(m, constants_, history_[contacts.pair[m]], out);
-    tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m], contacts.radius_i[m],
-                      contacts.radius_j[m]);
-    grains_.force[i] += out.force;
-    lever_[i] += out.normal_cross_tangential;
-    for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[i] += couple; });
-    if (j >= own_begin && j < own_end) {
+    contacts.finish(m, constants_, springs[contacts.pair[m]], out);
+    if constexpr (!kForeign) {
+      tally.add_contact(out.force, contacts.separation(m), contacts.overlap[m],
+                        contacts.radius_i[m], contacts.radius_j[m]);
+      grains_.force[i] += out.force;
+      lever_[i] += out.normal_cross_tangential;
+      for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[i] += couple; });
+    }
+    if (kForeign || (j >= own_begin && j < own_end)) {
       grains_.force[j] -= out.force;
       lever_[j] += out.normal_cross_tangential;
       for_each_couple(out, [&](const Vec3& couple) MENISCUS_INLINE { couple_[j] -= couple; });
@@ -334,46 +349,58 @@ inline void PairSweep<E>::flush_contacts(ContactBatch<E>& contacts, PairTally& t
 // A batch of bridges apart: evaluated, then each pair's history kept and its force (central: no
 // n x F_t, no couple) summed apart from the contacts', in pair order.
 template <EffectSet E>
-inline void PairSweep<E>::flush_bridges(BridgeBatch<E>& bridges, PairTally& tally,
+template <bool kForeign>
+inline void PairSweep<E>::flush_bridges(BridgeBatch<E>& bridges,
+                                        std::vector<PairHistory<E>>& springs, PairTally& tally,
                                         std::uint32_t own_begin, std::uint32_t own_end) {
   bridges.evaluate(constants_);
   for (std::size_t b = 0; b < bridges.size; ++b) {
     const std::uint32_t i = bridges.row[b], j = bridges.col[b];
-    if (!bridges.finish(b, history_[bridges.pair[b]])) continue;  // ruptured
+    if (!bridges.finish(b, springs[bridges.pair[b]])) continue;  // ruptured
     const Vec3 f = bridges.force(b);
-    tally.add_bridge(f, bridges.separation(b));
-    bridge_force_[i] += f;
-    if (j >= own_begin && j < own_end) bridge_force_[j] -= f;
+    if constexpr (!kForeign) {
+      tally.add_bridge(f, bridges.separation(b));
+      bridge_force_[i] += f;
+    }
+    if (kForeign || (j >= own_begin && j < own_end)) bridge_force_[j] -= f;
   }
   bridges.size = 0;
 }
 
+// Foreign pairs through the batches as the rows' owner evaluates them (the same screening: the
+// nearest image, touching, held by a bridge or idle), each batch's pair index that of its spring.
 template <EffectSet E>
 void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
                                        std::vector<PairHistory<E>>& springs) {
   PairTally ignored;
-  PairOutput<E> out;
-  for (std::size_t m = 0; m < pairs.size(); ++m) {
+  PairBatches<E> batches;
+  const auto count = static_cast<std::uint32_t>(pairs.size());
+  for (std::uint32_t m = 0; m < count; ++m) {
     const std::uint32_t i = pairs[m].row, j = list_.neighbor[pairs[m].pair];
     const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
-    const auto v_rel = [&]() -> Vec3 {
+    const double contact = grains_.radius[i] + grains_.radius[j];
+    const PairBatchInput pair{
+        m, i, j, d, grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]};
+    const auto motion = [&]() MENISCUS_INLINE -> Vec3 {
       return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
     };
-    const Interaction interaction = evaluate_pair<E>(
-        constants_, {grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]}, d,
-        v_rel, grains_.angular_velocity[i], grains_.angular_velocity[j], springs[m], out, ignored);
+    if (d.squaredNorm() < contact * contact) {
+      batches.contacts.add(pair, motion(), grains_.angular_velocity[i], grains_.angular_velocity[j],
+                           springs[m]);
+      if (batches.contacts.full()) flush_contacts<true>(batches.contacts, springs, ignored, 0, 0);
+      continue;
+    }
     if constexpr (kHoldsApart<E>) {
-      if (interaction == Interaction::kBridge) {
-        bridge_force_[j] -= out.force;
+      if (held_apart<E>(springs[m])) {
+        batches.bridges.add(pair, motion);
+        if (batches.bridges.full()) flush_bridges<true>(batches.bridges, springs, ignored, 0, 0);
         continue;
       }
     }
-    if (interaction == Interaction::kContact) {
-      grains_.force[j] -= out.force;
-      lever_[j] += out.normal_cross_tangential;
-      for_each_couple(out, [&](const Vec3& couple) { couple_[j] -= couple; });
-    }
+    if (springs[m].tangential_stiffness != 0) springs[m] = PairHistory<E>{};
   }
+  flush_contacts<true>(batches.contacts, springs, ignored, 0, 0);
+  if constexpr (kHoldsApart<E>) flush_bridges<true>(batches.bridges, springs, ignored, 0, 0);
 }
 
 }  // namespace meniscus::dem
