@@ -62,9 +62,10 @@ namespace {
 // Cells whose grains (or their images) can lie within one cell of cell (cx, cy, cz). Rows that
 // wrap in y see the other side shifted by the shear offset, which can fall between cells: there
 // a window of up to four columns replaces the usual three.
-std::vector<int> neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, int cy, int cz) {
-  std::vector<int> cells;
-  cells.reserve(36);
+// Written into `cells` (cleared first), which the caller keeps from cell to cell.
+void neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, int cy, int cz,
+                    std::vector<int>& cells) {
+  cells.clear();
   for (int dy = -1; dy <= 1; ++dy) {
     int ny = cy + dy;
     double shift_cells = 0;  // x shift, in cell widths, of the images in that row
@@ -91,7 +92,6 @@ std::vector<int> neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, 
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  return cells;
 }
 
 void finish_transpose(PairList& list, std::size_t n) {
@@ -124,42 +124,65 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
     for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Each grain's row is written only by the thread that takes its cell, and sorted: the list
-  // does not depend on the threads or their schedule.
-  std::vector<std::vector<std::uint32_t>> rows(n);
+  // Each layer of cells (cy, cz) lists its grains' rows one after the other, each sorted, in a
+  // buffer of its own (a vector per grain would cost an allocation per grain and rebuild): the
+  // list does not depend on the threads or their schedule.
+  struct LayerRows {
+    std::vector<std::uint32_t> grain, length, neighbor;
+  };
   const int layers = grid.ny * grid.nz;
-#pragma omp parallel for schedule(dynamic, 2) num_threads(std::max(1, threads))
-  for (int layer = 0; layer < layers; ++layer) {
-    const int cy = layer / grid.nz, cz = layer % grid.nz;
-    for (int cx = 0; cx < grid.nx; ++cx) {
-      const int c = (cy * grid.nz + cz) * grid.nx + cx;
-      if (cell_start[c] == cell_start[c + 1]) continue;
-      const std::vector<int> near = neighbor_cells(grid, box, cx, cy, cz);
-      for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
-        const std::uint32_t i = members[a];
-        for (int nc : near) {
-          // Pairs across the sliding boundary belong to the grain above it (see the header);
-          // the others to the lower index. Rows differ by more than one only across it.
-          const int row_gap = cy - nc / (grid.nz * grid.nx);
-          if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
-          const bool across = row_gap > 1;
-          for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
-            const std::uint32_t j = members[b];
-            if (!across && j <= i) continue;
-            const Vec3 d = box.minimum_image(positions[i] - positions[j]);
-            if (d.squaredNorm() < cutoff2(i, j)) rows[i].push_back(j);
+  std::vector<LayerRows> layer_rows(static_cast<std::size_t>(layers));
+#pragma omp parallel num_threads(std::max(1, threads))
+  {
+    std::vector<int> near;
+    near.reserve(48);
+#pragma omp for schedule(dynamic, 2)
+    for (int layer = 0; layer < layers; ++layer) {
+      LayerRows& rows = layer_rows[static_cast<std::size_t>(layer)];
+      const int cy = layer / grid.nz, cz = layer % grid.nz;
+      for (int cx = 0; cx < grid.nx; ++cx) {
+        const int c = (cy * grid.nz + cz) * grid.nx + cx;
+        if (cell_start[c] == cell_start[c + 1]) continue;
+        neighbor_cells(grid, box, cx, cy, cz, near);
+        for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
+          const std::uint32_t i = members[a];
+          const std::size_t row_begin = rows.neighbor.size();
+          for (int nc : near) {
+            // Pairs across the sliding boundary belong to the grain above it (see the header);
+            // the others to the lower index. Rows differ by more than one only across it.
+            const int row_gap = cy - nc / (grid.nz * grid.nx);
+            if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
+            const bool across = row_gap > 1;
+            for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
+              const std::uint32_t j = members[b];
+              if (!across && j <= i) continue;
+              const Vec3 d = box.minimum_image(positions[i] - positions[j]);
+              if (d.squaredNorm() < cutoff2(i, j)) rows.neighbor.push_back(j);
+            }
           }
+          std::sort(rows.neighbor.begin() + static_cast<std::ptrdiff_t>(row_begin),
+                    rows.neighbor.end());
+          rows.grain.push_back(i);
+          rows.length.push_back(static_cast<std::uint32_t>(rows.neighbor.size() - row_begin));
         }
-        std::sort(rows[i].begin(), rows[i].end());
       }
     }
   }
 
   PairList list;
   list.row_start.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) list.row_start[i + 1] = list.row_start[i] + rows[i].size();
-  list.neighbor.reserve(list.row_start[n]);
-  for (const auto& row : rows) list.neighbor.insert(list.neighbor.end(), row.begin(), row.end());
+  for (const LayerRows& rows : layer_rows)
+    for (std::size_t q = 0; q < rows.grain.size(); ++q)
+      list.row_start[rows.grain[q] + 1] = rows.length[q];
+  std::partial_sum(list.row_start.begin(), list.row_start.end(), list.row_start.begin());
+  list.neighbor.resize(list.row_start[n]);
+  for (const LayerRows& rows : layer_rows) {
+    auto from = rows.neighbor.begin();
+    for (std::size_t q = 0; q < rows.grain.size(); ++q) {
+      std::copy(from, from + rows.length[q], list.neighbor.begin() + list.row_start[rows.grain[q]]);
+      from += rows.length[q];
+    }
+  }
   finish_transpose(list, n);
   return list;
 }
