@@ -48,7 +48,7 @@ class ShearEngine final : public Engine {
         integrator_(params),
         upkeep_(params, interaction_range(params)),
         sweep_(params, grains_, box_, upkeep_),
-        team_(threads_, sweep_, upkeep_) {
+        team_(threads_, grains_, sweep_, upkeep_) {
     derive_from_grains();
     upkeep_.size_for(grains_.size());
     stress_.size_for(grains_.size());
@@ -244,6 +244,7 @@ void ShearEngine<E>::advance_in_team(std::uint64_t steps) {
       while (true) {
         DriftStats stats{};
         if (!resumed) {
+          team_.claim_shared(me, grains_.position);  // the closing kicks claimed the velocities
           team_.run_share(me, team, [this](std::size_t c) { drift_chunk(c); });
 #pragma omp barrier
           stats = upkeep_.drift_stats(box_, dt_);  // the same shared data: the same decision

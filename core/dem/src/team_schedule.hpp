@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cache_lines.hpp"
 #include "chunks.hpp"
 #include "foreign_pairs.hpp"
 #include "list_upkeep.hpp"
@@ -26,8 +27,8 @@ class TeamSchedule {
  public:
   static constexpr std::uint64_t kRebalanceSteps = 32;  // see after_step
 
-  TeamSchedule(int threads, PairSweep<E>& sweep, ListUpkeep<E>& upkeep)
-      : threads_(threads), sweep_(sweep), upkeep_(upkeep) {}
+  TeamSchedule(int threads, Particles& grains, PairSweep<E>& sweep, ListUpkeep<E>& upkeep)
+      : threads_(threads), grains_(grains), sweep_(sweep), upkeep_(upkeep) {}
   TeamSchedule(const TeamSchedule&) = delete;
   TeamSchedule& operator=(const TeamSchedule&) = delete;
 
@@ -53,6 +54,22 @@ class TeamSchedule {
       for (std::size_t c = split_.begin(p); c < split_.end(p); ++c) fn(c);
       split_.record(
           p, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+
+  // Before a phase that writes `values` (arrays over the grains) of this thread's grains: the
+  // lines of its chunks that another thread read in the pair loop claimed at once
+  // (cache_lines.hpp). A batched team's drift and closing kick write the positions and the
+  // velocities of the grains along the split's borders, about a third of them at N = 4000.
+  template <class... Values>
+  void claim_shared(std::size_t me, std::vector<Values>&... values) {
+    if constexpr (PairSweep<E>::kBatched) {
+      if (shared_chunks_.size() <= me) return;
+      const std::size_t n = grains_.size();
+      for (std::uint32_t c : shared_chunks_[me]) {
+        const std::size_t first = c * kChunk, count = chunk_end(c, n) - first;
+        (claim_cache_lines(values.data() + first, count), ...);
+      }
     }
   }
 
@@ -86,6 +103,26 @@ class TeamSchedule {
  private:
   void find_foreign() {
     foreign_ = find_foreign_pairs<E>(split_, upkeep_.list(), upkeep_.history());
+    find_shared_chunks();
+  }
+
+  // Per part, its chunks with grains that another thread reads in the pair loop: both grains of
+  // every foreign pair (its row's owner evaluates it, and the part of its second grain its copy).
+  void find_shared_chunks() {
+    const PairList& list = upkeep_.list();
+    std::vector<std::uint8_t> shared(chunk_count(list.grains()), 0);
+    for (const ForeignPairs<E>& f : foreign_) {
+      for (const std::vector<ForeignPair>* pairs : {&f.below, &f.above}) {
+        for (const ForeignPair& p : *pairs) {
+          shared[p.row / kChunk] = 1;
+          shared[list.neighbor[p.pair] / kChunk] = 1;
+        }
+      }
+    }
+    shared_chunks_.assign(split_.parts(), {});
+    for (std::size_t t = 0; t < split_.parts(); ++t)
+      for (std::size_t c = split_.begin(t); c < split_.end(t); ++c)
+        if (shared[c]) shared_chunks_[t].push_back(static_cast<std::uint32_t>(c));
   }
 
   // The forces on this thread's grains, in pair order: the foreign pairs of rows
@@ -109,18 +146,21 @@ class TeamSchedule {
   template <class Close>
   void own_close(std::size_t me, bool closing, Close&& close) {
     const auto start = std::chrono::steady_clock::now();
+    if (closing) claim_shared(me, grains_.velocity, grains_.angular_velocity);
     sweep_.torques_and_close(split_.begin(me), split_.end(me), closing, close);
     split_.record(me,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
 
   int threads_;
+  Particles& grains_;  // only to claim the shared lines (claim_shared)
   PairSweep<E>& sweep_;
   ListUpkeep<E>& upkeep_;
   // Each thread's chunks of grains (threads > 1), the same in the drift, the pair loop (their
   // rows) and the gather.
   WorkSplit split_;
-  std::vector<ForeignPairs<E>> foreign_;  // per thread (own_forces)
+  std::vector<ForeignPairs<E>> foreign_;                   // per thread (own_forces)
+  std::vector<std::vector<std::uint32_t>> shared_chunks_;  // per thread (claim_shared)
 };
 
 }  // namespace meniscus::dem
