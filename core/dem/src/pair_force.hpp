@@ -142,13 +142,12 @@ template <EffectSet E, typename V>
   const double contact = g.radius_i + g.radius_j;
   const bool touching = r2 < contact * contact;
   if (!touching && !held_apart<E>(history)) {
-    // Most listed pairs are apart: reset only what an earlier contact left behind.
-    if (history.tangential_stiffness != 0) {
-      if constexpr (E.energy_audit)
+    if constexpr (E.energy_audit) {
+      if (history.tangential_stiffness != 0)  // the spring of the lost contact
         tally.dissipated_j +=
             history.tangential_force.squaredNorm() / (2 * history.tangential_stiffness);
-      history = PairHistory<E>{};
     }
+    history.forget_contact();
     out = PairOutput<E>{};
     return Interaction::kNone;
   }

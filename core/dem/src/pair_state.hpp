@@ -108,6 +108,12 @@ struct PairHistory : EffectAccess<PairHistory<E>> {
   double tangential_stiffness = 0;  // k_t at the previous step [N/m]
   [[no_unique_address]] EffectSlots<HistorySlot, E> effects;
 
+  // A listed pair apart and unbonded: reset what an earlier contact left behind (most such
+  // pairs have nothing to reset).
+  void forget_contact() {
+    if (tangential_stiffness != 0) *this = PairHistory{};
+  }
+
   // The same pair seen from the other grain.
   void flip() {
     tangential_force = -tangential_force;

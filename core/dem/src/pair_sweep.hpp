@@ -161,6 +161,16 @@ class PairSweep {
  private:
   template <bool kDirect>
   [[gnu::always_inline]] void scalar_chunk(std::size_t c);
+  // Pair (i, j) at separation d (r_i - r_j, nearest image) for a batch, as pair index `pair`
+  // (of its spring), and its motion u_i - u_j + G d.
+  [[gnu::always_inline]] PairBatchInput batch_input(std::uint32_t pair, std::uint32_t i,
+                                                    std::uint32_t j, const Vec3& d) const {
+    return {pair, i, j, d, grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]};
+  }
+  [[gnu::always_inline]] Vec3 relative_motion(std::uint32_t i, std::uint32_t j,
+                                              const Vec3& d) const {
+    return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+  }
   // A batch's results summed in pair order, its springs in `springs` at each pair's index. A
   // thread's own rows (kForeign false): the row's grain and a second grain in [own_begin,
   // own_end), the stress in `tally`. Foreign pairs: the second grain alone, whose owner the
@@ -262,19 +272,11 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
   PairScreen screen;
   // The block's pair at position q: its index, grains and separation, for a batch.
   const auto input = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE {
-    const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
-    return PairBatchInput{screen.first_pair + static_cast<std::uint32_t>(q),
-                          i,
-                          j,
-                          d,
-                          grains_.radius[i],
-                          grains_.radius[j],
-                          grains_.mass[i],
-                          grains_.mass[j]};
+    return batch_input(screen.first_pair + static_cast<std::uint32_t>(q), screen.row[q],
+                       list_.neighbor[screen.first_pair + q], d);
   };
-  const auto motion = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE -> Vec3 {
-    const std::uint32_t i = screen.row[q], j = list_.neighbor[screen.first_pair + q];
-    return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
+  const auto motion = [&](std::size_t q, const Vec3& d) MENISCUS_INLINE {
+    return relative_motion(screen.row[q], list_.neighbor[screen.first_pair + q], d);
   };
 
   const std::size_t end = chunk_end(c, grains_.size());
@@ -307,10 +309,8 @@ inline void PairSweep<E>::batched_chunk(std::size_t c, std::uint32_t own_begin,
           flush_bridges<false>(batches.bridges, history_, tally, own_begin, own_end);
       }
     }
-    for (std::size_t n = 0; n < screen.idle_count; ++n) {
-      PairHistory<E>& h = history_[first + screen.idle_at[n]];
-      if (h.tangential_stiffness != 0) h = PairHistory<E>{};
-    }
+    for (std::size_t n = 0; n < screen.idle_count; ++n)
+      history_[first + screen.idle_at[n]].forget_contact();
   }
   flush_contacts<false>(batches.contacts, history_, tally, own_begin, own_end);
   if constexpr (kHoldsApart<E>)
@@ -379,11 +379,8 @@ void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
     const std::uint32_t i = pairs[m].row, j = list_.neighbor[pairs[m].pair];
     const Vec3 d = box_.minimum_image(grains_.position[i] - grains_.position[j]);
     const double contact = grains_.radius[i] + grains_.radius[j];
-    const PairBatchInput pair{
-        m, i, j, d, grains_.radius[i], grains_.radius[j], grains_.mass[i], grains_.mass[j]};
-    const auto motion = [&]() MENISCUS_INLINE -> Vec3 {
-      return grains_.velocity[i] - grains_.velocity[j] + box_.affine_velocity(d);
-    };
+    const PairBatchInput pair = batch_input(m, i, j, d);
+    const auto motion = [&]() MENISCUS_INLINE { return relative_motion(i, j, d); };
     if (d.squaredNorm() < contact * contact) {
       batches.contacts.add(pair, motion(), grains_.angular_velocity[i], grains_.angular_velocity[j],
                            springs[m]);
@@ -397,7 +394,7 @@ void PairSweep<E>::second_grain_forces(const std::vector<ForeignPair>& pairs,
         continue;
       }
     }
-    if (springs[m].tangential_stiffness != 0) springs[m] = PairHistory<E>{};
+    springs[m].forget_contact();
   }
   flush_contacts<true>(batches.contacts, springs, ignored, 0, 0);
   if constexpr (kHoldsApart<E>) flush_bridges<true>(batches.bridges, springs, ignored, 0, 0);
