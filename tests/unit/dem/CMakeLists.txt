@@ -29,3 +29,9 @@ if(TARGET meniscus)
   add_dependencies(dem_tests meniscus)
   target_compile_definitions(dem_tests PRIVATE MENISCUS_CLI_PATH="$<TARGET_FILE:meniscus>")
 endif()
+
+# Issue 18: no file in core/dem over 400 lines.
+add_test(NAME dem_file_lengths
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/core/dem -DMAX_LINES=400
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/file_length_check.cmake)
+set_tests_properties(dem_file_lengths PROPERTIES LABELS unit)
