@@ -1,6 +1,7 @@
 #include "meniscus/dem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -22,7 +23,7 @@ int CellGrid::index_of(const Vec3& r) const {
   const int cx = clampi(static_cast<int>(r.x() / cell_size.x()), nx);
   const int cy = clampi(static_cast<int>(r.y() / cell_size.y()), ny);
   const int cz = clampi(static_cast<int>(r.z() / cell_size.z()), nz);
-  return (cy * nz + cz) * nx + cx;
+  return index(cx, cy, cz);
 }
 
 CellGrid make_cell_grid(const ShearBox& box, double range) {
@@ -37,6 +38,12 @@ CellGrid make_cell_grid(const ShearBox& box, double range) {
                                            std::to_string(range) + " m): use more grains");
     }
     grid.cell_size[a] = box.length[a] / *counts[a];
+  }
+  // 2 * n >= 3 * ny: at least 3/2 as many cells as along y.
+  if (2 * grid.nx >= 3 * grid.ny && grid.nx >= grid.nz) {
+    grid.order = {0, 1, 2};
+  } else if (2 * grid.nz >= 3 * grid.ny) {
+    grid.order = {2, 1, 0};
   }
   return grid;
 }
@@ -59,12 +66,19 @@ std::vector<std::uint32_t> cell_order(const std::vector<Vec3>& positions, const 
 
 namespace {
 
+// A cell near another: its index, and its y row minus the other's (beyond +-1 across the sliding
+// boundary).
+struct NearCell {
+  int index;
+  int row_gap;
+};
+
 // Cells whose grains (or their images) can lie within one cell of cell (cx, cy, cz). Rows that
 // wrap in y see the other side shifted by the shear offset, which can fall between cells: there
 // a window of up to four columns replaces the usual three.
 // Written into `cells` (cleared first), which the caller keeps from cell to cell.
 void neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, int cy, int cz,
-                    std::vector<int>& cells) {
+                    std::vector<NearCell>& cells) {
   cells.clear();
   for (int dy = -1; dy <= 1; ++dy) {
     int ny = cy + dy;
@@ -86,12 +100,14 @@ void neighbor_cells(const CellGrid& g, const ShearBox& box, int cx, int cy, int 
       const int nz = ((cz + dz) % g.nz + g.nz) % g.nz;
       for (int x = x_first; x <= x_last; ++x) {
         const int nx = ((x % g.nx) + g.nx) % g.nx;
-        cells.push_back((ny * g.nz + nz) * g.nx + nx);
+        cells.push_back({g.index(nx, ny, nz), cy - ny});
       }
     }
   }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const auto by_index = [](const NearCell& a, const NearCell& b) { return a.index < b.index; };
+  const auto same = [](const NearCell& a, const NearCell& b) { return a.index == b.index; };
+  std::sort(cells.begin(), cells.end(), by_index);
+  cells.erase(std::unique(cells.begin(), cells.end(), same), cells.end());
 }
 
 void finish_transpose(PairList& list, std::size_t n) {
@@ -124,35 +140,41 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
     for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Each layer of cells (cy, cz) lists its grains' rows one after the other, each sorted, in a
-  // buffer of its own (a vector per grain would cost an allocation per grain and rebuild): the
-  // list does not depend on the threads or their schedule.
+  // Each layer of cells (the cells of one line along the fastest axis, consecutive in the index)
+  // lists its grains' rows one after the other, each sorted, in a buffer of its own (a vector per
+  // grain would cost an allocation per grain and rebuild): the list does not depend on the
+  // threads or their schedule.
   struct LayerRows {
     std::vector<std::uint32_t> grain, length, neighbor;
   };
-  const int layers = grid.ny * grid.nz;
+  const std::array<int, 3> counts{grid.nx, grid.ny, grid.nz};
+  const int line = counts[grid.order[2]];
+  const int layers = cell_count / line;
   std::vector<LayerRows> layer_rows(static_cast<std::size_t>(layers));
 #pragma omp parallel num_threads(std::max(1, threads))
   {
-    std::vector<int> near;
+    std::vector<NearCell> near;
     near.reserve(48);
 #pragma omp for schedule(dynamic, 2)
     for (int layer = 0; layer < layers; ++layer) {
       LayerRows& rows = layer_rows[static_cast<std::size_t>(layer)];
-      const int cy = layer / grid.nz, cz = layer % grid.nz;
-      for (int cx = 0; cx < grid.nx; ++cx) {
-        const int c = (cy * grid.nz + cz) * grid.nx + cx;
+      std::array<int, 3> cell{};
+      cell[grid.order[0]] = layer / counts[grid.order[1]];
+      cell[grid.order[1]] = layer % counts[grid.order[1]];
+      for (int k = 0; k < line; ++k) {
+        cell[grid.order[2]] = k;
+        const int c = layer * line + k;
         if (cell_start[c] == cell_start[c + 1]) continue;
-        neighbor_cells(grid, box, cx, cy, cz, near);
+        neighbor_cells(grid, box, cell[0], cell[1], cell[2], near);
         for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
           const std::uint32_t i = members[a];
           const std::size_t row_begin = rows.neighbor.size();
-          for (int nc : near) {
+          for (const NearCell& nc_near : near) {
             // Pairs across the sliding boundary belong to the grain above it (see the header);
             // the others to the lower index. Rows differ by more than one only across it.
-            const int row_gap = cy - nc / (grid.nz * grid.nx);
-            if (row_gap < -1) continue;  // i below the boundary: the pair is in j's row
-            const bool across = row_gap > 1;
+            const int nc = nc_near.index;
+            if (nc_near.row_gap < -1) continue;  // i below the boundary: the pair is in j's row
+            const bool across = nc_near.row_gap > 1;
             for (std::uint32_t b = cell_start[nc]; b < cell_start[nc + 1]; ++b) {
               const std::uint32_t j = members[b];
               if (!across && j <= i) continue;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -79,7 +80,7 @@ TEST(NeighborList, CellListEqualsBruteForceAcrossTheSlidingBoundary) {
   const double range = 1.0;
   const std::vector<Shape> shapes = {
       {"cubic", {8.3, 8.3, 8.3}},       {"flat", {11.7, 3.2, 9.1}},      {"tall", {3.4, 14.6, 3.1}},
-      {"elongated", {19.3, 3.6, 4.05}}, {"minimal", {3.05, 3.05, 3.05}},
+      {"elongated", {19.3, 3.6, 4.05}}, {"minimal", {3.05, 3.05, 3.05}}, {"deep", {4.2, 3.3, 12.5}},
   };
   // Densities: points per range^3 (a dense packing of unit-range spheres is ~1.2).
   const std::vector<double> densities = {0.05, 0.6, 1.5};
@@ -279,6 +280,33 @@ TEST(NeighborList, EngineSeesEveryContactWhileShearedToStrainFifty) {
   }
   EXPECT_NEAR(engine->clock().strain, 50.0, 1e-6);
   EXPECT_GT(contacts_seen, 20);  // collisions did happen at the checks
+}
+
+// The slowest axis of the cell index (the threads' slabs are cut across it): y, unless another
+// axis has at least 3/2 as many cells; a cell slightly compressed in y keeps y.
+TEST(NeighborList, CellIndexRunsSlowestAlongAMuchLongerAxis) {
+  const auto order_of = [](const Vec3& length) {
+    ShearBox box;
+    box.length = length;
+    return make_cell_grid(box, 1.0).order;
+  };
+  using Order = std::array<int, 3>;
+  EXPECT_EQ(order_of({9.5, 9.5, 9.5}), (Order{1, 2, 0}));     // cubic: y, z, x
+  EXPECT_EQ(order_of({10.5, 8.5, 10.5}), (Order{1, 2, 0}));   // y compressed by a fifth
+  EXPECT_EQ(order_of({38.2, 19.1, 19.1}), (Order{0, 1, 2}));  // the 4 x 2 x 2 bench box: x
+  EXPECT_EQ(order_of({9.5, 6.5, 19.1}), (Order{2, 1, 0}));    // long in z
+  // The index covers the cells once, consecutive along the fastest axis.
+  ShearBox box;
+  box.length = Vec3(12.5, 4.5, 5.5);
+  const CellGrid grid = make_cell_grid(box, 1.0);
+  std::vector<int> seen(static_cast<std::size_t>(grid.nx * grid.ny * grid.nz), 0);
+  for (int cx = 0; cx < grid.nx; ++cx)
+    for (int cy = 0; cy < grid.ny; ++cy)
+      for (int cz = 0; cz < grid.nz; ++cz)
+        ++seen.at(static_cast<std::size_t>(grid.index(cx, cy, cz)));
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+  EXPECT_EQ(grid.index(0, 0, 1), grid.index(0, 0, 0) + 1);  // x slowest, then y, z fastest
+  EXPECT_EQ(grid.index(1, 0, 0), grid.ny * grid.nz);
 }
 
 // The grains' order for the pair loop: a permutation, sorted by cell, by index within a cell.

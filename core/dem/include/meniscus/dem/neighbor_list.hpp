@@ -2,10 +2,12 @@
 // Verlet list with a skin, built from a cell list that is exact across the sliding (Lees-Edwards)
 // boundary at any accumulated strain. Half list: each pair is stored once, in the row of its
 // lower index, except the pairs across the sliding boundary (their y separation wraps), which are
-// stored in the row of the grain above (larger y). With grains sorted by cell (y slowest), threads
-// that own consecutive rows then each read one neighbouring slab, not one of them both. Rows are
+// stored in the row of the grain above (larger y). With grains sorted by cell (the slowest axis of
+// the cell index: y, or a much longer axis), threads that own consecutive rows then each own a
+// slab across that axis and read its two neighbouring slabs' edges. Rows are
 // sorted by neighbour. A transposed index lets each grain gather the pairs where it is the second
 // member, so forces are summed in a fixed order whatever the number of threads.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -29,7 +31,18 @@ struct PairList {
 struct CellGrid {
   int nx = 0, ny = 0, nz = 0;
   Vec3 cell_size{0, 0, 0};
+  // The axes from the slowest-varying in the cell index to the fastest: y, z, x, unless the box
+  // has at least 3/2 as many cells along x (or z) as along y, when that axis comes first. Threads
+  // own slabs across the slowest axis: across the longest one their borders are smallest (a
+  // margin, so that a cell compressed in y keeps its order).
+  std::array<int, 3> order{1, 2, 0};
+
   int index_of(const Vec3& r) const;
+  // The index of cell (cx, cy, cz), each within [0, n).
+  int index(int cx, int cy, int cz) const {
+    const std::array<int, 3> c{cx, cy, cz}, n{nx, ny, nz};
+    return (c[order[0]] * n[order[1]] + c[order[1]]) * n[order[2]] + c[order[2]];
+  }
 };
 
 // Throws meniscus::InputError when the box is too small for the range (fewer than 3 cells).
