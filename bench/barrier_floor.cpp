@@ -10,6 +10,8 @@
 // Usage: barrier_floor [cost_ns_1000 cost_ns_4000 cost_ns_16000 cost_ns_64000]
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -42,7 +44,14 @@ double barrier_seconds() {
 int main(int argc, char** argv) try {
   constexpr std::array<int, 4> kSizes{1000, 4000, 16000, 64000};
   std::array<double, 4> cost_ns{80, 100, 115, 120};
-  for (int a = 1; a < argc && a <= 4; ++a) cost_ns[a - 1] = std::stod(argv[a]);
+  CLI::App app{"The cost of a two-thread barrier and the speedup it leaves"};
+  std::vector<double> given;
+  app.add_option("cost_ns", given,
+                 "one-thread cost per particle-step [ns] at N = 1000, 4000, 16000, 64000")
+      ->expected(0, 4)
+      ->check(CLI::Range(1.0, 1e6));
+  CLI11_PARSE(app, argc, argv);
+  std::copy(given.begin(), given.end(), cost_ns.begin());
   barrier_seconds();  // creates the team's thread
   std::vector<double> samples;
   for (int r = 0; r < 9; ++r) samples.push_back(barrier_seconds());

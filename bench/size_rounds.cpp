@@ -10,6 +10,8 @@
 // Usage: size_rounds [rounds=16] [burst_s=0.2] [cpu=0]
 #include <sched.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -45,10 +47,13 @@ double farthest_from_mean(const std::array<double, K>& costs) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const int rounds = argc > 1 ? std::stoi(argv[1]) : 16;
-  const double burst_s = argc > 2 ? std::stod(argv[2]) : 0.2;
-  const int cpu = argc > 3 ? std::stoi(argv[3]) : 0;
-  if (rounds < 1 || burst_s <= 0) throw std::invalid_argument("rounds >= 1 and burst_s > 0");
+  CLI::App app{"One-thread cost per particle-step at four sizes, in interleaved bursts"};
+  int rounds = 16, cpu = 0;
+  double burst_s = 0.2;
+  app.add_option("rounds", rounds, "rounds of one burst per size")->check(CLI::Range(1, 100000));
+  app.add_option("burst_s", burst_s, "seconds per burst")->check(CLI::Range(1e-3, 60.0));
+  app.add_option("cpu", cpu, "the CPU to pin to")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);

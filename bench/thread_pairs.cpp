@@ -24,6 +24,8 @@
 
 #include <sched.h>
 
+#include <CLI/CLI.hpp>
+
 #include "burst_timing.hpp"
 #include "meniscus/dem/packing.hpp"
 #include "sheared_box.hpp"
@@ -60,16 +62,20 @@ void pin_to(int cpu, const cpu_set_t& all) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: thread_pairs N [rounds=20] [burst_s=0.2] [effects=0]\n");
-    return 2;
-  }
-  const int n = std::stoi(argv[1]);
-  const int rounds = argc > 2 ? std::stoi(argv[2]) : 20;
-  const double burst_s = argc > 3 ? std::stod(argv[3]) : 0.2;
+  CLI::App app{"Two threads against one and against two one-thread copies, in interleaved bursts"};
+  int n = 0, rounds = 20, effects = 0;
+  double burst_s = 0.2;
+  app.add_option("N", n, "grains")->required()->check(CLI::IsMember({1000, 4000, 16000, 64000}));
+  app.add_option("rounds", rounds, "rounds of three bursts")->check(CLI::Range(1, 100000));
+  app.add_option("burst_s", burst_s, "seconds per burst")->check(CLI::Range(1e-3, 60.0));
+  app.add_option("effects", effects,
+                 "bench_engine's effects row (0 dry, 1 capillary, 2 capillary + viscous bridge, 3 "
+                 "rolling resistance)")
+      ->check(CLI::Range(0, static_cast<int>(meniscus::dem::Effects::size)));
+  CLI11_PARSE(app, argc, argv);
   BoxSpec spec = meniscus::bench::dry_box_of(n);
   std::string law;
-  spec.effects = meniscus::bench::effect_row(argc > 4 ? std::stoi(argv[4]) : 0, law);
+  spec.effects = meniscus::bench::effect_row(effects, law);
   std::fprintf(stderr, "thread_pairs: N = %d, %s\n", n, law.c_str());
   const std::string state = meniscus::bench::make_sheared_box(spec)->save();
   auto one = engine_from(spec, 1, state);
