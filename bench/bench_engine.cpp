@@ -95,7 +95,7 @@ BENCHMARK(selection)
     ->MinTime(2.0)
     ->Repetitions(3);
 BENCHMARK(dry)
-    ->ArgsProduct({{1000, 4000, 16000, 64000}, {1, 2}})
+    ->ArgsProduct({{meniscus::bench::kBoxSizes.begin(), meniscus::bench::kBoxSizes.end()}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

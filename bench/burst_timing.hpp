@@ -5,9 +5,18 @@
 #include <cstdint>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "meniscus/dem/engine.hpp"
 
 namespace meniscus::bench {
+
+// The positional options every paired-burst program takes next: rounds, then seconds per burst.
+inline void add_burst_options(CLI::App& app, int& rounds, double& burst_s) {
+  app.add_option("rounds", rounds, "rounds of bursts, one of each kind per round")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("burst_s", burst_s, "seconds per burst")->check(CLI::Range(1e-3, 60.0));
+}
 
 // Wall time of advancing `engine` by `steps` [s].
 inline double seconds_for(dem::Engine& engine, std::uint64_t steps) {

@@ -25,6 +25,9 @@ struct BoxSpec {
   dem::EffectSet effects{};
 };
 
+// The grain counts of the benchmark boxes: tilings of the 1000-grain cell.
+inline constexpr std::array<int, 4> kBoxSizes{1000, 4000, 16000, 64000};
+
 // The dry box of n grains tiled from the 1000-grain cell (1x1x1, 2x2x1, 4x2x2, 4x4x4); throws
 // std::invalid_argument for another n.
 BoxSpec dry_box_of(int n);

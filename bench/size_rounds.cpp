@@ -32,7 +32,7 @@ namespace dem = meniscus::dem;
 using meniscus::bench::quantile;
 using meniscus::bench::seconds_for;
 
-constexpr std::array<int, 4> kSizes{1000, 4000, 16000, 64000};
+constexpr auto kSizes = meniscus::bench::kBoxSizes;
 
 // The farthest of `costs` from their mean, relative to the mean.
 template <std::size_t K>
@@ -50,8 +50,7 @@ int main(int argc, char** argv) try {
   CLI::App app{"One-thread cost per particle-step at four sizes, in interleaved bursts"};
   int rounds = 16, cpu = 0;
   double burst_s = 0.2;
-  app.add_option("rounds", rounds, "rounds of one burst per size")->check(CLI::Range(1, 100000));
-  app.add_option("burst_s", burst_s, "seconds per burst")->check(CLI::Range(1e-3, 60.0));
+  meniscus::bench::add_burst_options(app, rounds, burst_s);
   app.add_option("cpu", cpu, "the CPU to pin to")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   cpu_set_t set;

@@ -65,9 +65,8 @@ int main(int argc, char** argv) try {
   CLI::App app{"Two threads against one and against two one-thread copies, in interleaved bursts"};
   int n = 0, rounds = 20, effects = 0;
   double burst_s = 0.2;
-  app.add_option("N", n, "grains")->required()->check(CLI::IsMember({1000, 4000, 16000, 64000}));
-  app.add_option("rounds", rounds, "rounds of three bursts")->check(CLI::Range(1, 100000));
-  app.add_option("burst_s", burst_s, "seconds per burst")->check(CLI::Range(1e-3, 60.0));
+  app.add_option("N", n, "grains")->required()->check(CLI::IsMember(meniscus::bench::kBoxSizes));
+  meniscus::bench::add_burst_options(app, rounds, burst_s);
   app.add_option("effects", effects,
                  "bench_engine's effects row (0 dry, 1 capillary, 2 capillary + viscous bridge, 3 "
                  "rolling resistance)")

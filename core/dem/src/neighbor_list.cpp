@@ -163,7 +163,7 @@ PairList build_with_cells(const std::vector<Vec3>& positions, const ShearBox& bo
       cell[grid.order[1]] = layer % counts[grid.order[1]];
       for (int k = 0; k < line; ++k) {
         cell[grid.order[2]] = k;
-        const int c = layer * line + k;
+        const int c = grid.index(cell[0], cell[1], cell[2]);
         if (cell_start[c] == cell_start[c + 1]) continue;
         neighbor_cells(grid, box, cell[0], cell[1], cell[2], near);
         for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) {
